@@ -1,0 +1,48 @@
+# One-command setup, build, demo, tests and benchmarks. See README.md.
+# Debian's ROS lives in /usr: its python3 must win over pyenv's, which has no ROS modules.
+export PATH := /usr/bin:/bin:/usr/sbin:/sbin:$(PATH)
+SHELL := /bin/bash
+
+WS        := $(CURDIR)/catkin_ws
+OUT       := $(CURDIR)/out
+JOBS      ?= 2
+CMAKE_ARGS := -DCMAKE_BUILD_TYPE=Release -DPYTHON_EXECUTABLE=/usr/bin/python3
+# devel/setup.bash is not `set -u` safe; source it in a plain shell.
+IN_WS     := cd $(WS) && source devel/setup.bash &&
+
+.PHONY: all deps build tests test demo bench clean
+
+all: build
+
+deps:
+	@bash scripts/install_deps.sh
+
+# The first configure leaves Python message modules unimportable for tests: configure twice.
+build: deps
+	@if [ ! -f $(WS)/build/CMakeCache.txt ]; then \
+	  cd $(WS) && catkin_make -j$(JOBS) $(CMAKE_ARGS) && catkin_make -j$(JOBS) --force-cmake $(CMAKE_ARGS); \
+	else \
+	  cd $(WS) && catkin_make -j$(JOBS) $(CMAKE_ARGS); \
+	fi
+
+# gtest binaries are not in `all`.
+tests: build
+	@cd $(WS) && catkin_make -j$(JOBS) tests $(CMAKE_ARGS)
+
+# ctest runs every gtest, rostest and Python test and ends with its summary line.
+test: tests
+	@$(IN_WS) cd build && ctest --output-on-failure --timeout 600
+
+demo: build
+	@mkdir -p $(OUT) && rm -f $(OUT)/demo_summary.txt
+	@echo "demo: mapping the generated room (full log: out/demo.log) ..."
+	@$(IN_WS) roslaunch $(CURDIR)/launch/demo_mapping.launch out_dir:=$(OUT) > $(OUT)/demo.log 2>&1 || true
+	@if [ -f $(OUT)/demo_summary.txt ] && [ -f $(OUT)/demo_room.yaml ]; then cat $(OUT)/demo_summary.txt; \
+	 else tail -n 30 $(OUT)/demo.log; echo "demo: no maps were saved under $(OUT)"; exit 1; fi
+
+bench: build
+	@mkdir -p $(OUT)
+	@$(IN_WS) bash $(CURDIR)/scripts/run_bench.sh $(OUT)/bench.json
+
+clean:
+	rm -rf $(WS)/build $(WS)/devel $(OUT)

@@ -1,0 +1,46 @@
+cmake_minimum_required(VERSION 3.16)
+project(locale_mapping)
+
+set(CATKIN_DEPS roscpp pluginlib tf2 tf2_ros geometry_msgs nav_msgs sensor_msgs std_srvs locale_msgs locale_core)
+find_package(catkin REQUIRED COMPONENTS ${CATKIN_DEPS})
+
+catkin_package(
+  INCLUDE_DIRS include
+  LIBRARIES locale_mapping
+  CATKIN_DEPENDS ${CATKIN_DEPS}
+)
+
+set(CMAKE_CXX_STANDARD 17)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+if(NOT CMAKE_BUILD_TYPE)
+  set(CMAKE_BUILD_TYPE Release)
+endif()
+add_compile_options(-Wall -Wextra)
+include_directories(include ${catkin_INCLUDE_DIRS})
+
+# Message conversion, the plugin base and the mapper class: the node and the plugins share it.
+add_library(locale_mapping src/msg_conversion.cpp src/sensor_plugin.cpp src/himm_mapper.cpp)
+target_link_libraries(locale_mapping ${catkin_LIBRARIES})
+add_dependencies(locale_mapping ${catkin_EXPORTED_TARGETS})
+
+add_library(locale_mapping_plugins src/sonar_plugin.cpp src/infrared_plugin.cpp src/bumper_plugin.cpp)
+target_link_libraries(locale_mapping_plugins locale_mapping ${catkin_LIBRARIES})
+
+add_executable(himm_mapper_node src/himm_mapper_node.cpp)
+set_target_properties(himm_mapper_node PROPERTIES OUTPUT_NAME himm_mapper)
+target_link_libraries(himm_mapper_node locale_mapping ${catkin_LIBRARIES})
+
+catkin_install_python(PROGRAMS scripts/demo_room_player.py
+  DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
+install(TARGETS locale_mapping locale_mapping_plugins himm_mapper_node
+  ARCHIVE DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
+  LIBRARY DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
+  RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
+install(DIRECTORY include/${PROJECT_NAME}/ DESTINATION ${CATKIN_PACKAGE_INCLUDE_DESTINATION})
+install(FILES sensor_plugins.xml DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION})
+install(DIRECTORY launch config DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION})
+
+if(CATKIN_ENABLE_TESTING)
+  catkin_add_gtest(locale_mapping_conversion_tests test/test_msg_conversion.cpp)
+  target_link_libraries(locale_mapping_conversion_tests locale_mapping ${GTEST_MAIN_LIBRARIES})
+endif()

@@ -1,0 +1,69 @@
+/**
+ * @file himm_mapper.h
+ * @brief The HIMM mapper node: one grid per sensor plugin, placed with tf2, published and saved.
+ */
+#pragma once
+
+#include <pluginlib/class_loader.hpp>
+#include <ros/ros.h>
+#include <std_srvs/SetBool.h>
+#include <std_srvs/Trigger.h>
+#include <tf2_ros/buffer.h>
+#include <tf2_ros/transform_listener.h>
+
+#include <memory>
+#include <string>
+#include <vector>
+
+#include <locale_msgs/SaveLocaleMaps.h>
+
+#include "locale_mapping/sensor_plugin.h"
+
+namespace locale_mapping
+{
+/// Every parameter of the node, with its default; read and checked in one place.
+struct MapperParameters
+{
+  MapperContext context;
+  double update_rate = 20.0;        ///< Hz, buffered readings are inserted at this rate
+  double publish_rate = 2.0;        ///< Hz, changed grids and the status are published at this rate
+  std::string save_directory;       ///< where save_locale_maps writes; default $ROS_HOME/locale_maps
+  bool start_scanning = true;
+  struct Plugin
+  {
+    std::string name, type;
+  };
+  std::vector<Plugin> plugins;
+
+  /// @throws std::invalid_argument naming the bad parameter.
+  static MapperParameters read(const ros::NodeHandle& private_nh);
+};
+
+class HimmMapper
+{
+public:
+  /// @throws std::invalid_argument or pluginlib::PluginlibException on a bad configuration.
+  HimmMapper(const ros::NodeHandle& nh, const ros::NodeHandle& private_nh);
+
+private:
+  void onUpdateTimer(const ros::TimerEvent&);
+  void onPublishTimer(const ros::TimerEvent&);
+  void publish(bool force);
+  bool onReset(std_srvs::Trigger::Request&, std_srvs::Trigger::Response& res);
+  bool onSetScanning(std_srvs::SetBool::Request& req, std_srvs::SetBool::Response& res);
+  bool onSave(locale_msgs::SaveLocaleMaps::Request& req, locale_msgs::SaveLocaleMaps::Response& res);
+
+  ros::NodeHandle nh_, private_nh_;
+  MapperParameters params_;
+  tf2_ros::Buffer tf_buffer_;
+  tf2_ros::TransformListener tf_listener_;
+  pluginlib::ClassLoader<SensorPlugin> loader_;
+  std::vector<pluginlib::UniquePtr<SensorPlugin>> plugins_;
+  std::vector<ros::Publisher> grid_publishers_;
+  ros::Publisher status_publisher_;
+  ros::ServiceServer reset_service_, scanning_service_, save_service_;
+  ros::Timer update_timer_, publish_timer_;
+  bool scanning_;
+};
+
+}  // namespace locale_mapping

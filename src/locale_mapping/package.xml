@@ -1,0 +1,32 @@
+<?xml version="1.0"?>
+<package format="2">
+  <name>locale_mapping</name>
+  <version>0.1.0</version>
+  <description>
+    HIMM grid mapping on ROS 1: the himm_mapper node builds one histogram grid per sensor plugin
+    (sonar ring, IR proximity detectors, bumpers), placed with tf2, publishes them as
+    nav_msgs/OccupancyGrid and saves a locale's sensor maps.
+  </description>
+  <maintainer email="dev@locale-robotics.example">Locale Robotics developers</maintainer>
+  <license>BSD-3-Clause</license>
+
+  <buildtool_depend>catkin</buildtool_depend>
+  <depend>locale_core</depend>
+  <depend>locale_msgs</depend>
+  <depend>roscpp</depend>
+  <depend>pluginlib</depend>
+  <depend>tf2</depend>
+  <depend>tf2_ros</depend>
+  <depend>geometry_msgs</depend>
+  <depend>nav_msgs</depend>
+  <depend>sensor_msgs</depend>
+  <depend>std_srvs</depend>
+  <exec_depend>rospy</exec_depend>
+  <exec_depend>rviz</exec_depend>
+  <test_depend>rostest</test_depend>
+  <test_depend>gtest</test_depend>
+
+  <export>
+    <locale_mapping plugin="${prefix}/sensor_plugins.xml"/>
+  </export>
+</package>

@@ -1,0 +1,201 @@
+#include "locale_mapping/sensor_plugin.h"
+
+#include <tf2/exceptions.h>
+
+#include <stdexcept>
+
+#include "locale_mapping/msg_conversion.h"
+
+namespace locale_mapping
+{
+namespace
+{
+// A reading waits at most tf_wait; this bounds memory if a transform never comes.
+constexpr size_t kMaxPending = 20000;
+}  // namespace
+
+void SensorPlugin::initialize(const std::string& name, const std::string& type,
+                              const ros::NodeHandle& mapper_private_nh, const MapperContext& context)
+{
+  name_ = name;
+  type_ = type;
+  context_ = context;
+  nh_ = ros::NodeHandle();
+  private_nh_ = ros::NodeHandle(mapper_private_nh, name);
+  grid_ = locale_core::HimmGrid(context.geometry);
+  counters_.name = name;
+  counters_.type = type;
+  onInitialize();
+}
+
+std::vector<std::string> SensorPlugin::topicsParameter() const
+{
+  std::vector<std::string> topics;
+  if (!private_nh_.getParam("topics", topics) || topics.empty())
+    throw std::invalid_argument("parameter " + private_nh_.resolveName("topics") +
+                                " must be a non-empty list of topic names");
+  return topics;
+}
+
+int SensorPlugin::incrementParameter(const std::string& key, int default_value) const
+{
+  int value = default_value;
+  private_nh_.param(key, value, default_value);
+  if (value < 1 || value > locale_core::kMaxCertainty)
+    throw std::invalid_argument("parameter " + private_nh_.resolveName(key) + " must be within 1..15, got " +
+                                std::to_string(value));
+  return value;
+}
+
+void SensorPlugin::enqueue(const PendingReading& reading)
+{
+  std::lock_guard<std::mutex> lock(mutex_);
+  if (!scanning_)
+  {
+    ++counters_.ignored_not_scanning;
+    return;
+  }
+  switch (reading.range_class)
+  {
+    case locale_core::RangeClass::kNaN:
+      ++counters_.rejected_nan;
+      break;
+    case locale_core::RangeClass::kNegative:
+      ++counters_.rejected_negative;
+      break;
+    case locale_core::RangeClass::kOutOfLimits:
+      ++counters_.rejected_out_of_limits;
+      break;
+    default:
+      if (pending_.size() >= kMaxPending)
+      {
+        pending_.pop_front();
+        ++counters_.rejected_no_transform;
+        ROS_WARN_THROTTLE(5.0, "[%s] more than %zu readings wait for a transform to '%s'; dropping the oldest",
+                          name_.c_str(), kMaxPending, context_.locale_frame.c_str());
+      }
+      pending_.push_back(reading);
+      return;
+  }
+  ROS_WARN_THROTTLE(5.0, "[%s] rejected a reading from frame '%s': range %g is %s (limits [%g, %g])", name_.c_str(),
+                    reading.header.frame_id.c_str(), reading.range, locale_core::rangeClassName(reading.range_class),
+                    reading.min_range, reading.max_range);
+}
+
+SensorPlugin::Outcome SensorPlugin::place(const PendingReading& reading, const ros::Time& now,
+                                          locale_core::Pose2D* pose)
+{
+  const ros::Time& stamp = reading.header.stamp;
+  const std::string& frame = reading.header.frame_id;
+  if (stamp.isZero() || now - stamp > context_.max_reading_age || stamp - now > context_.max_reading_age)
+  {
+    std::lock_guard<std::mutex> lock(mutex_);
+    ++counters_.rejected_stale;
+    ROS_WARN_THROTTLE(5.0, "[%s] dropped a reading from frame '%s': stamp %.3f is more than %.2f s from now (%.3f)",
+                      name_.c_str(), frame.c_str(), stamp.toSec(), context_.max_reading_age.toSec(), now.toSec());
+    return Outcome::kDropped;
+  }
+  try
+  {
+    *pose = toPose2D(context_.tf->lookupTransform(context_.locale_frame, frame, stamp).transform);
+    return Outcome::kInserted;
+  }
+  catch (const tf2::TransformException& e)
+  {
+    if (now - stamp < context_.tf_wait && !frame.empty())
+      return Outcome::kRetry;
+    std::lock_guard<std::mutex> lock(mutex_);
+    if (frame.empty() || !context_.tf->_frameExists(frame))
+    {
+      ++counters_.rejected_unknown_frame;
+      ROS_WARN_THROTTLE(5.0, "[%s] dropped a reading: frame '%s' is not in the tf tree", name_.c_str(),
+                        frame.c_str());
+    }
+    else
+    {
+      ++counters_.rejected_no_transform;
+      ROS_WARN_THROTTLE(5.0, "[%s] dropped a reading: no transform '%s' -> '%s' at %.3f within %.2f s: %s",
+                        name_.c_str(), context_.locale_frame.c_str(), frame.c_str(), stamp.toSec(),
+                        context_.tf_wait.toSec(), e.what());
+    }
+    return Outcome::kDropped;
+  }
+}
+
+void SensorPlugin::update()
+{
+  std::deque<PendingReading> work;
+  {
+    std::lock_guard<std::mutex> lock(mutex_);
+    work.swap(pending_);
+  }
+  if (work.empty())
+    return;
+  const ros::Time now = ros::Time::now();
+  std::vector<std::pair<const PendingReading*, locale_core::Pose2D>> placed;
+  std::deque<PendingReading> retry;
+  for (const PendingReading& reading : work)
+  {
+    locale_core::Pose2D pose;
+    switch (place(reading, now, &pose))
+    {
+      case Outcome::kInserted:
+        placed.emplace_back(&reading, pose);
+        break;
+      case Outcome::kRetry:
+        retry.push_back(reading);
+        break;
+      case Outcome::kDropped:
+        break;
+    }
+  }
+  std::lock_guard<std::mutex> lock(mutex_);
+  for (const auto& [reading, pose] : placed)
+    insert(*reading, pose, &grid_);
+  counters_.readings_used += placed.size();
+  changed_ = changed_ || !placed.empty();
+  // Retried readings go back in front of those that arrived meanwhile, keeping their order.
+  pending_.insert(pending_.begin(), retry.begin(), retry.end());
+}
+
+void SensorPlugin::reset()
+{
+  std::lock_guard<std::mutex> lock(mutex_);
+  grid_.clear();
+  pending_.clear();
+  const std::string name = counters_.name, type = counters_.type;
+  counters_ = locale_msgs::SensorStatus();
+  counters_.name = name;
+  counters_.type = type;
+  changed_ = true;
+}
+
+void SensorPlugin::setScanning(bool scanning)
+{
+  std::lock_guard<std::mutex> lock(mutex_);
+  scanning_ = scanning;
+}
+
+locale_core::HimmGrid SensorPlugin::grid() const
+{
+  std::lock_guard<std::mutex> lock(mutex_);
+  return grid_;
+}
+
+locale_msgs::SensorStatus SensorPlugin::status() const
+{
+  std::lock_guard<std::mutex> lock(mutex_);
+  locale_msgs::SensorStatus status = counters_;
+  status.cells_sensed = static_cast<uint32_t>(grid_.countSensed());
+  return status;
+}
+
+bool SensorPlugin::takeChanged()
+{
+  std::lock_guard<std::mutex> lock(mutex_);
+  const bool changed = changed_;
+  changed_ = false;
+  return changed;
+}
+
+}  // namespace locale_mapping

@@ -1,0 +1,48 @@
+// Sonar ring: a list of sensor_msgs/Range (ULTRASOUND) topics, one grid, the HIMM axis update.
+#include <pluginlib/class_list_macros.hpp>
+#include <sensor_msgs/Range.h>
+
+#include <limits>
+
+#include "locale_mapping/sensor_plugin.h"
+
+namespace locale_mapping
+{
+class SonarPlugin : public SensorPlugin
+{
+protected:
+  void onInitialize() override
+  {
+    model_ = locale_core::SonarModel(context_.rules);
+    for (const std::string& topic : topicsParameter())
+      subscribers_.push_back(nh_.subscribe(topic, 200, &SonarPlugin::onRange, this));
+    ROS_INFO("[%s] sonar plugin on %zu topics", name().c_str(), subscribers_.size());
+  }
+
+  void insert(const PendingReading& r, const locale_core::Pose2D& sensor, locale_core::HimmGrid* grid) override
+  {
+    double range = r.range;
+    if (r.range_class == locale_core::RangeClass::kNoDetection)
+      range = std::numeric_limits<double>::infinity();
+    else if (r.range_class == locale_core::RangeClass::kDetectionTooClose)
+      range = r.min_range;  // an echo closer than the sensor can time: the nearest it can report
+    model_.insert(locale_core::RangeReading{ sensor, range, r.max_range }, grid);
+  }
+
+private:
+  void onRange(const sensor_msgs::Range::ConstPtr& msg)
+  {
+    PendingReading r;
+    r.header = msg->header;
+    r.range = msg->range;
+    r.min_range = msg->min_range;
+    r.max_range = msg->max_range;
+    r.range_class = locale_core::classifyRange(msg->range, msg->min_range, msg->max_range);
+    enqueue(r);
+  }
+
+  locale_core::SonarModel model_;
+};
+}  // namespace locale_mapping
+
+PLUGINLIB_EXPORT_CLASS(locale_mapping::SonarPlugin, locale_mapping::SensorPlugin)

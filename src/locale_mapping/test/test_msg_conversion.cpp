@@ -1,0 +1,72 @@
+#include <gtest/gtest.h>
+#include <tf2/LinearMath/Quaternion.h>
+
+#include <cmath>
+#include <stdexcept>
+
+#include "locale_mapping/msg_conversion.h"
+
+using namespace locale_mapping;
+
+TEST(MsgConversion, OccupancyGridCarriesGeometryAndDocumentedValues)
+{
+  locale_core::HimmGrid grid;
+  grid.set(locale_core::CellIndex{ 0, 0 }, 1);
+  grid.set(locale_core::CellIndex{ 1, 0 }, 15);
+  grid.set(locale_core::CellIndex{ 0, 1 }, 8);
+  const auto msg = toOccupancyGrid(grid, "locale", ros::Time(12.5));
+  EXPECT_EQ(msg.header.frame_id, "locale");
+  EXPECT_EQ(msg.info.width, 100u);
+  EXPECT_EQ(msg.info.height, 100u);
+  EXPECT_FLOAT_EQ(msg.info.resolution, 0.2f);
+  EXPECT_DOUBLE_EQ(msg.info.origin.position.x, -10.0);
+  EXPECT_DOUBLE_EQ(msg.info.origin.orientation.w, 1.0);
+  EXPECT_EQ(msg.data[0], 0);      // CV 1: sensed free
+  EXPECT_EQ(msg.data[1], 100);    // CV 15
+  EXPECT_EQ(msg.data[100], 50);   // row 1, CV 8
+  EXPECT_EQ(msg.data[2], -1);     // never sensed
+}
+
+TEST(MsgConversion, RoundTripIsExact)
+{
+  locale_core::GridGeometry g;
+  g.width = 7;
+  g.height = 5;
+  g.origin_x = 1.4;
+  g.origin_y = -0.6;
+  locale_core::HimmGrid grid(g);
+  for (int i = 0; i < 35; ++i)
+    grid.set(locale_core::CellIndex{ i % 7, i / 7 }, static_cast<uint8_t>(i % 16));
+  const auto back = fromOccupancyGrid(toOccupancyGrid(grid, "odom", ros::Time(1)));
+  EXPECT_TRUE(back == grid);
+}
+
+TEST(MsgConversion, RejectsInconsistentMessages)
+{
+  auto msg = toOccupancyGrid(locale_core::HimmGrid(), "odom", ros::Time(1));
+  msg.data.pop_back();
+  EXPECT_THROW(fromOccupancyGrid(msg), std::invalid_argument);
+  msg = toOccupancyGrid(locale_core::HimmGrid(), "odom", ros::Time(1));
+  msg.data[5] = 120;
+  EXPECT_THROW(fromOccupancyGrid(msg), std::invalid_argument);
+  msg.data[5] = 0;
+  msg.info.origin.orientation.z = 0.38;
+  EXPECT_THROW(fromOccupancyGrid(msg), std::invalid_argument);
+}
+
+TEST(MsgConversion, Pose2DFromTransform)
+{
+  geometry_msgs::Transform t;
+  t.translation.x = 1.5;
+  t.translation.y = -2.0;
+  tf2::Quaternion q;
+  q.setRPY(0, 0, 0.75);
+  t.rotation.x = q.x();
+  t.rotation.y = q.y();
+  t.rotation.z = q.z();
+  t.rotation.w = q.w();
+  const auto pose = toPose2D(t);
+  EXPECT_DOUBLE_EQ(pose.x, 1.5);
+  EXPECT_DOUBLE_EQ(pose.y, -2.0);
+  EXPECT_NEAR(pose.theta, 0.75, 1e-12);
+}
