@@ -30,9 +30,13 @@ add_executable(himm_mapper_node src/himm_mapper_node.cpp)
 set_target_properties(himm_mapper_node PROPERTIES OUTPUT_NAME himm_mapper)
 target_link_libraries(himm_mapper_node locale_mapping ${catkin_LIBRARIES})
 
+add_executable(locale_map_publisher_node src/locale_map_publisher_node.cpp)
+set_target_properties(locale_map_publisher_node PROPERTIES OUTPUT_NAME locale_map_publisher)
+target_link_libraries(locale_map_publisher_node locale_mapping ${catkin_LIBRARIES})
+
 catkin_install_python(PROGRAMS scripts/demo_room_player.py
   DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
-install(TARGETS locale_mapping locale_mapping_plugins himm_mapper_node
+install(TARGETS locale_mapping locale_mapping_plugins himm_mapper_node locale_map_publisher_node
   ARCHIVE DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
   LIBRARY DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
   RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})

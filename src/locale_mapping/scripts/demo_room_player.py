@@ -1,4 +1,4 @@
-#!/usr/bin/env python3
+#!/usr/bin/python3
 """Plays a generated sensor sequence of one room into the HIMM mapper, saves its maps, prints a summary.
 
 The room is small and fixed: walls, a cabinet (seen by every sensor) and a table below the sonar

@@ -1,0 +1,24 @@
+#!/usr/bin/env bash
+# Runs every benchmark (ours and the peer on the same input, in one run), prints their JSON lines
+# and writes them as one JSON array to the file given as $1. Expects a sourced catkin workspace.
+set -eo pipefail
+out=${1:?usage: run_bench.sh OUT.json}
+lines=$(mktemp)
+trap 'rm -f "$lines"' EXIT
+
+libexec() {  # a package's executable in the devel (or install) space
+  local dir
+  dir=$(catkin_find --first-only --libexec "$1") || { echo "run_bench.sh: package $1 is not built" >&2; exit 1; }
+  echo "$dir/$2"
+}
+
+
+"$(libexec locale_core himm_insert_bench)" 1000000 | tee -a "$lines"
+
+{
+  echo "["
+  sed '$!s/$/,/' "$lines" | sed 's/^/  /'
+  echo "]"
+} > "$out.partial"
+mv "$out.partial" "$out"
+echo "bench: wrote $(grep -c '"bench"' "$lines") results to $out"

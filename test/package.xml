@@ -1,0 +1,20 @@
+<?xml version="1.0"?>
+<package format="2">
+  <name>locale_integration_tests</name>
+  <version>0.1.0</version>
+  <description>
+    Integration tests of the stack: rostests that start real nodes with a real master and check
+    what they publish, count and save.
+  </description>
+  <maintainer email="dev@locale-robotics.example">Locale Robotics developers</maintainer>
+  <license>BSD-3-Clause</license>
+
+  <buildtool_depend>catkin</buildtool_depend>
+  <test_depend>rostest</test_depend>
+  <test_depend>rospy</test_depend>
+  <test_depend>locale_mapping</test_depend>
+  <test_depend>locale_msgs</test_depend>
+  <test_depend>tf2_ros</test_depend>
+  <test_depend>python3-yaml</test_depend>
+  <test_depend>python3-pil</test_depend>
+</package>
