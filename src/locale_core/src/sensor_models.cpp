@@ -6,6 +6,7 @@
 #include <cstdint>
 #include <stdexcept>
 #include <string>
+#include <vector>
 
 namespace locale_core
 {
@@ -17,9 +18,26 @@ void requirePositive(int value, const char* name)
     throw std::invalid_argument(std::string(name) + " must be within 1..15, got " + std::to_string(value));
 }
 
-// Lines up to this many steps take the fast path: then 2 i minor + steps - 1 < 2^26.
+// Lines up to this many steps take the fast path. Their numerators 2 i minor + steps - 1 stay
+// below 2^26 and their divisors 2 steps at most 2^13, so one shift of 26 + 13 makes
+// floor(n / d) == (n * ceil(2^39 / d)) >> 39 exact, and n * ceil(2^39 / d) < 2^64.
 constexpr int kMaxFastSteps = 4096;
-constexpr int kFastNumeratorBits = 26;
+constexpr int kFastShift = 39;
+
+/// ceil(2^39 / (2 steps)) for steps 1..kMaxFastSteps, computed once: no division per ray.
+uint64_t reciprocalOfTwice(int steps)
+{
+  static const std::vector<uint64_t> table = [] {
+    std::vector<uint64_t> t(kMaxFastSteps + 1, 0);
+    for (int k = 1; k <= kMaxFastSteps; ++k)
+    {
+      const uint64_t d = 2 * static_cast<uint64_t>(k);
+      t[k] = ((uint64_t{ 1 } << kFastShift) + d - 1) / d;
+    }
+    return t;
+  }();
+  return table[steps];
+}
 
 CellIndex cellAlongAxis(const HimmGrid& grid, const Pose2D& from, double distance)
 {
@@ -90,7 +108,7 @@ void SonarModel::insertAlong(double x, double y, double dir_x, double dir_y, dou
     // Fast path: a line between two cells inside the grid stays inside it, so address cells by
     // offset. Bresenham's minor coordinate after i steps has the closed form
     // floor((2 i minor + steps - 1) / (2 steps)); the division is an exact multiply and shift
-    // (Granlund-Montgomery, valid for numerators below 2^26), so no step waits on the one before.
+    // (Granlund-Montgomery, see kFastShift), so no step waits on the one before.
     const ptrdiff_t width = grid->width();
     const ptrdiff_t major = line.x_major ? line.major_sign : line.major_sign * width;
     const ptrdiff_t minor = line.x_major ? line.minor_sign * width : line.minor_sign;
@@ -101,18 +119,13 @@ void SonarModel::insertAlong(double x, double y, double dir_x, double dir_y, dou
     const int steps = line.steps;
     if (steps > 0)
     {
-      const uint64_t divisor = 2 * static_cast<uint64_t>(steps);
-      int log2_divisor = 0;
-      while ((uint64_t{ 1 } << log2_divisor) < divisor)
-        ++log2_divisor;
-      const int shift = kFastNumeratorBits + log2_divisor;
-      const uint64_t reciprocal = ((uint64_t{ 1 } << shift) + divisor - 1) / divisor;
+      const uint64_t reciprocal = reciprocalOfTwice(steps);
       const uint64_t numerator_step = static_cast<uint64_t>(line.twice_minor);
       uint64_t numerator = static_cast<uint64_t>(steps - 1);
       // Free space first, up to but not including the hit cell.
       for (int i = 0; i < steps; ++i)
       {
-        uint8_t* cell = first + i * major + static_cast<ptrdiff_t>((numerator * reciprocal) >> shift) * minor;
+        uint8_t* cell = first + i * major + static_cast<ptrdiff_t>((numerator * reciprocal) >> kFastShift) * minor;
         *cell = static_cast<uint8_t>(std::max<int>(*cell, floor_before) - decrement);
         numerator += numerator_step;
       }

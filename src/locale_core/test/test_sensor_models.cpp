@@ -268,3 +268,34 @@ TEST(SonarModel, RingInsertEqualsOneReadingAtATime)
     differing += ring_grid.cells()[i] != single_grid.cells()[i];
   EXPECT_EQ(differing, 0);
 }
+
+TEST(SonarModel, FastPathIsExactUpToItsLongestLines)
+{
+  // 1 m cells on a 4200 x 4200 grid: rays of up to ~4100 steps, near the fast path's limit of 4096,
+  // where an overflow or a rounding error of the multiply-shift division would show.
+  GridGeometry g;
+  g.width = g.height = 4200;
+  g.resolution = 1.0;
+  g.origin_x = g.origin_y = 0.0;
+  HimmGrid fast(g), reference(g);
+  const SonarModel sonar;
+  unsigned state = 777;
+  auto uniform = [&](double lo, double hi) {
+    state = state * 1664525u + 1013904223u;
+    return lo + (hi - lo) * (state >> 8) / double(1u << 24);
+  };
+  for (int i = 0; i < 300; ++i)
+  {
+    const double theta = uniform(0.0, M_PI / 2);
+    const RangeReading r{ Pose2D{ uniform(1.0, 50.0), uniform(1.0, 50.0), theta }, uniform(3000.0, 4100.0), 1e9 };
+    sonar.insert(r, &fast);
+    const CellIndex start = reference.cellOf(r.sensor.x, r.sensor.y);
+    const CellIndex end = reference.cellOf(r.sensor.x + r.range * std::cos(theta), r.sensor.y + r.range * std::sin(theta));
+    forEachCellOnLine(start, end, [&](const CellIndex& c) {
+      if (!(c == end))
+        reference.add(c, -1);
+    });
+    reference.add(end, 3);
+  }
+  EXPECT_TRUE(fast == reference);
+}
