@@ -5,9 +5,12 @@
 int main(int argc, char** argv)
 {
   ros::init(argc, argv, "himm_mapper");
+  // Held here, not as temporaries: when the last NodeHandle dies roscpp shuts down, and the
+  // ROS_FATAL below would print nothing.
+  ros::NodeHandle nh, private_nh("~");
   try
   {
-    locale_mapping::HimmMapper mapper(ros::NodeHandle(), ros::NodeHandle("~"));
+    locale_mapping::HimmMapper mapper(nh, private_nh);
     ros::spin();
   }
   catch (const std::exception& e)

@@ -1,0 +1,69 @@
+#!/usr/bin/python3
+"""rostest: himm_mapper refuses bad parameters at start, exits non-zero and names the parameter."""
+
+import subprocess
+import unittest
+
+import roslib.packages
+import rospy
+import rostest
+
+GOOD = {
+    "plugins": [{"name": "sonar", "type": "locale_mapping::SonarPlugin"}],
+    "sonar": {"topics": ["sonar/0"]},
+}
+
+
+def run_mapper(name, params, timeout=20.0):
+    """Sets params under /name, starts the mapper; returns (exit code or None if still running, output)."""
+    for key, value in params.items():
+        rospy.set_param("/%s/%s" % (name, key), value)
+    # Found as roslaunch finds it: Debian's ROS has no rosrun.
+    executable = roslib.packages.find_node("locale_mapping", "himm_mapper")[0]
+    proc = subprocess.Popen([executable, "__name:=" + name],
+                            stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True)
+    try:
+        out, _ = proc.communicate(timeout=timeout)
+        return proc.returncode, out
+    except subprocess.TimeoutExpired:
+        proc.terminate()
+        out, _ = proc.communicate()
+        return None, out
+
+
+class MapperBadConfig(unittest.TestCase):
+    @classmethod
+    def setUpClass(cls):
+        rospy.init_node("mapper_bad_config_check")
+
+    def expect_refused(self, name, params, words):
+        code, out = run_mapper(name, params)
+        self.assertEqual(code, 1, "mapper %s should exit with 1; output:\n%s" % (name, out))
+        for word in words:
+            self.assertIn(word, out)
+
+    def test_negative_resolution(self):
+        self.expect_refused("bad_resolution", dict(GOOD, resolution=-0.2), ["resolution"])
+
+    def test_missing_plugins(self):
+        self.expect_refused("no_plugins", {}, ["/no_plugins/plugins", "missing"])
+
+    def test_unknown_plugin_type(self):
+        self.expect_refused("unknown_type", {"plugins": [{"name": "x", "type": "locale_mapping::LidarPlugin"}],
+                                             "x": {"topics": ["scan"]}}, ["locale_mapping::LidarPlugin"])
+
+    def test_plugin_without_topics(self):
+        self.expect_refused("no_topics", {"plugins": GOOD["plugins"]}, ["/no_topics/sonar/topics"])
+
+    def test_increment_out_of_range(self):
+        self.expect_refused("bad_increment", {
+            "plugins": [{"name": "ir", "type": "locale_mapping::InfraredPlugin"}],
+            "ir": {"topics": ["ir/0"], "detection_increment": 20}}, ["/bad_increment/ir/detection_increment"])
+
+    def test_good_config_keeps_running(self):
+        code, out = run_mapper("good_mapper", GOOD, timeout=5.0)
+        self.assertIsNone(code, "a good configuration must keep running; output:\n%s" % out)
+
+
+if __name__ == "__main__":
+    rostest.rosrun("locale_integration_tests", "mapper_bad_config", MapperBadConfig)
