@@ -138,6 +138,17 @@ T required(const YAML::Node& node, const char* key, const std::string& source)
     throw std::runtime_error(source + ": key '" + key + "' has the wrong type");
   }
 }
+/// Reads `origin: [x, y, yaw]` into the geometry (yaw must be 0: grids are axis-aligned).
+void readOrigin(const YAML::Node& doc, const std::string& source, GridGeometry* geometry)
+{
+  const auto origin = required<std::vector<double>>(doc, "origin", source);
+  if (origin.size() < 2)
+    throw std::runtime_error(source + ": origin must be [x, y, yaw]");
+  if (origin.size() > 2 && origin[2] != 0.0)
+    throw std::runtime_error(source + ": origin yaw must be 0, HIMM grids are axis-aligned");
+  geometry->origin_x = origin[0];
+  geometry->origin_y = origin[1];
+}
 }  // namespace
 
 void validateMapName(const std::string& name, const char* what)
@@ -237,11 +248,7 @@ std::vector<SensorGrid> loadLocaleMaps(const std::string& directory, const std::
   geometry.width = required<int>(manifest, "width", manifest_path);
   geometry.height = required<int>(manifest, "height", manifest_path);
   geometry.resolution = required<double>(manifest, "resolution", manifest_path);
-  const auto origin = required<std::vector<double>>(manifest, "origin", manifest_path);
-  if (origin.size() < 2)
-    throw std::runtime_error(manifest_path + ": origin must be [x, y, yaw]");
-  geometry.origin_x = origin[0];
-  geometry.origin_y = origin[1];
+  readOrigin(manifest, manifest_path, &geometry);
   try
   {
     geometry.validate();
@@ -295,11 +302,7 @@ HimmGrid loadMapServerFrame(const std::string& yaml_path)
     throw std::runtime_error(yaml_path + ": mode is '" + mode + "', HIMM frames are stored in raw mode");
   GridGeometry geometry;
   geometry.resolution = required<double>(doc, "resolution", yaml_path);
-  const auto origin = required<std::vector<double>>(doc, "origin", yaml_path);
-  if (origin.size() < 2)
-    throw std::runtime_error(yaml_path + ": origin must be [x, y, yaw]");
-  geometry.origin_x = origin[0];
-  geometry.origin_y = origin[1];
+  readOrigin(doc, yaml_path, &geometry);
   fs::path image_path(required<std::string>(doc, "image", yaml_path));
   if (image_path.is_relative())
     image_path = fs::path(yaml_path).parent_path() / image_path;

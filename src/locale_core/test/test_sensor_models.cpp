@@ -1,5 +1,6 @@
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 #include <vector>
@@ -16,6 +17,35 @@ constexpr double kX = 0.1, kY = 0.1;
 RangeReading beam(double theta, double range, double max_range = 5.0)
 {
   return RangeReading{ Pose2D{ kX, kY, theta }, range, max_range };
+}
+
+/// A small deterministic generator, so the random-ray tests give the same rays everywhere.
+class Lcg
+{
+public:
+  explicit Lcg(unsigned seed) : state_(seed) {}
+  double uniform(double lo, double hi)
+  {
+    state_ = state_ * 1664525u + 1013904223u;
+    return lo + (hi - lo) * (state_ >> 8) / double(1u << 24);
+  }
+
+private:
+  unsigned state_;
+};
+
+/// The sonar rule written out with the bounds-checked line, to compare the fast path against.
+void insertReference(const RangeReading& r, HimmGrid* grid)
+{
+  const CellIndex start = grid->cellOf(r.sensor.x, r.sensor.y);
+  const double d = std::min(r.range, r.max_range);
+  const CellIndex end = grid->cellOf(r.sensor.x + d * std::cos(r.sensor.theta), r.sensor.y + d * std::sin(r.sensor.theta));
+  forEachCellOnLine(start, end, [&](const CellIndex& c) {
+    if (!(c == end))
+      grid->add(c, -1);
+  });
+  if (r.range < r.max_range)
+    grid->add(end, 3);
 }
 
 /// Every cell not listed must still be never sensed.
@@ -214,24 +244,13 @@ TEST(SonarModel, FastPathMatchesTheBoundsCheckedLine)
   // Rays inside the grid take the offset-stepping fast path; this reference takes the checked one.
   HimmGrid fast, reference;
   const SonarModel sonar;
-  unsigned state = 12345;
-  auto uniform = [&](double lo, double hi) {
-    state = state * 1664525u + 1013904223u;
-    return lo + (hi - lo) * (state >> 8) / double(1u << 24);
-  };
+  Lcg rng(12345);
+  auto uniform = [&](double lo, double hi) { return rng.uniform(lo, hi); };
   for (int i = 0; i < 5000; ++i)
   {
     const RangeReading r{ Pose2D{ uniform(-4, 4), uniform(-4, 4), uniform(-M_PI, M_PI) }, uniform(0.0, 5.5), 5.0 };
     sonar.insert(r, &fast);
-    const CellIndex start = reference.cellOf(r.sensor.x, r.sensor.y);
-    const double d = std::min(r.range, r.max_range);
-    const CellIndex end = reference.cellOf(r.sensor.x + d * std::cos(r.sensor.theta), r.sensor.y + d * std::sin(r.sensor.theta));
-    forEachCellOnLine(start, end, [&](const CellIndex& c) {
-      if (!(c == end))
-        reference.add(c, -1);
-    });
-    if (r.range < r.max_range)
-      reference.add(end, 3);
+    insertReference(r, &reference);
   }
   EXPECT_TRUE(fast == reference);
   EXPECT_GT(fast.countSensed(), 1000);
@@ -279,23 +298,14 @@ TEST(SonarModel, FastPathIsExactUpToItsLongestLines)
   g.origin_x = g.origin_y = 0.0;
   HimmGrid fast(g), reference(g);
   const SonarModel sonar;
-  unsigned state = 777;
-  auto uniform = [&](double lo, double hi) {
-    state = state * 1664525u + 1013904223u;
-    return lo + (hi - lo) * (state >> 8) / double(1u << 24);
-  };
+  Lcg rng(777);
+  auto uniform = [&](double lo, double hi) { return rng.uniform(lo, hi); };
   for (int i = 0; i < 300; ++i)
   {
     const double theta = uniform(0.0, M_PI / 2);
     const RangeReading r{ Pose2D{ uniform(1.0, 50.0), uniform(1.0, 50.0), theta }, uniform(3000.0, 4100.0), 1e9 };
     sonar.insert(r, &fast);
-    const CellIndex start = reference.cellOf(r.sensor.x, r.sensor.y);
-    const CellIndex end = reference.cellOf(r.sensor.x + r.range * std::cos(theta), r.sensor.y + r.range * std::sin(theta));
-    forEachCellOnLine(start, end, [&](const CellIndex& c) {
-      if (!(c == end))
-        reference.add(c, -1);
-    });
-    reference.add(end, 3);
+    insertReference(r, &reference);
   }
   EXPECT_TRUE(fast == reference);
 }

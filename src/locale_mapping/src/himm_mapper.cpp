@@ -23,6 +23,20 @@ double positiveParameter(const ros::NodeHandle& nh, const std::string& key, doub
   return value;
 }
 
+/// Runs a core validation and prefixes its message with the ROS parameter names it is about.
+template <class Validate>
+void validateNamed(Validate validate, const std::string& prefix)
+{
+  try
+  {
+    validate();
+  }
+  catch (const std::invalid_argument& e)
+  {
+    throw std::invalid_argument(prefix + e.what());
+  }
+}
+
 std::string defaultSaveDirectory()
 {
   if (const char* ros_home = std::getenv("ROS_HOME"))
@@ -71,25 +85,11 @@ MapperParameters MapperParameters::read(const ros::NodeHandle& nh)
   nh.param("resolution", c.geometry.resolution, c.geometry.resolution);
   nh.param("origin_x", c.geometry.origin_x, c.geometry.origin_x);
   nh.param("origin_y", c.geometry.origin_y, c.geometry.origin_y);
-  try
-  {
-    c.geometry.validate();
-  }
-  catch (const std::invalid_argument& e)
-  {
-    throw std::invalid_argument("parameters grid_width/grid_height/resolution/origin_*: " + std::string(e.what()));
-  }
+  validateNamed([&] { c.geometry.validate(); }, "parameters grid_width/grid_height/resolution/origin_*: ");
   nh.param("hit_increment", c.rules.hit_increment, c.rules.hit_increment);
   nh.param("miss_decrement", c.rules.miss_decrement, c.rules.miss_decrement);
   nh.param("growth_rate_operator", c.rules.growth_rate_operator, c.rules.growth_rate_operator);
-  try
-  {
-    c.rules.validate();
-  }
-  catch (const std::invalid_argument& e)
-  {
-    throw std::invalid_argument("parameter " + nh.resolveName("") + "/" + e.what());
-  }
+  validateNamed([&] { c.rules.validate(); }, "parameter " + nh.resolveName("") + "/");
   c.max_reading_age = ros::Duration(positiveParameter(nh, "max_reading_age", c.max_reading_age.toSec()));
   c.tf_wait = ros::Duration(positiveParameter(nh, "tf_wait", c.tf_wait.toSec()));
   p.update_rate = positiveParameter(nh, "update_rate", p.update_rate);

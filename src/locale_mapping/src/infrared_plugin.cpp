@@ -1,7 +1,6 @@
 // IR proximity detectors: sensor_msgs/Range (INFRARED), binary per REP-117 (+Inf nothing, -Inf or a
 // finite in-range value a detection); the cells of a short line in front of each detector.
 #include <pluginlib/class_list_macros.hpp>
-#include <sensor_msgs/Range.h>
 
 #include <stdexcept>
 
@@ -23,7 +22,8 @@ protected:
       throw std::invalid_argument("parameter " + private_nh_.resolveName("line_length") +
                                   " must be >= 0 m (0: each reading's max_range)");
     for (const std::string& topic : topicsParameter())
-      subscribers_.push_back(nh_.subscribe(topic, 200, &InfraredPlugin::onRange, this));
+      subscribers_.push_back(
+          nh_.subscribe(topic, 200, &InfraredPlugin::enqueueRange, static_cast<SensorPlugin*>(this)));
     ROS_INFO("[%s] infrared plugin on %zu topics", name().c_str(), subscribers_.size());
   }
 
@@ -35,17 +35,6 @@ protected:
   }
 
 private:
-  void onRange(const sensor_msgs::Range::ConstPtr& msg)
-  {
-    PendingReading r;
-    r.header = msg->header;
-    r.range = msg->range;
-    r.min_range = msg->min_range;
-    r.max_range = msg->max_range;
-    r.range_class = locale_core::classifyRange(msg->range, msg->min_range, msg->max_range);
-    enqueue(r);
-  }
-
   locale_core::InfraredModel model_;
   double line_length_ = 0.0;
 };

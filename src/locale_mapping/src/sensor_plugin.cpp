@@ -82,6 +82,17 @@ void SensorPlugin::enqueue(const PendingReading& reading)
                     reading.min_range, reading.max_range);
 }
 
+void SensorPlugin::enqueueRange(const sensor_msgs::Range::ConstPtr& msg)
+{
+  PendingReading r;
+  r.header = msg->header;
+  r.range = msg->range;
+  r.min_range = msg->min_range;
+  r.max_range = msg->max_range;
+  r.range_class = locale_core::classifyRange(msg->range, msg->min_range, msg->max_range);
+  enqueue(r);
+}
+
 SensorPlugin::Outcome SensorPlugin::place(const PendingReading& reading, const ros::Time& now,
                                           locale_core::Pose2D* pose)
 {

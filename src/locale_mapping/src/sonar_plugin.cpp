@@ -1,6 +1,5 @@
 // Sonar ring: a list of sensor_msgs/Range (ULTRASOUND) topics, one grid, the HIMM axis update.
 #include <pluginlib/class_list_macros.hpp>
-#include <sensor_msgs/Range.h>
 
 #include <limits>
 
@@ -15,7 +14,8 @@ protected:
   {
     model_ = locale_core::SonarModel(context_.rules);
     for (const std::string& topic : topicsParameter())
-      subscribers_.push_back(nh_.subscribe(topic, 200, &SonarPlugin::onRange, this));
+      subscribers_.push_back(
+          nh_.subscribe(topic, 200, &SonarPlugin::enqueueRange, static_cast<SensorPlugin*>(this)));
     ROS_INFO("[%s] sonar plugin on %zu topics", name().c_str(), subscribers_.size());
   }
 
@@ -30,17 +30,6 @@ protected:
   }
 
 private:
-  void onRange(const sensor_msgs::Range::ConstPtr& msg)
-  {
-    PendingReading r;
-    r.header = msg->header;
-    r.range = msg->range;
-    r.min_range = msg->min_range;
-    r.max_range = msg->max_range;
-    r.range_class = locale_core::classifyRange(msg->range, msg->min_range, msg->max_range);
-    enqueue(r);
-  }
-
   locale_core::SonarModel model_;
 };
 }  // namespace locale_mapping

@@ -9,6 +9,7 @@
 #pragma once
 
 #include <ros/ros.h>
+#include <sensor_msgs/Range.h>
 #include <std_msgs/Header.h>
 #include <tf2_ros/buffer.h>
 
@@ -83,6 +84,8 @@ protected:
 
   /// Rejects unusable ranges (counted, warned) and buffers the rest. Safe from any callback thread.
   void enqueue(const PendingReading& reading);
+  /// Subscriber callback for range sensors: classifies the range (REP-117) and enqueues it.
+  void enqueueRange(const sensor_msgs::Range::ConstPtr& msg);
 
   /// A required list of topic names, @throws std::invalid_argument if missing or empty.
   std::vector<std::string> topicsParameter() const;
