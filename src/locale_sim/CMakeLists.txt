@@ -1,0 +1,48 @@
+cmake_minimum_required(VERSION 3.16)
+project(locale_sim)
+
+# Like locale_core, free of roscpp: catkin only exports it.
+find_package(catkin REQUIRED COMPONENTS locale_core)
+find_package(OpenCV 4 REQUIRED COMPONENTS core imgproc imgcodecs)
+find_package(yaml-cpp REQUIRED)
+
+catkin_package(
+  INCLUDE_DIRS include
+  LIBRARIES locale_sim
+  CATKIN_DEPENDS locale_core
+)
+
+set(CMAKE_CXX_STANDARD 17)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+if(NOT CMAKE_BUILD_TYPE)
+  set(CMAKE_BUILD_TYPE Release)
+endif()
+add_compile_options(-Wall -Wextra)
+
+add_library(locale_sim
+  src/world.cpp
+  src/world_yaml.cpp
+  src/robot_description.cpp
+  src/simulator.cpp
+)
+target_include_directories(locale_sim PUBLIC include ${catkin_INCLUDE_DIRS} ${OpenCV_INCLUDE_DIRS})
+target_link_libraries(locale_sim PUBLIC ${catkin_LIBRARIES} ${OpenCV_LIBS} yaml-cpp)
+
+install(TARGETS locale_sim
+  ARCHIVE DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
+  LIBRARY DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
+  RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
+install(DIRECTORY include/${PROJECT_NAME}/ DESTINATION ${CATKIN_PACKAGE_INCLUDE_DESTINATION})
+install(DIRECTORY config DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION})
+
+if(CATKIN_ENABLE_TESTING)
+  catkin_add_gtest(locale_sim_tests
+    test/test_world.cpp
+    test/test_sensors.cpp
+    test/test_motion.cpp
+    WORKING_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR}/test)
+  target_link_libraries(locale_sim_tests locale_sim ${GTEST_MAIN_LIBRARIES})
+  target_compile_definitions(locale_sim_tests PRIVATE
+    LOCALE_SIM_CONFIG="${CMAKE_CURRENT_SOURCE_DIR}/config"
+    LOCALE_SIM_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/test/data")
+endif()

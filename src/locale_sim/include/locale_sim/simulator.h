@@ -1,0 +1,119 @@
+/**
+ * @file simulator.h
+ * @brief The simulated robot in a world: differential drive, drifting odometry, sonar ring, IR
+ * detectors, bumpers and cameras, stepped in simulated time.
+ *
+ * Free of ROS: the simulator node publishes what a SensorSink receives, and the dataset builder
+ * feeds the same events straight into HIMM grids, so both see the same readings for a seed.
+ */
+#pragma once
+
+#include <cstdint>
+#include <limits>
+#include <random>
+#include <vector>
+
+#include "locale_sim/robot_description.h"
+#include "locale_sim/world.h"
+
+namespace locale_sim
+{
+/// One transducer's reading; +Inf when no echo came back (REP-117).
+struct SonarReading
+{
+  int index = 0;
+  double range = std::numeric_limits<double>::infinity();
+};
+
+struct InfraredReading
+{
+  int index = 0;
+  bool detected = false;
+};
+
+struct BumperReading
+{
+  int index = 0;
+  bool contact = false;
+};
+
+/// A mono8 image, row-major, row 0 at the top.
+struct CameraImage
+{
+  int index = 0;
+  int width = 0, height = 0;
+  std::vector<uint8_t> pixels;
+};
+
+/// Receives what the simulator produces, in time order.
+class SensorSink
+{
+public:
+  virtual ~SensorSink() = default;
+  /// After every physics step: odometry (what the robot believes) and the ground truth.
+  virtual void onMotion(double /*time*/, const Pose& /*odometry*/, const Pose& /*truth*/, double /*speed*/,
+                        double /*turn_rate*/)
+  {
+  }
+  /// One firing group of the sonar ring.
+  virtual void onSonar(double /*time*/, const std::vector<SonarReading>& /*readings*/) {}
+  virtual void onInfrared(double /*time*/, const std::vector<InfraredReading>& /*readings*/) {}
+  virtual void onBumpers(double /*time*/, const std::vector<BumperReading>& /*readings*/) {}
+  virtual void onCamera(double /*time*/, const CameraImage& /*image*/) {}
+};
+
+struct SimulatorOptions
+{
+  uint64_t seed = 1;
+  double physics_step = 0.01;  ///< s
+  bool sonar = true, infrared = true, bumpers = true, cameras = true;
+};
+
+class Simulator
+{
+public:
+  /// @throws std::invalid_argument for a bad description or a start pose inside an obstacle.
+  Simulator(const World& world, const RobotDescription& robot, const Pose& start,
+            const SimulatorOptions& options = SimulatorOptions());
+
+  /// Velocity command (m/s, rad/s), clamped to the base's limits; held until the next one.
+  void setCommand(double speed, double turn_rate);
+
+  /// Advances simulated time by `duration`, in physics steps, delivering sensor events when due.
+  void run(double duration, SensorSink* sink);
+
+  double time() const { return time_; }
+  const Pose& truePose() const { return truth_; }
+  const Pose& odometryPose() const { return odometry_; }
+  double speed() const { return speed_; }
+  double turnRate() const { return turn_rate_; }
+  bool blocked() const { return blocked_; }
+  const RobotDescription& robot() const { return robot_; }
+  const World& world() const { return world_; }
+
+  /// Sensor models at the current true pose (public for tests and one-off queries).
+  SonarReading fireSonar(int index);
+  InfraredReading readInfrared(int index);
+  BumperReading readBumper(int index) const;
+  CameraImage renderCamera(int index);
+
+private:
+  void stepPhysics(double dt);
+  double sonarEcho(const Pose& sensor);
+
+  const World& world_;
+  RobotDescription robot_;
+  SimulatorOptions options_;
+  double time_ = 0.0;
+  Pose truth_, odometry_;
+  double speed_ = 0.0, turn_rate_ = 0.0;
+  double cmd_speed_ = 0.0, cmd_turn_rate_ = 0.0;
+  bool blocked_ = false;
+  // Separate streams, so enabling one sensor does not change another's noise.
+  std::mt19937_64 motion_rng_, sonar_rng_, infrared_rng_, camera_rng_;
+  // When each sensor is next due.
+  double next_sonar_ = 0.0, next_infrared_ = 0.0, next_bumpers_ = 0.0, next_camera_ = 0.0;
+  int next_sonar_group_ = 0;
+};
+
+}  // namespace locale_sim

@@ -1,0 +1,206 @@
+#include "locale_sim/robot_description.h"
+
+#include <yaml-cpp/yaml.h>
+
+#include <stdexcept>
+
+namespace locale_sim
+{
+namespace
+{
+constexpr double kDeg = M_PI / 180.0;
+
+Pose ringMount(int k, int count, double radius, double first_angle)
+{
+  const double a = Pose::normalizeAngle(first_angle + 2.0 * M_PI * k / count);
+  return { radius * std::cos(a), radius * std::sin(a), a };
+}
+
+void positive(double v, const char* name)
+{
+  if (!(v > 0.0))
+    throw std::invalid_argument(std::string("robot description: ") + name + " must be > 0");
+}
+void probability(double v, const char* name)
+{
+  if (!(v >= 0.0 && v <= 1.0))
+    throw std::invalid_argument(std::string("robot description: ") + name + " must be within 0..1");
+}
+}  // namespace
+
+Pose RobotDescription::sonarMount(int k) const
+{
+  return ringMount(k, sonar.count, sonar.ring_radius, sonar.first_angle);
+}
+Pose RobotDescription::infraredMount(int k) const
+{
+  return ringMount(k, infrared.count, infrared.ring_radius, infrared.first_angle);
+}
+Pose RobotDescription::bumperMount(int k) const
+{
+  const double a = bumpers.bumpers.at(k).angle;
+  return { base.radius * std::cos(a), base.radius * std::sin(a), a };
+}
+
+void RobotDescription::validate() const
+{
+  positive(base.radius, "base.radius");
+  positive(base.wheel_base, "base.wheel_base");
+  positive(base.max_speed, "base.max_speed");
+  positive(base.max_turn_rate, "base.max_turn_rate");
+  positive(base.max_accel, "base.max_accel");
+  positive(base.max_turn_accel, "base.max_turn_accel");
+  if (sonar.count < 1 || infrared.count < 0)
+    throw std::invalid_argument("robot description: sonar.count must be >= 1 and infrared.count >= 0");
+  positive(sonar.cone, "sonar.cone_deg");
+  if (sonar.cone_rays < 1)
+    throw std::invalid_argument("robot description: sonar.cone_rays must be >= 1");
+  if (!(sonar.max_range > sonar.min_range && sonar.min_range >= 0.0))
+    throw std::invalid_argument("robot description: sonar needs 0 <= min_range < max_range");
+  if (!(infrared.max_range > infrared.min_range && infrared.min_range >= 0.0))
+    throw std::invalid_argument("robot description: infrared needs 0 <= min_range < max_range");
+  if (sonar.firing_groups < 1 || sonar.firing_groups > sonar.count)
+    throw std::invalid_argument("robot description: sonar.firing_groups must be within 1..count");
+  positive(sonar.group_period, "sonar.group_period");
+  positive(infrared.period, "infrared.period");
+  positive(bumpers.period, "bumpers.period");
+  positive(cameras.period, "cameras.period");
+  if (cameras.width < 2 || cameras.height < 1)
+    throw std::invalid_argument("robot description: cameras need width >= 2 and height >= 1");
+  if (!(cameras.fov > 0.0 && cameras.fov < M_PI))
+    throw std::invalid_argument("robot description: cameras.fov_deg must be within 0..180");
+  probability(sonar.dropout, "sonar.dropout");
+  probability(sonar.multipath_probability, "sonar.multipath_probability");
+  probability(infrared.false_detection, "infrared.false_detection");
+  probability(infrared.missed_detection, "infrared.missed_detection");
+  probability(odometry.slip_probability, "odometry.slip_probability");
+}
+
+RobotDescription loadRobotDescription(const std::string& path)
+{
+  YAML::Node root;
+  try
+  {
+    root = YAML::LoadFile(path);
+  }
+  catch (const YAML::BadFile&)
+  {
+    throw std::runtime_error(path + ": cannot open the robot description");
+  }
+  catch (const YAML::Exception& e)
+  {
+    throw std::runtime_error(path + ": not valid YAML: " + e.what());
+  }
+  RobotDescription r;
+  std::string where;
+  auto num = [&](const YAML::Node& n, const char* key, double& value, double scale = 1.0) {
+    if (n && n[key])
+    {
+      try
+      {
+        value = n[key].as<double>() * scale;
+      }
+      catch (const YAML::Exception&)
+      {
+        throw std::runtime_error(path + ": " + where + "." + key + " must be a number");
+      }
+    }
+  };
+  auto integer = [&](const YAML::Node& n, const char* key, int& value) {
+    if (n && n[key])
+    {
+      try
+      {
+        value = n[key].as<int>();
+      }
+      catch (const YAML::Exception&)
+      {
+        throw std::runtime_error(path + ": " + where + "." + key + " must be an integer");
+      }
+    }
+  };
+  if (root["name"])
+    r.name = root["name"].as<std::string>();
+  where = "base";
+  const YAML::Node b = root["base"];
+  num(b, "radius", r.base.radius);
+  num(b, "wheel_base", r.base.wheel_base);
+  num(b, "max_speed", r.base.max_speed);
+  num(b, "max_turn_rate", r.base.max_turn_rate);
+  num(b, "max_accel", r.base.max_accel);
+  num(b, "max_turn_accel", r.base.max_turn_accel);
+  where = "odometry";
+  const YAML::Node o = root["odometry"];
+  num(o, "encoder_noise", r.odometry.encoder_noise);
+  num(o, "slip_probability", r.odometry.slip_probability);
+  num(o, "slip_fraction", r.odometry.slip_fraction);
+  num(o, "left_scale_error", r.odometry.left_scale_error);
+  num(o, "right_scale_error", r.odometry.right_scale_error);
+  num(o, "wheel_base_error", r.odometry.wheel_base_error);
+  where = "sonar";
+  const YAML::Node s = root["sonar"];
+  integer(s, "count", r.sonar.count);
+  num(s, "ring_radius", r.sonar.ring_radius);
+  num(s, "height", r.sonar.height);
+  num(s, "first_angle_deg", r.sonar.first_angle, kDeg);
+  num(s, "cone_deg", r.sonar.cone, kDeg);
+  integer(s, "cone_rays", r.sonar.cone_rays);
+  num(s, "min_range", r.sonar.min_range);
+  num(s, "max_range", r.sonar.max_range);
+  num(s, "noise_base", r.sonar.noise_base);
+  num(s, "noise_per_metre", r.sonar.noise_per_metre);
+  num(s, "dropout", r.sonar.dropout);
+  num(s, "multipath_probability", r.sonar.multipath_probability);
+  integer(s, "firing_groups", r.sonar.firing_groups);
+  num(s, "group_period", r.sonar.group_period);
+  where = "infrared";
+  const YAML::Node i = root["infrared"];
+  integer(i, "count", r.infrared.count);
+  num(i, "ring_radius", r.infrared.ring_radius);
+  num(i, "height", r.infrared.height);
+  num(i, "first_angle_deg", r.infrared.first_angle, kDeg);
+  num(i, "min_range", r.infrared.min_range);
+  num(i, "max_range", r.infrared.max_range);
+  num(i, "period", r.infrared.period);
+  num(i, "false_detection", r.infrared.false_detection);
+  num(i, "missed_detection", r.infrared.missed_detection);
+  where = "bumpers";
+  const YAML::Node bu = root["bumpers"];
+  num(bu, "height", r.bumpers.height);
+  num(bu, "contact_distance", r.bumpers.contact_distance);
+  num(bu, "period", r.bumpers.period);
+  if (bu && bu["list"])
+  {
+    r.bumpers.bumpers.clear();
+    for (const auto& n : bu["list"])
+      r.bumpers.bumpers.push_back(BumperDescription{ n["name"].as<std::string>(), n["angle_deg"].as<double>() * kDeg,
+                                                     n["arc_deg"] ? n["arc_deg"].as<double>() * kDeg : M_PI / 2 });
+  }
+  where = "cameras";
+  const YAML::Node c = root["cameras"];
+  integer(c, "width", r.cameras.width);
+  integer(c, "height", r.cameras.height);
+  num(c, "fov_deg", r.cameras.fov, kDeg);
+  num(c, "mount_height", r.cameras.mount_height);
+  num(c, "period", r.cameras.period);
+  num(c, "brightness_noise", r.cameras.brightness_noise);
+  num(c, "flicker", r.cameras.flicker);
+  if (c && c["list"])
+  {
+    r.cameras.cameras.clear();
+    for (const auto& n : c["list"])
+      r.cameras.cameras.push_back(CameraDescription{
+          n["name"].as<std::string>(), { n["x"].as<double>(), n["y"].as<double>(), n["yaw_deg"].as<double>() * kDeg } });
+  }
+  try
+  {
+    r.validate();
+  }
+  catch (const std::invalid_argument& e)
+  {
+    throw std::runtime_error(path + ": " + e.what());
+  }
+  return r;
+}
+
+}  // namespace locale_sim

@@ -1,0 +1,280 @@
+#include "locale_sim/simulator.h"
+
+#include <algorithm>
+#include <stdexcept>
+
+namespace locale_sim
+{
+namespace
+{
+/// SplitMix64: independent seeds for the noise streams from one master seed.
+uint64_t splitmix(uint64_t& state)
+{
+  uint64_t z = (state += 0x9E3779B97F4A7C15ULL);
+  z = (z ^ (z >> 30)) * 0xBF58476D1CE4E5B9ULL;
+  z = (z ^ (z >> 27)) * 0x94D049BB133111EBULL;
+  return z ^ (z >> 31);
+}
+
+double gaussian(std::mt19937_64& rng, double sigma)
+{
+  return sigma > 0.0 ? std::normal_distribution<double>(0.0, sigma)(rng) : 0.0;
+}
+
+bool chance(std::mt19937_64& rng, double p)
+{
+  return p > 0.0 && std::uniform_real_distribution<double>(0.0, 1.0)(rng) < p;
+}
+
+double approach(double current, double target, double max_change)
+{
+  return current + std::clamp(target - current, -max_change, max_change);
+}
+
+/// Exact integration of a constant (v, w) over dt.
+Pose integrate(const Pose& p, double distance, double rotation)
+{
+  if (std::abs(rotation) < 1e-9)
+    return { p.x + distance * std::cos(p.theta), p.y + distance * std::sin(p.theta), p.theta };
+  const double r = distance / rotation;
+  const double theta = p.theta + rotation;
+  return { p.x + r * (std::sin(theta) - std::sin(p.theta)), p.y - r * (std::cos(theta) - std::cos(p.theta)),
+           Pose::normalizeAngle(theta) };
+}
+}  // namespace
+
+Simulator::Simulator(const World& world, const RobotDescription& robot, const Pose& start,
+                     const SimulatorOptions& options)
+  : world_(world), robot_(robot), options_(options), truth_(start), odometry_(start)
+{
+  robot_.validate();
+  if (!(options_.physics_step > 0.0 && options_.physics_step <= 0.1))
+    throw std::invalid_argument("physics_step must be within (0, 0.1] s");
+  if (world_.clearance(start.position(), robot_.bumpers.height, 1.0) < robot_.base.radius)
+    throw std::invalid_argument("the start pose (" + std::to_string(start.x) + ", " + std::to_string(start.y) +
+                                ") puts the robot inside an obstacle");
+  // Each sensor first fires one period in.
+  next_sonar_ = robot_.sonar.group_period;
+  next_infrared_ = robot_.infrared.period;
+  next_bumpers_ = robot_.bumpers.period;
+  next_camera_ = robot_.cameras.period;
+  uint64_t state = options_.seed;
+  motion_rng_.seed(splitmix(state));
+  sonar_rng_.seed(splitmix(state));
+  infrared_rng_.seed(splitmix(state));
+  camera_rng_.seed(splitmix(state));
+}
+
+void Simulator::setCommand(double speed, double turn_rate)
+{
+  cmd_speed_ = std::clamp(speed, -robot_.base.max_speed, robot_.base.max_speed);
+  cmd_turn_rate_ = std::clamp(turn_rate, -robot_.base.max_turn_rate, robot_.base.max_turn_rate);
+}
+
+void Simulator::stepPhysics(double dt)
+{
+  const BaseDescription& b = robot_.base;
+  speed_ = approach(speed_, cmd_speed_, b.max_accel * dt);
+  turn_rate_ = approach(turn_rate_, cmd_turn_rate_, b.max_turn_accel * dt);
+  const double distance = speed_ * dt, rotation = turn_rate_ * dt;
+
+  const Pose next = integrate(truth_, distance, rotation);
+  // A turn on the spot is always possible; a move that brings the footprint closer than its radius
+  // to a surface is not: the robot stalls (a real base's motors would, or it would push the bumper).
+  const double clearance_now = world_.clearance(truth_.position(), robot_.bumpers.height, b.radius + 0.5);
+  const double clearance_next = world_.clearance(next.position(), robot_.bumpers.height, b.radius + 0.5);
+  blocked_ = clearance_next < b.radius && clearance_next < clearance_now;
+  double left = 0.0, right = 0.0;  // true wheel travel
+  if (!blocked_)
+  {
+    left = distance - rotation * b.wheel_base / 2;
+    right = distance + rotation * b.wheel_base / 2;
+    truth_ = next;
+  }
+  else
+  {
+    truth_ = integrate(truth_, 0.0, rotation);  // may still turn
+    left = -rotation * b.wheel_base / 2;
+    right = rotation * b.wheel_base / 2;
+    speed_ = 0.0;
+  }
+
+  // Odometry: what the encoders report, integrated with the robot's own (slightly wrong) geometry.
+  const OdometryNoise& n = robot_.odometry;
+  auto measure = [&](double travel, double scale_error) {
+    double m = travel * (1.0 + scale_error) + gaussian(motion_rng_, n.encoder_noise * std::abs(travel));
+    if (chance(motion_rng_, n.slip_probability))
+      m *= 1.0 + (chance(motion_rng_, 0.5) ? n.slip_fraction : -n.slip_fraction);
+    return m;
+  };
+  const double measured_left = measure(left, n.left_scale_error);
+  const double measured_right = measure(right, n.right_scale_error);
+  const double believed_base = b.wheel_base * (1.0 + n.wheel_base_error);
+  odometry_ = integrate(odometry_, (measured_left + measured_right) / 2, (measured_right - measured_left) / believed_base);
+  time_ += dt;
+}
+
+void Simulator::run(double duration, SensorSink* sink)
+{
+  const double end = time_ + duration - 1e-9;
+  const RobotDescription& r = robot_;
+  while (time_ < end)
+  {
+    stepPhysics(std::min(options_.physics_step, std::max(1e-6, end + 1e-9 - time_)));
+    if (sink)
+      sink->onMotion(time_, odometry_, truth_, speed_, turn_rate_);
+    if (options_.sonar && time_ + 1e-9 >= next_sonar_)
+    {
+      std::vector<SonarReading> group;
+      for (int k = next_sonar_group_; k < r.sonar.count; k += r.sonar.firing_groups)
+        group.push_back(fireSonar(k));
+      next_sonar_group_ = (next_sonar_group_ + 1) % r.sonar.firing_groups;
+      next_sonar_ += r.sonar.group_period;
+      if (sink)
+        sink->onSonar(time_, group);
+    }
+    if (options_.infrared && r.infrared.count > 0 && time_ + 1e-9 >= next_infrared_)
+    {
+      std::vector<InfraredReading> readings;
+      for (int k = 0; k < r.infrared.count; ++k)
+        readings.push_back(readInfrared(k));
+      next_infrared_ += r.infrared.period;
+      if (sink)
+        sink->onInfrared(time_, readings);
+    }
+    if (options_.bumpers && !r.bumpers.bumpers.empty() && time_ + 1e-9 >= next_bumpers_)
+    {
+      std::vector<BumperReading> readings;
+      for (int k = 0; k < static_cast<int>(r.bumpers.bumpers.size()); ++k)
+        readings.push_back(readBumper(k));
+      next_bumpers_ += r.bumpers.period;
+      if (sink)
+        sink->onBumpers(time_, readings);
+    }
+    if (options_.cameras && time_ + 1e-9 >= next_camera_)
+    {
+      for (int k = 0; k < static_cast<int>(r.cameras.cameras.size()); ++k)
+      {
+        const CameraImage image = renderCamera(k);
+        if (sink)
+          sink->onCamera(time_, image);
+      }
+      next_camera_ += r.cameras.period;
+    }
+  }
+}
+
+double Simulator::sonarEcho(const Pose& sensor)
+{
+  const SonarDescription& s = robot_.sonar;
+  double first = std::numeric_limits<double>::infinity();
+  RayHit axis_hit;
+  bool axis_met = false;
+  for (int j = 0; j < s.cone_rays; ++j)
+  {
+    const double offset = s.cone_rays == 1 ? 0.0 : (static_cast<double>(j) / (s.cone_rays - 1) - 0.5) * s.cone;
+    RayHit hit;
+    if (!world_.castRay(sensor.position(), sensor.theta + offset, s.max_range, s.height, &hit))
+      continue;
+    if (j == s.cone_rays / 2)
+    {
+      axis_hit = hit;
+      axis_met = true;
+    }
+    // A surface echoes a beam that meets it closer to its normal than its specular threshold.
+    if (hit.incidence <= world_.specularThreshold(world_.surfaces()[hit.surface]))
+      first = std::min(first, hit.distance);
+  }
+  if (std::isinf(first) && axis_met && chance(sonar_rng_, s.multipath_probability))
+  {
+    // Specular: the beam bounces off and may come back from a second surface, as a long range.
+    const Vec2 dir = direction(sensor.theta);
+    const Vec2 reflected = dir - axis_hit.normal * (2.0 * dir.dot(axis_hit.normal));
+    RayHit second;
+    if (world_.castRay(axis_hit.point, std::atan2(reflected.y, reflected.x), s.max_range - axis_hit.distance,
+                       s.height, &second, axis_hit.surface) &&
+        second.incidence <= world_.specularThreshold(world_.surfaces()[second.surface]))
+    {
+      const double path = axis_hit.distance + second.distance;
+      if (path < s.max_range)
+        first = path;
+    }
+  }
+  return first;
+}
+
+SonarReading Simulator::fireSonar(int index)
+{
+  const SonarDescription& s = robot_.sonar;
+  const Pose sensor = truth_.compose(robot_.sonarMount(index));
+  double range = sonarEcho(sensor);
+  if (std::isfinite(range))
+  {
+    range += gaussian(sonar_rng_, s.noise_base + s.noise_per_metre * range);
+    range = std::max(range, s.min_range);
+    if (chance(sonar_rng_, s.dropout) || range >= s.max_range)
+      range = std::numeric_limits<double>::infinity();
+  }
+  return { index, range };
+}
+
+InfraredReading Simulator::readInfrared(int index)
+{
+  const InfraredDescription& d = robot_.infrared;
+  const Pose sensor = truth_.compose(robot_.infraredMount(index));
+  bool something = false;
+  for (double offset : { -0.04, 0.0, 0.04 })  // a narrow beam: three rays 2.3 degrees apart
+  {
+    RayHit hit;
+    if (world_.castRay(sensor.position(), sensor.theta + offset, d.max_range, d.height, &hit) &&
+        hit.distance >= d.min_range)
+      something = true;
+  }
+  const bool detected = something ? !chance(infrared_rng_, d.missed_detection) : chance(infrared_rng_, d.false_detection);
+  return { index, detected };
+}
+
+BumperReading Simulator::readBumper(int index) const
+{
+  const BumperDescription& b = robot_.bumpers.bumpers.at(index);
+  const double reach = robot_.base.radius + robot_.bumpers.contact_distance;
+  // Sample the bumper's arc: contact where a surface is within contact_distance of the footprint.
+  for (int j = 0; j <= 8; ++j)
+  {
+    const double a = truth_.theta + b.angle + (j / 8.0 - 0.5) * b.arc;
+    const Vec2 p = truth_.position() + direction(a) * reach;
+    if (world_.clearance(p, robot_.bumpers.height, 0.5) <= robot_.bumpers.contact_distance)
+      return { index, true };
+  }
+  return { index, false };
+}
+
+CameraImage Simulator::renderCamera(int index)
+{
+  const CameraSet& c = robot_.cameras;
+  const Pose camera = truth_.compose(c.cameras.at(index).mount);
+  const double focal = (c.width / 2.0) / std::tan(c.fov / 2.0);
+  std::vector<double> scanline(c.width);
+  const double flicker = gaussian(camera_rng_, c.flicker);
+  for (int u = 0; u < c.width; ++u)
+  {
+    // Column 0 is the image's left edge, which looks to the camera's left (positive yaw).
+    const double angle = camera.theta + std::atan((c.width / 2.0 - (u + 0.5)) / focal);
+    RayHit hit;
+    double value = c.background;
+    if (world_.castRay(camera.position(), angle, c.far, c.mount_height, &hit))
+      value = world_.surfaces()[hit.surface].intensityAt(hit.along) / (1.0 + 0.03 * hit.distance);
+    scanline[u] = value + flicker;
+  }
+  CameraImage image{ index, c.width, c.height, std::vector<uint8_t>(static_cast<size_t>(c.width) * c.height) };
+  for (int v = 0; v < c.height; ++v)
+    for (int u = 0; u < c.width; ++u)
+    {
+      const double value = scanline[u] + gaussian(camera_rng_, c.brightness_noise);
+      image.pixels[static_cast<size_t>(v) * c.width + u] =
+          static_cast<uint8_t>(std::clamp(std::lround(value * 255.0), 0L, 255L));
+    }
+  return image;
+}
+
+}  // namespace locale_sim

@@ -1,0 +1,124 @@
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <filesystem>
+
+#include "locale_sim/world_io.h"
+#include "world_fixtures.h"
+
+using namespace locale_sim;
+
+TEST(World, RayMeetsNearestVisibleSurface)
+{
+  const World world = fixtures::emptyRoom();
+  RayHit hit;
+  ASSERT_TRUE(world.castRay({ 2.0, 3.0 }, 0.0, 20.0, 0.9, &hit));
+  EXPECT_NEAR(hit.distance, 8.0, 1e-9);
+  EXPECT_NEAR(hit.incidence, 0.0, 1e-9);
+  ASSERT_TRUE(world.castRay({ 2.0, 3.0 }, M_PI / 4, 20.0, 0.9, &hit));
+  EXPECT_NEAR(hit.distance, 3.0 * std::sqrt(2.0), 1e-9);  // the north wall at y = 6
+  EXPECT_NEAR(hit.incidence, M_PI / 4, 1e-9);
+  EXPECT_FALSE(world.castRay({ 2.0, 3.0 }, 0.0, 5.0, 0.9, &hit)) << "beyond max range";
+  // Out through the doorway: nothing.
+  EXPECT_FALSE(world.castRay({ 5.0, 3.0 }, -M_PI / 2, 20.0, 0.9, &hit));
+}
+
+TEST(World, LowSurfacesAreBelowHighSensors)
+{
+  const World world = fixtures::emptyRoom({ fixtures::box("table", 4, 2, 6, 4, 0.75, "table") });
+  RayHit hit;
+  ASSERT_TRUE(world.castRay({ 1.0, 3.0 }, 0.0, 20.0, 0.25, &hit));
+  EXPECT_NEAR(hit.distance, 3.0, 1e-9);
+  ASSERT_TRUE(world.castRay({ 1.0, 3.0 }, 0.0, 20.0, 0.9, &hit));
+  EXPECT_NEAR(hit.distance, 9.0, 1e-9);
+}
+
+TEST(World, DoorAndRoomLocalesHaveTheDoorwayFrame)
+{
+  const World world = fixtures::emptyRoom();
+  ASSERT_EQ(world.locales().size(), 2u);
+  const Locale& door = world.locale("door_d1");
+  const Locale& room = world.locale("room_r1");
+  EXPECT_EQ(door.type, LocaleType::kDoor);
+  EXPECT_NEAR(door.frame.x, 5.0, 1e-12);
+  EXPECT_NEAR(door.frame.y, 0.0, 1e-12);
+  // y axis into the room (+y in the world): x axis along +x.
+  EXPECT_NEAR(door.frame.theta, 0.0, 1e-12);
+  EXPECT_NEAR(room.frame.theta, door.frame.theta, 1e-12);
+  EXPECT_TRUE(door.contains({ 5.0, 2.9 }));
+  EXPECT_FALSE(door.contains({ 5.0, 3.1 }));
+  EXPECT_TRUE(room.contains({ 9.0, 5.0 }));
+  EXPECT_THROW(world.locale("room_nowhere"), std::out_of_range);
+}
+
+TEST(World, ClosingADoorPutsALeafInTheOpening)
+{
+  World world = fixtures::emptyRoom();
+  RayHit hit;
+  world.setDoorOpen("d1", false);
+  ASSERT_TRUE(world.castRay({ 5.0, 3.0 }, -M_PI / 2, 20.0, 0.9, &hit));
+  EXPECT_NEAR(hit.distance, 3.0, 1e-9);
+  world.setDoorOpen("d1", true);
+  EXPECT_FALSE(world.castRay({ 5.0, 3.0 }, -M_PI / 2, 20.0, 0.9, &hit));
+  EXPECT_THROW(world.setDoorOpen("d9", true), std::out_of_range);
+}
+
+TEST(World, ClearanceIsDistanceToNearestSurface)
+{
+  const World world = fixtures::emptyRoom();
+  EXPECT_NEAR(world.clearance({ 2.0, 3.0 }, 0.1), 2.0, 1e-9);
+  EXPECT_NEAR(world.clearance({ 9.5, 3.0 }, 0.1), 0.5, 1e-9);
+}
+
+TEST(WorldYaml, ParsesAndRoundTrips)
+{
+  const char* text = R"yaml(
+format_version: 1
+name: tiny
+surfaces:
+  - {id: walls, points: [[0, 0], [4, 0], [4, 4], [0, 4]], closed: true}
+  - {id: board, kind: whiteboard, points: [[1, 3.98], [3, 3.98]], smooth: true, intensity: 0.95}
+  - {id: poster, kind: poster, points: [[3.98, 1], [3.98, 3]], bands: [[0.5, 1.0, 0.1]]}
+rooms:
+  - {id: r, name: "Room R", polygon: [[0, 0], [4, 0], [4, 4], [0, 4]], doors: [d]}
+doorways:
+  - {id: d, a: [1.5, 0], b: [2.5, 0], room: r}
+)yaml";
+  const World world = parseWorld(text, "tiny.yaml");
+  EXPECT_EQ(world.name, "tiny");
+  ASSERT_EQ(world.surfaces().size(), 3u);
+  EXPECT_TRUE(world.surfaces()[1].smooth);
+  EXPECT_DOUBLE_EQ(world.surfaces()[2].intensityAt(0.7), 0.1);
+  EXPECT_DOUBLE_EQ(world.surfaces()[2].intensityAt(1.2), 0.55);
+  const std::string path = (std::filesystem::temp_directory_path() / "locale_sim_roundtrip.yaml").string();
+  saveWorld(world, path);
+  const World again = loadWorld(path);
+  std::filesystem::remove(path);
+  ASSERT_EQ(again.surfaces().size(), 3u);
+  EXPECT_EQ(again.locales().size(), world.locales().size());
+  EXPECT_EQ(again.surfaces()[2].bands.size(), 1u);
+}
+
+TEST(WorldYaml, ErrorsNameTheFileAndTheItem)
+{
+  auto message = [](const std::string& text) {
+    try
+    {
+      parseWorld(text, "bad.yaml");
+    }
+    catch (const std::runtime_error& e)
+    {
+      return std::string(e.what());
+    }
+    return std::string("no error");
+  };
+  EXPECT_NE(message("format_version: 2\n").find("format_version"), std::string::npos);
+  EXPECT_NE(message("format_version: 1\nsurfaces: [{id: w, points: [[0, 0]]}]\n").find("'w'"), std::string::npos);
+  EXPECT_NE(message("format_version: 1\nsurfaces: [{id: w, points: [[0, 0], [1, 0]], height: tall}]\n")
+                .find("height"),
+            std::string::npos);
+  EXPECT_NE(message("format_version: 1\ndoorways: [{id: d, a: [0, 0], b: [1, 0], room: nowhere}]\n").find("nowhere"),
+            std::string::npos);
+  EXPECT_NE(message("format_version: [1").find("bad.yaml"), std::string::npos);
+  EXPECT_THROW(loadWorld("/nonexistent/world.yaml"), std::runtime_error);
+}
