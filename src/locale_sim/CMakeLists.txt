@@ -44,5 +44,6 @@ if(CATKIN_ENABLE_TESTING)
   target_link_libraries(locale_sim_tests locale_sim ${GTEST_MAIN_LIBRARIES})
   target_compile_definitions(locale_sim_tests PRIVATE
     LOCALE_SIM_CONFIG="${CMAKE_CURRENT_SOURCE_DIR}/config"
-    LOCALE_SIM_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/test/data")
+    LOCALE_SIM_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/test/data"
+    LOCALE_SIM_MAPS="${CMAKE_CURRENT_SOURCE_DIR}/../../maps")
 endif()
