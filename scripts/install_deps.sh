@@ -26,7 +26,7 @@ PACKAGES=(
   # Python side (from apt: a pip numpy 2 breaks Debian's cv_bridge)
   python3-numpy python3-yaml python3-pil
   # headless rviz checks
-  xvfb xauth x11-apps imagemagick libgl1-mesa-dri
+  xvfb xauth x11-apps imagemagick libgl1-mesa-dri xterm
 )
 
 missing=()

@@ -53,6 +53,9 @@ Simulator::Simulator(const World& world, const RobotDescription& robot, const Po
   if (world_.clearance(start.position(), robot_.bumpers.height, 1.0) < robot_.base.radius)
     throw std::invalid_argument("the start pose (" + std::to_string(start.x) + ", " + std::to_string(start.y) +
                                 ") puts the robot inside an obstacle");
+  switches_.sonar_active = robot_.sonar.count;
+  switches_.sonar_timeout = robot_.sonar.max_range;
+  setSwitches(switches_);
   // Each sensor first fires one period in.
   next_sonar_ = robot_.sonar.group_period;
   next_infrared_ = robot_.infrared.period;
@@ -63,6 +66,31 @@ Simulator::Simulator(const World& world, const RobotDescription& robot, const Po
   sonar_rng_.seed(splitmix(state));
   infrared_rng_.seed(splitmix(state));
   camera_rng_.seed(splitmix(state));
+}
+
+void Simulator::setSwitches(const SensorSwitches& switches)
+{
+  const SonarDescription& s = robot_.sonar;
+  if (switches.sonar_active < 0 || switches.sonar_active > s.count)
+    throw std::invalid_argument("sonar_active must be within 0.." + std::to_string(s.count));
+  if (!(switches.sonar_timeout >= 0.0))
+    throw std::invalid_argument("sonar_timeout must be >= 0 m");
+  switches_ = switches;
+  // The active transducers are those whose mount points closest to straight ahead.
+  std::vector<std::pair<double, int>> by_angle;
+  for (int k = 0; k < s.count; ++k)
+    by_angle.emplace_back(std::abs(robot_.sonarMount(k).theta), k);
+  std::stable_sort(by_angle.begin(), by_angle.end());
+  sonar_active_.assign(s.count, false);
+  for (int i = 0; i < switches.sonar_active; ++i)
+    sonar_active_[by_angle[i].second] = true;
+}
+
+void Simulator::reset(const Pose& pose)
+{
+  truth_ = odometry_ = pose;
+  speed_ = turn_rate_ = cmd_speed_ = cmd_turn_rate_ = 0.0;
+  blocked_ = false;
 }
 
 void Simulator::setCommand(double speed, double turn_rate)
@@ -127,13 +155,14 @@ void Simulator::run(double duration, SensorSink* sink)
     {
       std::vector<SonarReading> group;
       for (int k = next_sonar_group_; k < r.sonar.count; k += r.sonar.firing_groups)
-        group.push_back(fireSonar(k));
+        if (sonar_active_[k])
+          group.push_back(fireSonar(k));
       next_sonar_group_ = (next_sonar_group_ + 1) % r.sonar.firing_groups;
       next_sonar_ += r.sonar.group_period;
-      if (sink)
+      if (sink && !group.empty())
         sink->onSonar(time_, group);
     }
-    if (options_.infrared && r.infrared.count > 0 && time_ + 1e-9 >= next_infrared_)
+    if (options_.infrared && switches_.infrared && r.infrared.count > 0 && time_ + 1e-9 >= next_infrared_)
     {
       std::vector<InfraredReading> readings;
       for (int k = 0; k < r.infrared.count; ++k)
@@ -151,7 +180,7 @@ void Simulator::run(double duration, SensorSink* sink)
       if (sink)
         sink->onBumpers(time_, readings);
     }
-    if (options_.cameras && time_ + 1e-9 >= next_camera_)
+    if (options_.cameras && switches_.vision && time_ + 1e-9 >= next_camera_)
     {
       for (int k = 0; k < static_cast<int>(r.cameras.cameras.size()); ++k)
       {
@@ -212,7 +241,7 @@ SonarReading Simulator::fireSonar(int index)
   {
     range += gaussian(sonar_rng_, s.noise_base + s.noise_per_metre * range);
     range = std::max(range, s.min_range);
-    if (chance(sonar_rng_, s.dropout) || range >= s.max_range)
+    if (chance(sonar_rng_, s.dropout) || range >= s.max_range || range > switches_.sonar_timeout)
       range = std::numeric_limits<double>::infinity();
   }
   return { index, range };

@@ -144,3 +144,45 @@ TEST(RobotDescription, RomeFileMatchesTheDefaults)
   EXPECT_NEAR(file.cameras.fov, 55.0 * M_PI / 180.0, 1e-12);
   EXPECT_THROW(loadRobotDescription("/nonexistent/robot.yaml"), std::runtime_error);
 }
+
+TEST(Simulator, SwitchesNarrowTheSonarScanAndMuteSensors)
+{
+  const World world = fixtures::emptyRoom();
+  SimulatorOptions options;
+  options.cameras = true;
+  Simulator sim(world, RobotDescription(), Pose{ 5.0, 3.0, 0.0 }, options);
+  SensorSwitches switches = sim.switches();
+  EXPECT_EQ(switches.sonar_active, 24);
+  switches.sonar_active = 3;  // the front transducer and its two neighbours
+  switches.sonar_timeout = 4.0;
+  switches.infrared = false;
+  switches.vision = false;
+  sim.setSwitches(switches);
+  struct : SensorSink
+  {
+    std::vector<int> fired;
+    std::vector<double> ranges;
+    int infrared = 0, cameras = 0;
+    void onSonar(double, const std::vector<SonarReading>& r) override
+    {
+      for (const auto& s : r)
+      {
+        fired.push_back(s.index);
+        ranges.push_back(s.range);
+      }
+    }
+    void onInfrared(double, const std::vector<InfraredReading>&) override { ++infrared; }
+    void onCamera(double, const CameraImage&) override { ++cameras; }
+  } sink;
+  sim.run(1.0, &sink);
+  ASSERT_FALSE(sink.fired.empty());
+  for (int k : sink.fired)
+    EXPECT_TRUE(k == 0 || k == 1 || k == 23) << k;
+  for (size_t i = 0; i < sink.fired.size(); ++i)
+    if (sink.fired[i] == 0)
+      EXPECT_TRUE(std::isinf(sink.ranges[i])) << "the east wall at 4.7 m is beyond the 4 m timeout";
+  EXPECT_EQ(sink.infrared, 0);
+  EXPECT_EQ(sink.cameras, 0);
+  switches.sonar_active = 25;
+  EXPECT_THROW(sim.setSwitches(switches), std::invalid_argument);
+}

@@ -62,6 +62,15 @@ public:
   virtual void onCamera(double /*time*/, const CameraImage& /*image*/) {}
 };
 
+/// What the operator can switch while driving (the ROME Cartographer's sensor settings).
+struct SensorSwitches
+{
+  int sonar_active = 24;          ///< transducers that fire, the ones nearest the front
+  double sonar_timeout = 10.0;    ///< m: echoes from further away count as none
+  bool infrared = true;
+  bool vision = true;
+};
+
 struct SimulatorOptions
 {
   uint64_t seed = 1;
@@ -78,6 +87,12 @@ public:
 
   /// Velocity command (m/s, rad/s), clamped to the base's limits; held until the next one.
   void setCommand(double speed, double turn_rate);
+
+  /// @throws std::invalid_argument for an active count outside 0..count or a negative timeout.
+  void setSwitches(const SensorSwitches& switches);
+  const SensorSwitches& switches() const { return switches_; }
+  /// Back to a pose (the odometry restarts there too) and standstill.
+  void reset(const Pose& pose);
 
   /// Advances simulated time by `duration`, in physics steps, delivering sensor events when due.
   void run(double duration, SensorSink* sink);
@@ -104,6 +119,8 @@ private:
   const World& world_;
   RobotDescription robot_;
   SimulatorOptions options_;
+  SensorSwitches switches_;
+  std::vector<bool> sonar_active_;
   double time_ = 0.0;
   Pose truth_, odometry_;
   double speed_ = 0.0, turn_rate_ = 0.0;

@@ -1,0 +1,426 @@
+#include "locale_sim_ros/simulator_node.h"
+
+#include <nav_msgs/Odometry.h>
+#include <rosgraph_msgs/Clock.h>
+#include <sensor_msgs/CameraInfo.h>
+#include <sensor_msgs/Image.h>
+#include <sensor_msgs/Range.h>
+#include <tf2/LinearMath/Quaternion.h>
+#include <visualization_msgs/MarkerArray.h>
+
+#include <chrono>
+#include <limits>
+#include <stdexcept>
+#include <thread>
+
+#include <locale_msgs/BumperState.h>
+
+#include "locale_sim/world_io.h"
+
+namespace locale_sim_ros
+{
+namespace
+{
+geometry_msgs::Quaternion yawQuaternion(double yaw)
+{
+  geometry_msgs::Quaternion q;
+  q.z = std::sin(yaw / 2);
+  q.w = std::cos(yaw / 2);
+  return q;
+}
+
+geometry_msgs::TransformStamped transform(const std::string& parent, const std::string& child, const ros::Time& stamp,
+                                          const locale_sim::Pose& pose, double z = 0.0)
+{
+  geometry_msgs::TransformStamped t;
+  t.header.frame_id = parent;
+  t.header.stamp = stamp;
+  t.child_frame_id = child;
+  t.transform.translation.x = pose.x;
+  t.transform.translation.y = pose.y;
+  t.transform.translation.z = z;
+  t.transform.rotation = yawQuaternion(pose.theta);
+  return t;
+}
+
+double positive(const ros::NodeHandle& nh, const std::string& key, double fallback, bool zero_ok = false)
+{
+  double v;
+  nh.param(key, v, fallback);
+  if (!(v > 0.0 || (zero_ok && v == 0.0)))
+    throw std::invalid_argument("parameter " + nh.resolveName(key) + " must be " + (zero_ok ? ">= 0" : "> 0"));
+  return v;
+}
+}  // namespace
+
+SimulatorParameters SimulatorParameters::read(const ros::NodeHandle& nh)
+{
+  SimulatorParameters p;
+  if (!nh.getParam("world", p.world_file) || p.world_file.empty())
+    throw std::invalid_argument("parameter " + nh.resolveName("world") + " (a world YAML file) is missing");
+  if (!nh.getParam("robot_description", p.robot_file) || p.robot_file.empty())
+    throw std::invalid_argument("parameter " + nh.resolveName("robot_description") + " (a robot YAML file) is missing");
+  nh.param("start_x", p.start.x, p.start.x);
+  nh.param("start_y", p.start.y, p.start.y);
+  nh.param("start_yaw", p.start.theta, p.start.theta);
+  nh.param<std::string>("start_locale", p.start_locale, "");
+  int seed = 1;
+  nh.param("seed", seed, seed);
+  if (seed < 0)
+    throw std::invalid_argument("parameter " + nh.resolveName("seed") + " must be >= 0");
+  p.seed = static_cast<uint64_t>(seed);
+  p.rate_factor = positive(nh, "rate_factor", p.rate_factor, true);
+  p.physics_step = positive(nh, "physics_step", p.physics_step);
+  p.publish_period = positive(nh, "publish_period", p.publish_period);
+  p.cmd_timeout = positive(nh, "cmd_timeout", p.cmd_timeout);
+  nh.param("cameras", p.cameras, p.cameras);
+  nh.param("publish_world_to_odom", p.publish_world_to_odom, p.publish_world_to_odom);
+  nh.param<std::string>("world_frame", p.world_frame, p.world_frame);
+  nh.param<std::string>("odom_frame", p.odom_frame, p.odom_frame);
+  nh.param<std::string>("base_frame", p.base_frame, p.base_frame);
+  return p;
+}
+
+SimulatorNode::SimulatorNode(const ros::NodeHandle& nh, const ros::NodeHandle& private_nh)
+  : nh_(nh), private_nh_(private_nh), params_(SimulatorParameters::read(private_nh))
+{
+  world_ = std::make_unique<locale_sim::World>(locale_sim::loadWorld(params_.world_file));
+  robot_ = locale_sim::loadRobotDescription(params_.robot_file);
+  locale_sim::Pose start = params_.start;
+  if (!params_.start_locale.empty())
+  {
+    // 1.5 m in front of the locale's doorway, facing into the room.
+    const locale_sim::Pose frame = world_->locale(params_.start_locale).frame;
+    start = frame.compose(locale_sim::Pose{ 0.0, -1.5, M_PI / 2 });
+  }
+  locale_sim::SimulatorOptions options;
+  options.seed = params_.seed;
+  options.physics_step = params_.physics_step;
+  options.cameras = params_.cameras;
+  sim_ = std::make_unique<locale_sim::Simulator>(*world_, robot_, start, options);
+  odom_origin_inverse_ = start.inverse();
+
+  clock_pub_ = nh_.advertise<rosgraph_msgs::Clock>("/clock", 10);
+  odom_pub_ = nh_.advertise<nav_msgs::Odometry>("odom", 50);
+  truth_pub_ = nh_.advertise<nav_msgs::Odometry>("ground_truth", 50);
+  markers_pub_ = nh_.advertise<visualization_msgs::MarkerArray>("world_markers", 1, true);
+  for (int k = 0; k < robot_.sonar.count; ++k)
+    sonar_pubs_.push_back(nh_.advertise<sensor_msgs::Range>("sonar/" + std::to_string(k), 50));
+  for (int k = 0; k < robot_.infrared.count; ++k)
+    infrared_pubs_.push_back(nh_.advertise<sensor_msgs::Range>("ir/" + std::to_string(k), 50));
+  for (const auto& b : robot_.bumpers.bumpers)
+    bumper_pubs_.push_back(nh_.advertise<locale_msgs::BumperState>("bumper/" + b.name, 50));
+  for (const auto& c : robot_.cameras.cameras)
+  {
+    image_pubs_.push_back(nh_.advertise<sensor_msgs::Image>("camera/" + c.name + "/image_raw", 10));
+    info_pubs_.push_back(nh_.advertise<sensor_msgs::CameraInfo>("camera/" + c.name + "/camera_info", 10));
+  }
+  cmd_sub_ = nh_.subscribe("cmd_vel", 10, &SimulatorNode::onCmdVel, this);
+  reset_srv_ = private_nh_.advertiseService("reset", &SimulatorNode::onReset, this);
+  sensors_srv_ = private_nh_.advertiseService("configure_sensors", &SimulatorNode::onConfigureSensors, this);
+  door_srv_ = private_nh_.advertiseService("set_door", &SimulatorNode::onSetDoor, this);
+
+  publishStaticFrames();
+  publishWorldMarkers();
+  ROS_INFO("[rome_simulator] world '%s' (%zu surfaces, %zu locales), robot '%s', start (%.2f, %.2f, %.2f), seed %lu, "
+           "rate factor %s",
+           world_->name.c_str(), world_->surfaces().size(), world_->locales().size(), robot_.name.c_str(), start.x,
+           start.y, start.theta, static_cast<unsigned long>(params_.seed),
+           params_.rate_factor > 0 ? std::to_string(params_.rate_factor).c_str() : "as fast as possible");
+}
+
+void SimulatorNode::publishStaticFrames()
+{
+  const ros::Time now = stamp(0.0);
+  std::vector<geometry_msgs::TransformStamped> frames;
+  const std::string& base = params_.base_frame;
+  for (int k = 0; k < robot_.sonar.count; ++k)
+    frames.push_back(transform(base, "sonar_" + std::to_string(k), now, robot_.sonarMount(k), robot_.sonar.height));
+  for (int k = 0; k < robot_.infrared.count; ++k)
+    frames.push_back(transform(base, "ir_" + std::to_string(k), now, robot_.infraredMount(k), robot_.infrared.height));
+  for (size_t k = 0; k < robot_.bumpers.bumpers.size(); ++k)
+    frames.push_back(transform(base, "bumper_" + robot_.bumpers.bumpers[k].name, now,
+                               robot_.bumperMount(static_cast<int>(k)), robot_.bumpers.height));
+  for (const auto& c : robot_.cameras.cameras)
+  {
+    frames.push_back(transform(base, "camera_" + c.name, now, c.mount, robot_.cameras.mount_height));
+    // REP-103 optical frame: z forward, x right, y down.
+    geometry_msgs::TransformStamped optical = transform("camera_" + c.name, "camera_" + c.name + "_optical", now, {});
+    tf2::Quaternion q;
+    q.setRPY(-M_PI / 2, 0.0, -M_PI / 2);
+    optical.transform.rotation.x = q.x();
+    optical.transform.rotation.y = q.y();
+    optical.transform.rotation.z = q.z();
+    optical.transform.rotation.w = q.w();
+    frames.push_back(optical);
+  }
+  if (params_.publish_world_to_odom)
+    frames.push_back(transform(params_.world_frame, params_.odom_frame, now, odom_origin_inverse_.inverse()));
+  static_tf_.sendTransform(frames);
+}
+
+void SimulatorNode::publishWorldMarkers()
+{
+  visualization_msgs::MarkerArray markers;
+  int id = 0;
+  for (const locale_sim::Surface& s : world_->surfaces())
+  {
+    visualization_msgs::Marker m;
+    m.header.frame_id = params_.world_frame;
+    m.header.stamp = stamp(0.0);
+    m.ns = s.kind;
+    m.id = id++;
+    m.type = visualization_msgs::Marker::LINE_STRIP;
+    m.action = visualization_msgs::Marker::ADD;
+    m.pose.orientation.w = 1.0;
+    m.scale.x = s.kind == "wall" ? 0.06 : 0.04;
+    // Walls grey, low furniture green, smooth surfaces red, the rest brown.
+    const bool low = s.height < robot_.sonar.height;
+    m.color.a = 1.0;
+    m.color.r = s.smooth ? 0.9f : (low ? 0.1f : (s.kind == "wall" ? 0.6f : 0.55f));
+    m.color.g = s.smooth ? 0.1f : (low ? 0.7f : (s.kind == "wall" ? 0.6f : 0.35f));
+    m.color.b = s.smooth ? 0.1f : (low ? 0.1f : (s.kind == "wall" ? 0.6f : 0.15f));
+    for (size_t i = 0; i < s.points.size() + (s.closed ? 1 : 0); ++i)
+    {
+      geometry_msgs::Point p;
+      p.x = s.points[i % s.points.size()].x;
+      p.y = s.points[i % s.points.size()].y;
+      m.points.push_back(p);
+    }
+    markers.markers.push_back(m);
+  }
+  for (const locale_sim::Locale& l : world_->locales())
+  {
+    if (l.type != locale_sim::LocaleType::kRoom)
+      continue;
+    visualization_msgs::Marker t;
+    t.header.frame_id = params_.world_frame;
+    t.ns = "room_names";
+    t.id = id++;
+    t.type = visualization_msgs::Marker::TEXT_VIEW_FACING;
+    double cx = 0, cy = 0;
+    for (const auto& p : l.region)
+    {
+      cx += p.x / l.region.size();
+      cy += p.y / l.region.size();
+    }
+    t.pose.position.x = cx;
+    t.pose.position.y = cy;
+    t.pose.orientation.w = 1.0;
+    t.scale.z = 0.6;
+    t.color.r = t.color.g = t.color.b = 0.2f;
+    t.color.a = 1.0;
+    t.text = l.name;
+    markers.markers.push_back(t);
+  }
+  markers_pub_.publish(markers);
+}
+
+void SimulatorNode::spin()
+{
+  // The simulator is the clock: it paces itself against wall time, never against ros::Time.
+  const double chunk = 0.05;  // s of simulated time per step of the loop
+  ros::AsyncSpinner spinner(1);
+  spinner.start();
+  auto wall_start = std::chrono::steady_clock::now();
+  double sim_start = 0.0;
+  {
+    rosgraph_msgs::Clock clock;
+    clock.clock = stamp(0.0);
+    clock_pub_.publish(clock);
+  }
+  while (ros::ok())
+  {
+    double now;
+    {
+      std::lock_guard<std::mutex> lock(mutex_);
+      if (sim_->time() - last_cmd_time_ > params_.cmd_timeout)
+        sim_->setCommand(0.0, 0.0);
+      sim_->run(chunk, this);
+      now = sim_->time();
+    }
+    rosgraph_msgs::Clock clock;
+    clock.clock = stamp(now);
+    clock_pub_.publish(clock);
+    if (params_.rate_factor > 0.0)
+    {
+      const auto due = wall_start + std::chrono::duration<double>((now - sim_start) / params_.rate_factor);
+      if (std::chrono::steady_clock::now() > due + std::chrono::seconds(1))
+      {
+        wall_start = std::chrono::steady_clock::now();  // fell behind: do not race to catch up
+        sim_start = now;
+      }
+      std::this_thread::sleep_until(due);
+    }
+  }
+}
+
+void SimulatorNode::publishOdomTf(double time, const locale_sim::Pose& odometry)
+{
+  tf_.sendTransform(transform(params_.odom_frame, params_.base_frame, stamp(time),
+                              odom_origin_inverse_.compose(odometry)));
+}
+
+void SimulatorNode::onMotion(double time, const locale_sim::Pose& odometry, const locale_sim::Pose& truth,
+                             double speed, double turn_rate)
+{
+  if (time - last_odom_publish_ < params_.publish_period - 1e-9)
+    return;
+  last_odom_publish_ = time;
+  publishOdomTf(time, odometry);
+  nav_msgs::Odometry odom;
+  odom.header.stamp = stamp(time);
+  odom.header.frame_id = params_.odom_frame;
+  odom.child_frame_id = params_.base_frame;
+  const locale_sim::Pose in_odom = odom_origin_inverse_.compose(odometry);
+  odom.pose.pose.position.x = in_odom.x;
+  odom.pose.pose.position.y = in_odom.y;
+  odom.pose.pose.orientation = yawQuaternion(in_odom.theta);
+  odom.twist.twist.linear.x = speed;
+  odom.twist.twist.angular.z = turn_rate;
+  odom_pub_.publish(odom);
+  nav_msgs::Odometry gt = odom;
+  gt.header.frame_id = params_.world_frame;
+  gt.pose.pose.position.x = truth.x;
+  gt.pose.pose.position.y = truth.y;
+  gt.pose.pose.orientation = yawQuaternion(truth.theta);
+  truth_pub_.publish(gt);
+}
+
+void SimulatorNode::onSonar(double time, const std::vector<locale_sim::SonarReading>& readings)
+{
+  // The transform at the firing time, so every reading is placed where the robot believed it was.
+  publishOdomTf(time, sim_->odometryPose());
+  for (const auto& r : readings)
+  {
+    sensor_msgs::Range msg;
+    msg.header.stamp = stamp(time);
+    msg.header.frame_id = "sonar_" + std::to_string(r.index);
+    msg.radiation_type = sensor_msgs::Range::ULTRASOUND;
+    msg.field_of_view = static_cast<float>(robot_.sonar.cone);
+    msg.min_range = static_cast<float>(robot_.sonar.min_range);
+    msg.max_range = static_cast<float>(robot_.sonar.max_range);
+    msg.range = static_cast<float>(r.range);  // +Inf: no echo (REP-117)
+    sonar_pubs_[r.index].publish(msg);
+  }
+}
+
+void SimulatorNode::onInfrared(double time, const std::vector<locale_sim::InfraredReading>& readings)
+{
+  publishOdomTf(time, sim_->odometryPose());
+  for (const auto& r : readings)
+  {
+    sensor_msgs::Range msg;
+    msg.header.stamp = stamp(time);
+    msg.header.frame_id = "ir_" + std::to_string(r.index);
+    msg.radiation_type = sensor_msgs::Range::INFRARED;
+    msg.field_of_view = 0.08f;
+    msg.min_range = static_cast<float>(robot_.infrared.min_range);
+    msg.max_range = static_cast<float>(robot_.infrared.max_range);
+    msg.range = r.detected ? -std::numeric_limits<float>::infinity() : std::numeric_limits<float>::infinity();
+    infrared_pubs_[r.index].publish(msg);
+  }
+}
+
+void SimulatorNode::onBumpers(double time, const std::vector<locale_sim::BumperReading>& readings)
+{
+  publishOdomTf(time, sim_->odometryPose());
+  for (const auto& r : readings)
+  {
+    locale_msgs::BumperState msg;
+    msg.header.stamp = stamp(time);
+    msg.header.frame_id = "bumper_" + robot_.bumpers.bumpers[r.index].name;
+    msg.contact = r.contact;
+    bumper_pubs_[r.index].publish(msg);
+  }
+}
+
+void SimulatorNode::onCamera(double time, const locale_sim::CameraImage& image)
+{
+  const std::string frame = "camera_" + robot_.cameras.cameras[image.index].name + "_optical";
+  sensor_msgs::Image msg;
+  msg.header.stamp = stamp(time);
+  msg.header.frame_id = frame;
+  msg.width = static_cast<uint32_t>(image.width);
+  msg.height = static_cast<uint32_t>(image.height);
+  msg.encoding = "mono8";
+  msg.step = msg.width;
+  msg.data = image.pixels;
+  image_pubs_[image.index].publish(msg);
+
+  sensor_msgs::CameraInfo info;
+  info.header = msg.header;
+  info.width = msg.width;
+  info.height = msg.height;
+  info.distortion_model = "plumb_bob";
+  info.D.assign(5, 0.0);
+  const double f = (image.width / 2.0) / std::tan(robot_.cameras.fov / 2.0);
+  info.K = { f, 0, image.width / 2.0, 0, f, image.height / 2.0, 0, 0, 1 };
+  info.R = { 1, 0, 0, 0, 1, 0, 0, 0, 1 };
+  info.P = { f, 0, image.width / 2.0, 0, 0, f, image.height / 2.0, 0, 0, 0, 1, 0 };
+  info_pubs_[image.index].publish(info);
+}
+
+void SimulatorNode::onCmdVel(const geometry_msgs::Twist::ConstPtr& msg)
+{
+  if (!std::isfinite(msg->linear.x) || !std::isfinite(msg->angular.z))
+  {
+    ROS_WARN_THROTTLE(5.0, "[rome_simulator] ignored a cmd_vel with a non-finite velocity");
+    return;
+  }
+  std::lock_guard<std::mutex> lock(mutex_);
+  sim_->setCommand(msg->linear.x, msg->angular.z);
+  last_cmd_time_ = sim_->time();
+}
+
+bool SimulatorNode::onReset(std_srvs::Trigger::Request&, std_srvs::Trigger::Response& res)
+{
+  std::lock_guard<std::mutex> lock(mutex_);
+  sim_->reset(odom_origin_inverse_.inverse());
+  res.success = true;
+  res.message = "robot back at its start pose, odometry reset";
+  return true;
+}
+
+bool SimulatorNode::onConfigureSensors(locale_msgs::ConfigureSensors::Request& req,
+                                       locale_msgs::ConfigureSensors::Response& res)
+{
+  std::lock_guard<std::mutex> lock(mutex_);
+  try
+  {
+    locale_sim::SensorSwitches s;
+    s.sonar_active = req.sonar_active;
+    s.sonar_timeout = req.sonar_timeout;
+    s.infrared = req.infrared;
+    s.vision = req.vision;
+    sim_->setSwitches(s);
+    res.success = true;
+    res.message = "sonar " + std::to_string(s.sonar_active) + " active, timeout " + std::to_string(s.sonar_timeout) +
+                  " m, IR " + (s.infrared ? "on" : "off") + ", vision " + (s.vision ? "on" : "off");
+  }
+  catch (const std::invalid_argument& e)
+  {
+    res.success = false;
+    res.message = e.what();
+  }
+  return true;
+}
+
+bool SimulatorNode::onSetDoor(locale_msgs::SetDoor::Request& req, locale_msgs::SetDoor::Response& res)
+{
+  std::lock_guard<std::mutex> lock(mutex_);
+  try
+  {
+    world_->setDoorOpen(req.doorway, req.open);
+    res.success = true;
+    res.message = "doorway '" + req.doorway + "' " + (req.open ? "open" : "closed");
+  }
+  catch (const std::out_of_range& e)
+  {
+    res.success = false;
+    res.message = e.what();
+  }
+  return true;
+}
+
+}  // namespace locale_sim_ros
