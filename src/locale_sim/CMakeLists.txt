@@ -24,11 +24,16 @@ add_library(locale_sim
   src/world_yaml.cpp
   src/robot_description.cpp
   src/simulator.cpp
+  src/exploration.cpp
+  src/dataset.cpp
 )
 target_include_directories(locale_sim PUBLIC include ${catkin_INCLUDE_DIRS} ${OpenCV_INCLUDE_DIRS})
-target_link_libraries(locale_sim PUBLIC ${catkin_LIBRARIES} ${OpenCV_LIBS} yaml-cpp)
+target_link_libraries(locale_sim PUBLIC ${catkin_LIBRARIES} ${OpenCV_LIBS} yaml-cpp pthread)
 
-install(TARGETS locale_sim
+add_executable(build_dataset tools/build_dataset.cpp)
+target_link_libraries(build_dataset locale_sim)
+
+install(TARGETS locale_sim build_dataset
   ARCHIVE DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
   LIBRARY DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
   RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})

@@ -19,7 +19,7 @@ sonar:
   max_range: 10.0
   noise_base: 0.01
   noise_per_metre: 0.01
-  dropout: 0.01
+  dropout: 0.005
   multipath_probability: 0.5
   firing_groups: 4          # 6 transducers 60 deg apart fire together
   group_period: 0.05        # the whole ring every 0.2 s

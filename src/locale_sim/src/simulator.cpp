@@ -142,12 +142,18 @@ void Simulator::stepPhysics(double dt)
   time_ += dt;
 }
 
-void Simulator::run(double duration, SensorSink* sink)
+void Simulator::run(double duration, SensorSink* sink, Controller* controller)
 {
   const double end = time_ + duration - 1e-9;
   const RobotDescription& r = robot_;
   while (time_ < end)
   {
+    if (controller)
+    {
+      double v = 0.0, w = 0.0;
+      controller->command(time_, truth_, blocked_, &v, &w);
+      setCommand(v, w);
+    }
     stepPhysics(std::min(options_.physics_step, std::max(1e-6, end + 1e-9 - time_)));
     if (sink)
       sink->onMotion(time_, odometry_, truth_, speed_, turn_rate_);

@@ -55,7 +55,7 @@ TEST(Sonar, RangeToAWallIsWithinItsNoise)
   const double expected_sigma = s.noise_base + s.noise_per_metre * truth;
   EXPECT_NEAR(mean, truth, 3 * expected_sigma / std::sqrt(ranges.size()) + 0.01);
   EXPECT_NEAR(sigma, expected_sigma, 0.25 * expected_sigma);
-  EXPECT_LT(lost, 20) << "dropout is 1%";
+  EXPECT_LT(lost, 12) << "dropout is 0.5%";
 }
 
 TEST(Sonar, SmoothSurfaceAtGrazingIncidenceGivesNoEcho)

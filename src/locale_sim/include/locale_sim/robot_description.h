@@ -43,7 +43,7 @@ struct SonarDescription
   double min_range = 0.15, max_range = 10.0;  ///< m
   double noise_base = 0.01;          ///< m, sigma of the range noise at 0 m
   double noise_per_metre = 0.01;     ///< m of sigma per metre of range
-  double dropout = 0.01;             ///< probability that an echo is lost
+  double dropout = 0.005;            ///< probability that an echo is lost
   double multipath_probability = 0.5;///< a specular beam comes back from a second surface (a long range)
   int firing_groups = 4;             ///< transducers k, k + groups, ... fire together
   double group_period = 0.05;        ///< s between groups: the ring every groups * period

@@ -71,6 +71,15 @@ struct SensorSwitches
   bool vision = true;
 };
 
+/// Decides the velocity command before every physics step (scripted driving, deterministic).
+class Controller
+{
+public:
+  virtual ~Controller() = default;
+  /// The ground-truth pose: the operator sees where the robot really is.
+  virtual void command(double time, const Pose& truth, bool blocked, double* speed, double* turn_rate) = 0;
+};
+
 struct SimulatorOptions
 {
   uint64_t seed = 1;
@@ -95,7 +104,8 @@ public:
   void reset(const Pose& pose);
 
   /// Advances simulated time by `duration`, in physics steps, delivering sensor events when due.
-  void run(double duration, SensorSink* sink);
+  /// A controller, if given, sets the command before every step.
+  void run(double duration, SensorSink* sink, Controller* controller = nullptr);
 
   double time() const { return time_; }
   const Pose& truePose() const { return truth_; }

@@ -1,0 +1,69 @@
+/**
+ * @file dataset.h
+ * @brief The thesis dataset, built in-process: every locale explored N times by the simulated
+ * robot, each run's sonar, IR and bumper HIMM grids built in that run's map frame from odometry.
+ *
+ * The same core code as the nodes (simulator, exploration, HIMM models); no ROS message passing.
+ */
+#pragma once
+
+#include <functional>
+#include <string>
+#include <vector>
+
+#include "locale_core/himm_grid.h"
+#include "locale_core/locale_map_io.h"
+#include "locale_core/sensor_models.h"
+#include "locale_sim/exploration.h"
+#include "locale_sim/robot_description.h"
+#include "locale_sim/world.h"
+
+namespace locale_sim
+{
+struct DatasetOptions
+{
+  int runs = 10;                 ///< map sets per locale
+  uint64_t seed = 1;
+  int jobs = 2;                  ///< worker threads
+  std::vector<std::string> locales;  ///< empty: every locale of the world
+  ExplorationOptions exploration;
+  locale_core::HimmUpdateRules rules;
+  /// Grid placement in the map frame (y into the room): doors centred, rooms reaching 18 m in.
+  locale_core::GridGeometry door_grid{ 100, 100, 0.2, -10.0, -10.0 };
+  locale_core::GridGeometry room_grid{ 100, 100, 0.2, -10.0, -2.0 };
+};
+
+/// One run's record in the index.
+struct RunRecord
+{
+  std::string locale_id, locale_name, locale_type;
+  int run = 0;
+  uint64_t seed = 0;
+  double path_length = 0.0;  ///< m, ground truth
+  double duration = 0.0;     ///< s of simulated time
+  Pose map_error;            ///< the map frame's offset from the ideal locale frame (evaluation only)
+  std::string map_name;      ///< the saved maps' name (locale_map_io)
+  std::vector<int> cells_sensed;  ///< per sensor, in sensor order
+};
+
+/// The sensors of every run, in the order of the saved frames.
+const std::vector<std::string>& datasetSensors();
+
+/// Explores one locale once and returns its grids (not saved).
+std::vector<locale_core::SensorGrid> mapLocaleRun(const World& world, const RobotDescription& robot,
+                                                  const Locale& locale, int run, const DatasetOptions& options,
+                                                  RunRecord* record);
+
+/**
+ * @brief Builds every run, saves each run's maps under out_dir/<locale id>/ and writes
+ * out_dir/index.csv (atomically, last). `progress(done, total)` is called after each run.
+ * @throws std::runtime_error naming a locale that cannot be explored or a file that cannot be written.
+ */
+std::vector<RunRecord> buildDataset(const World& world, const RobotDescription& robot, const std::string& out_dir,
+                                    const DatasetOptions& options,
+                                    const std::function<void(int, int)>& progress = nullptr);
+
+/// The grid geometry a run of this locale type is built in.
+const locale_core::GridGeometry& gridFor(const Locale& locale, const DatasetOptions& options);
+
+}  // namespace locale_sim

@@ -1,0 +1,63 @@
+/**
+ * @file exploration.h
+ * @brief Scripted exploration of a locale: different starts, loops and speeds per run, and the
+ * run's map frame, which the robot takes from its own (imperfect) perception of the doorway.
+ */
+#pragma once
+
+#include <cstdint>
+#include <vector>
+
+#include "locale_sim/simulator.h"
+#include "locale_sim/world.h"
+
+namespace locale_sim
+{
+struct ExplorationOptions
+{
+  double map_offset_max = 0.5;                 ///< m: the map frame's origin is this far off the ideal, at most
+  double map_heading_max = 15.0 * M_PI / 180;  ///< rad: and its heading
+  double speed_min = 0.25, speed_max = 0.5;    ///< m/s, drawn per run
+  double clearance = 0.4;                      ///< m from the robot centre to any obstacle (doorways are 0.9 m)
+  double door_depth = 2.0;                     ///< m: door locales are mapped this far into the room
+  double max_duration = 300.0;                 ///< s: a run ends by then whatever happens
+};
+
+/// One run's plan: where it starts, the waypoints, its speeds and its map frame.
+struct ExplorationPlan
+{
+  Pose start;                  ///< world frame
+  std::vector<Vec2> waypoints; ///< world frame, driven in order
+  double speed = 0.35, turn_rate = 0.8;
+  Pose map_frame;              ///< world frame: the locale frame as this run perceived it
+  Pose map_error;              ///< the perturbation, in the locale frame (ground truth, for evaluation only)
+};
+
+/**
+ * @brief A deterministic plan for run `run` of a locale.
+ * @throws std::runtime_error if the locale leaves no collision-free waypoints.
+ */
+ExplorationPlan planExploration(const World& world, const Locale& locale, int run, uint64_t seed,
+                                const ExplorationOptions& options = ExplorationOptions());
+
+/// Drives a plan: turn towards the next waypoint, then go, correcting the heading on the way.
+class WaypointFollower : public Controller
+{
+public:
+  explicit WaypointFollower(const ExplorationPlan& plan, double max_duration = 300.0);
+  void command(double time, const Pose& truth, bool blocked, double* speed, double* turn_rate) override;
+  bool done() const { return done_; }
+  double pathLength() const { return path_length_; }
+
+private:
+  ExplorationPlan plan_;
+  double max_duration_;
+  size_t next_ = 0;
+  bool done_ = false;
+  double blocked_since_ = -1.0;
+  double path_length_ = 0.0;
+  Pose last_;
+  bool started_ = false;
+};
+
+}  // namespace locale_sim

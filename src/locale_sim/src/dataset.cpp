@@ -1,0 +1,226 @@
+#include "locale_sim/dataset.h"
+
+#include <unistd.h>
+
+#include <algorithm>
+#include <atomic>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <mutex>
+#include <sstream>
+#include <stdexcept>
+#include <thread>
+
+namespace locale_sim
+{
+namespace
+{
+locale_core::Pose2D toCore(const Pose& p)
+{
+  return { p.x, p.y, p.theta };
+}
+
+/// Places every reading in the run's map frame through the odometry, as the robot itself would.
+class HimmRecorder : public SensorSink
+{
+public:
+  HimmRecorder(const RobotDescription& robot, const Pose& map_frame, const locale_core::GridGeometry& geometry,
+               const locale_core::HimmUpdateRules& rules)
+    : robot_(robot)
+    , map_inverse_(map_frame.inverse())
+    , sonar_(rules)
+    , sonar_grid_(geometry)
+    , infrared_grid_(geometry)
+    , bumper_grid_(geometry)
+  {
+  }
+
+  void onMotion(double, const Pose& odometry, const Pose&, double, double) override { odometry_ = odometry; }
+
+  void onSonar(double, const std::vector<SonarReading>& readings) override
+  {
+    for (const auto& r : readings)
+    {
+      const Pose sensor = map_inverse_.compose(odometry_.compose(robot_.sonarMount(r.index)));
+      sonar_.insert(locale_core::RangeReading{ toCore(sensor), r.range, robot_.sonar.max_range }, &sonar_grid_);
+    }
+  }
+
+  void onInfrared(double, const std::vector<InfraredReading>& readings) override
+  {
+    for (const auto& r : readings)
+    {
+      const Pose sensor = map_inverse_.compose(odometry_.compose(robot_.infraredMount(r.index)));
+      infrared_.insert(locale_core::ProximityReading{ toCore(sensor), r.detected, robot_.infrared.min_range,
+                                                      robot_.infrared.max_range },
+                       &infrared_grid_);
+    }
+  }
+
+  void onBumpers(double, const std::vector<BumperReading>& readings) override
+  {
+    for (const auto& r : readings)
+    {
+      const Pose contact = map_inverse_.compose(odometry_.compose(robot_.bumperMount(r.index)));
+      bumper_.insert(locale_core::ContactReading{ toCore(contact), r.contact }, &bumper_grid_);
+    }
+  }
+
+  std::vector<locale_core::SensorGrid> grids() const
+  {
+    return { { "sonar", sonar_grid_ }, { "infrared", infrared_grid_ }, { "bumper", bumper_grid_ } };
+  }
+
+private:
+  const RobotDescription& robot_;
+  Pose map_inverse_, odometry_;
+  locale_core::SonarModel sonar_;
+  locale_core::InfraredModel infrared_;
+  locale_core::BumperModel bumper_;
+  locale_core::HimmGrid sonar_grid_, infrared_grid_, bumper_grid_;
+};
+
+std::string csvField(const std::string& s)
+{
+  return s.find_first_of(",\"") == std::string::npos ? s : "\"" + s + "\"";
+}
+}  // namespace
+
+const std::vector<std::string>& datasetSensors()
+{
+  static const std::vector<std::string> sensors{ "sonar", "infrared", "bumper" };
+  return sensors;
+}
+
+const locale_core::GridGeometry& gridFor(const Locale& locale, const DatasetOptions& options)
+{
+  return locale.type == LocaleType::kDoor ? options.door_grid : options.room_grid;
+}
+
+std::vector<locale_core::SensorGrid> mapLocaleRun(const World& world, const RobotDescription& robot,
+                                                  const Locale& locale, int run, const DatasetOptions& options,
+                                                  RunRecord* record)
+{
+  const ExplorationPlan plan = planExploration(world, locale, run, options.seed, options.exploration);
+  SimulatorOptions sim_options;
+  const auto& all = world.locales();
+  const auto position = std::find_if(all.begin(), all.end(), [&](const Locale& l) { return l.id == locale.id; });
+  if (position == all.end())
+    throw std::invalid_argument("locale '" + locale.id + "' is not a locale of world '" + world.name + "'");
+  sim_options.seed = options.seed * 1000003u + static_cast<uint64_t>(run) * 7919u +
+                     static_cast<uint64_t>(position - all.begin());
+  sim_options.cameras = false;  // vision maps come with the motion-vision mapper
+  Simulator sim(world, robot, plan.start, sim_options);
+  WaypointFollower follower(plan, options.exploration.max_duration);
+  HimmRecorder recorder(robot, plan.map_frame, gridFor(locale, options), options.rules);
+  while (!follower.done())
+    sim.run(1.0, &recorder, &follower);
+
+  record->locale_id = locale.id;
+  record->locale_name = locale.name;
+  record->locale_type = locale.type == LocaleType::kDoor ? "door" : "room";
+  record->run = run;
+  record->seed = sim_options.seed;
+  record->path_length = follower.pathLength();
+  record->duration = sim.time();
+  record->map_error = plan.map_error;
+  record->map_name = locale.id + "_run" + (run < 10 ? "0" : "") + std::to_string(run);
+  auto grids = recorder.grids();
+  record->cells_sensed.clear();
+  for (const auto& g : grids)
+    record->cells_sensed.push_back(g.grid.countSensed());
+  return grids;
+}
+
+std::vector<RunRecord> buildDataset(const World& world, const RobotDescription& robot, const std::string& out_dir,
+                                    const DatasetOptions& options, const std::function<void(int, int)>& progress)
+{
+  if (options.runs < 1 || options.jobs < 1)
+    throw std::invalid_argument("runs and jobs must be >= 1");
+  std::vector<const Locale*> locales;
+  if (options.locales.empty())
+    for (const Locale& l : world.locales())
+      locales.push_back(&l);
+  else
+    for (const std::string& id : options.locales)
+      locales.push_back(&world.locale(id));  // throws for an unknown locale, naming it
+
+  struct Job
+  {
+    const Locale* locale;
+    int run;
+  };
+  std::vector<Job> jobs;
+  for (const Locale* l : locales)
+    for (int r = 0; r < options.runs; ++r)
+      jobs.push_back({ l, r });
+  std::vector<RunRecord> records(jobs.size());
+  std::atomic<size_t> next{ 0 };
+  std::atomic<int> done{ 0 };
+  std::mutex error_mutex, progress_mutex;
+  std::string error;
+
+  auto worker = [&] {
+    for (size_t j; (j = next++) < jobs.size();)
+    {
+      try
+      {
+        const auto grids = mapLocaleRun(world, robot, *jobs[j].locale, jobs[j].run, options, &records[j]);
+        locale_core::saveLocaleMaps(out_dir + "/" + jobs[j].locale->id, records[j].map_name, grids);
+      }
+      catch (const std::exception& e)
+      {
+        std::lock_guard<std::mutex> lock(error_mutex);
+        if (error.empty())
+          error = e.what();
+        next = jobs.size();  // stop the others early
+      }
+      const int finished = ++done;
+      if (progress)
+      {
+        std::lock_guard<std::mutex> lock(progress_mutex);
+        progress(finished, static_cast<int>(jobs.size()));
+      }
+    }
+  };
+  std::vector<std::thread> threads;
+  for (int t = 0; t < std::min<int>(options.jobs, static_cast<int>(jobs.size())); ++t)
+    threads.emplace_back(worker);
+  for (auto& t : threads)
+    t.join();
+  if (!error.empty())
+    throw std::runtime_error(error);
+
+  // The index, written last and atomically: a crashed build leaves no index pointing at missing maps.
+  std::ostringstream csv;
+  csv << "locale_id,locale_name,locale_type,run,seed,path_length_m,duration_s,map_error_x_m,map_error_y_m,"
+         "map_error_yaw_deg,map_name";
+  for (const std::string& s : datasetSensors())
+    csv << ",cells_" << s;
+  csv << "\n";
+  for (const RunRecord& r : records)
+  {
+    char numbers[256];
+    std::snprintf(numbers, sizeof(numbers), "%d,%llu,%.3f,%.2f,%.4f,%.4f,%.3f", r.run,
+                  static_cast<unsigned long long>(r.seed), r.path_length, r.duration, r.map_error.x, r.map_error.y,
+                  r.map_error.theta * 180.0 / M_PI);
+    csv << csvField(r.locale_id) << "," << csvField(r.locale_name) << "," << r.locale_type << "," << numbers << ","
+        << r.locale_id << "/" << r.map_name;
+    for (int c : r.cells_sensed)
+      csv << "," << c;
+    csv << "\n";
+  }
+  const std::string index = out_dir + "/index.csv";
+  const std::string tmp = index + ".partial-" + std::to_string(::getpid());
+  {
+    std::ofstream f(tmp);
+    f << csv.str();
+    if (!f)
+      throw std::runtime_error("cannot write " + index);
+  }
+  std::filesystem::rename(tmp, index);
+  return records;
+}
+
+}  // namespace locale_sim

@@ -1,0 +1,114 @@
+// build_dataset: the thesis dataset (every locale explored N times) as HIMM map files plus an index.
+#include <chrono>
+#include <cstdio>
+#include <cstdlib>
+#include <cstring>
+#include <string>
+
+#include "locale_sim/dataset.h"
+#include "locale_sim/world_io.h"
+
+namespace
+{
+void usage()
+{
+  std::fprintf(stderr,
+               "usage: build_dataset --world WORLD.yaml --robot ROBOT.yaml --out DIR [--runs N] [--seed S] [--jobs J]\n"
+               "                     [--locales id,id,...]\n");
+}
+}  // namespace
+
+int main(int argc, char** argv)
+{
+  std::string world_path, robot_path, out_dir;
+  locale_sim::DatasetOptions options;
+  for (int i = 1; i < argc; ++i)
+  {
+    const std::string arg = argv[i];
+    auto value = [&]() -> std::string {
+      if (i + 1 >= argc)
+      {
+        std::fprintf(stderr, "build_dataset: %s needs a value\n", arg.c_str());
+        std::exit(2);
+      }
+      return argv[++i];
+    };
+    auto number = [&](const std::string& text) {
+      char* end = nullptr;
+      const long v = std::strtol(text.c_str(), &end, 10);
+      if (end == text.c_str() || *end != '\0' || v < 0)
+      {
+        std::fprintf(stderr, "build_dataset: %s wants a non-negative integer, got '%s'\n", arg.c_str(), text.c_str());
+        std::exit(2);
+      }
+      return v;
+    };
+    if (arg == "--world")
+      world_path = value();
+    else if (arg == "--robot")
+      robot_path = value();
+    else if (arg == "--out")
+      out_dir = value();
+    else if (arg == "--runs")
+      options.runs = static_cast<int>(number(value()));
+    else if (arg == "--seed")
+      options.seed = static_cast<uint64_t>(number(value()));
+    else if (arg == "--jobs")
+      options.jobs = static_cast<int>(number(value()));
+    else if (arg == "--locales")
+    {
+      const std::string list = value();
+      size_t start = 0;
+      while (start <= list.size())
+      {
+        const size_t comma = list.find(',', start);
+        const std::string id = list.substr(start, comma == std::string::npos ? std::string::npos : comma - start);
+        if (!id.empty())
+          options.locales.push_back(id);
+        if (comma == std::string::npos)
+          break;
+        start = comma + 1;
+      }
+    }
+    else
+    {
+      usage();
+      return 2;
+    }
+  }
+  if (world_path.empty() || robot_path.empty() || out_dir.empty())
+  {
+    usage();
+    return 2;
+  }
+  try
+  {
+    const locale_sim::World world = locale_sim::loadWorld(world_path);
+    const locale_sim::RobotDescription robot = locale_sim::loadRobotDescription(robot_path);
+    const auto t0 = std::chrono::steady_clock::now();
+    auto elapsed = [&] { return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count(); };
+    const auto records = locale_sim::buildDataset(world, robot, out_dir, options, [&](int done, int total) {
+      const int width = 40, filled = width * done / total;
+      std::fprintf(stderr, "\r[%.*s%*s] %d/%d runs, %.1f s", filled, "########################################",
+                   width - filled, "", done, total, elapsed());
+      std::fflush(stderr);
+    });
+    double path = 0.0, duration = 0.0;
+    for (const auto& r : records)
+    {
+      path += r.path_length;
+      duration += r.duration;
+    }
+    std::fprintf(stderr, "\n");
+    std::printf("build_dataset: %zu map sets of %zu locales in %.1f s (%.0f m driven, %.0f s simulated, %.0fx real "
+                "time); index: %s/index.csv\n",
+                records.size(), records.size() / options.runs, elapsed(), path, duration, duration / elapsed(),
+                out_dir.c_str());
+  }
+  catch (const std::exception& e)
+  {
+    std::fprintf(stderr, "\nbuild_dataset: %s\n", e.what());
+    return 1;
+  }
+  return 0;
+}
