@@ -10,7 +10,7 @@ CMAKE_ARGS := -DCMAKE_BUILD_TYPE=Release -DPYTHON_EXECUTABLE=/usr/bin/python3
 # devel/setup.bash is not `set -u` safe; source it in a plain shell.
 IN_WS     := cd $(WS) && source devel/setup.bash &&
 
-.PHONY: all deps build tests test demo bench clean
+.PHONY: all deps build tests test demo dataset bench clean
 
 all: build
 
@@ -39,6 +39,19 @@ demo: build
 	@$(IN_WS) roslaunch $(CURDIR)/launch/demo_mapping.launch out_dir:=$(OUT) > $(OUT)/demo.log 2>&1 || true
 	@if [ -f $(OUT)/demo_summary.txt ] && [ -f $(OUT)/demo_room.yaml ]; then cat $(OUT)/demo_summary.txt; \
 	 else tail -n 30 $(OUT)/demo.log; echo "demo: no maps were saved under $(OUT)"; exit 1; fi
+
+# The thesis dataset: 10 rooms x 10 maps and 10 doors x 10 maps of the default world, plus out/dataset/index.csv.
+# Built next to the old one and swapped in at the end, so an interrupted build loses nothing.
+WORLD ?= $(CURDIR)/maps/eb_floor3.world.yaml
+ROBOT ?= $(CURDIR)/src/locale_sim/config/rome.yaml
+RUNS  ?= 10
+SEED  ?= 1
+dataset: build
+	@mkdir -p $(OUT) && rm -rf $(OUT)/dataset.partial
+	@$(WS)/devel/lib/locale_sim/build_dataset --world $(WORLD) --robot $(ROBOT) --runs $(RUNS) --seed $(SEED) \
+	  --jobs $(JOBS) --out $(OUT)/dataset.partial
+	@rm -rf $(OUT)/dataset.old && { [ ! -d $(OUT)/dataset ] || mv $(OUT)/dataset $(OUT)/dataset.old; } && \
+	  mv $(OUT)/dataset.partial $(OUT)/dataset && rm -rf $(OUT)/dataset.old
 
 bench: build
 	@mkdir -p $(OUT)

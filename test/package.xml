@@ -14,6 +14,8 @@
   <test_depend>rospy</test_depend>
   <test_depend>locale_mapping</test_depend>
   <test_depend>locale_msgs</test_depend>
+  <test_depend>locale_sim</test_depend>
+  <test_depend>locale_sim_ros</test_depend>
   <test_depend>tf2_ros</test_depend>
   <test_depend>python3-yaml</test_depend>
   <test_depend>python3-pil</test_depend>

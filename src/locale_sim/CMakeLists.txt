@@ -45,6 +45,7 @@ if(CATKIN_ENABLE_TESTING)
     test/test_world.cpp
     test/test_sensors.cpp
     test/test_motion.cpp
+    test/test_dataset.cpp
     WORKING_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR}/test)
   target_link_libraries(locale_sim_tests locale_sim ${GTEST_MAIN_LIBRARIES})
   target_compile_definitions(locale_sim_tests PRIVATE

@@ -43,7 +43,10 @@ public:
     for (const auto& r : readings)
     {
       const Pose sensor = map_inverse_.compose(odometry_.compose(robot_.sonarMount(r.index)));
-      sonar_.insert(locale_core::RangeReading{ toCore(sensor), r.range, robot_.sonar.max_range }, &sonar_grid_);
+      // As a sensor_msgs/Range carries them: float, so the node path gives the same cells.
+      sonar_.insert(locale_core::RangeReading{ toCore(sensor), static_cast<float>(r.range),
+                                               static_cast<float>(robot_.sonar.max_range) },
+                    &sonar_grid_);
     }
   }
 
@@ -52,8 +55,9 @@ public:
     for (const auto& r : readings)
     {
       const Pose sensor = map_inverse_.compose(odometry_.compose(robot_.infraredMount(r.index)));
-      infrared_.insert(locale_core::ProximityReading{ toCore(sensor), r.detected, robot_.infrared.min_range,
-                                                      robot_.infrared.max_range },
+      infrared_.insert(locale_core::ProximityReading{ toCore(sensor), r.detected,
+                                                      static_cast<float>(robot_.infrared.min_range),
+                                                      static_cast<float>(robot_.infrared.max_range) },
                        &infrared_grid_);
     }
   }
@@ -93,6 +97,15 @@ const std::vector<std::string>& datasetSensors()
   return sensors;
 }
 
+uint64_t simulatorSeed(const World& world, const Locale& locale, int run, uint64_t dataset_seed)
+{
+  const auto& all = world.locales();
+  const auto position = std::find_if(all.begin(), all.end(), [&](const Locale& l) { return l.id == locale.id; });
+  if (position == all.end())
+    throw std::invalid_argument("locale '" + locale.id + "' is not a locale of world '" + world.name + "'");
+  return dataset_seed * 1000003u + static_cast<uint64_t>(run) * 7919u + static_cast<uint64_t>(position - all.begin());
+}
+
 const locale_core::GridGeometry& gridFor(const Locale& locale, const DatasetOptions& options)
 {
   return locale.type == LocaleType::kDoor ? options.door_grid : options.room_grid;
@@ -104,16 +117,12 @@ std::vector<locale_core::SensorGrid> mapLocaleRun(const World& world, const Robo
 {
   const ExplorationPlan plan = planExploration(world, locale, run, options.seed, options.exploration);
   SimulatorOptions sim_options;
-  const auto& all = world.locales();
-  const auto position = std::find_if(all.begin(), all.end(), [&](const Locale& l) { return l.id == locale.id; });
-  if (position == all.end())
-    throw std::invalid_argument("locale '" + locale.id + "' is not a locale of world '" + world.name + "'");
-  sim_options.seed = options.seed * 1000003u + static_cast<uint64_t>(run) * 7919u +
-                     static_cast<uint64_t>(position - all.begin());
+  sim_options.seed = simulatorSeed(world, locale, run, options.seed);
   sim_options.cameras = false;  // vision maps come with the motion-vision mapper
   Simulator sim(world, robot, plan.start, sim_options);
   WaypointFollower follower(plan, options.exploration.max_duration);
   HimmRecorder recorder(robot, plan.map_frame, gridFor(locale, options), options.rules);
+  // Whole seconds until the follower is done: the run ends at follower.runEnd().
   while (!follower.done())
     sim.run(1.0, &recorder, &follower);
 

@@ -281,9 +281,12 @@ void WaypointFollower::command(double time, const Pose& truth, bool blocked, dou
     path_length_ += (truth.position() - last_.position()).norm();
   started_ = true;
   last_ = truth;
-  if (done_ || time > max_duration_)
+  if (done_)
+    return;
+  if (time > max_duration_)
   {
     done_ = true;
+    done_time_ = time;
     return;
   }
   // A waypoint the robot cannot reach (pressed against something for 2 s) is given up.
@@ -304,6 +307,7 @@ void WaypointFollower::command(double time, const Pose& truth, bool blocked, dou
   if (next_ >= plan_.waypoints.size())
   {
     done_ = true;
+    done_time_ = time;
     return;
   }
   const Vec2 to = plan_.waypoints[next_] - truth.position();

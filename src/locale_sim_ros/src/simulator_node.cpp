@@ -6,8 +6,10 @@
 #include <sensor_msgs/Image.h>
 #include <sensor_msgs/Range.h>
 #include <tf2/LinearMath/Quaternion.h>
+#include <std_msgs/Bool.h>
 #include <visualization_msgs/MarkerArray.h>
 
+#include <algorithm>
 #include <chrono>
 #include <limits>
 #include <stdexcept>
@@ -15,6 +17,7 @@
 
 #include <locale_msgs/BumperState.h>
 
+#include "locale_sim/dataset.h"
 #include "locale_sim/world_io.h"
 
 namespace locale_sim_ros
@@ -78,6 +81,11 @@ SimulatorParameters SimulatorParameters::read(const ros::NodeHandle& nh)
   nh.param<std::string>("world_frame", p.world_frame, p.world_frame);
   nh.param<std::string>("odom_frame", p.odom_frame, p.odom_frame);
   nh.param<std::string>("base_frame", p.base_frame, p.base_frame);
+  nh.param<std::string>("explore_locale", p.explore_locale, "");
+  nh.param("explore_run", p.explore_run, 0);
+  if (p.explore_run < 0)
+    throw std::invalid_argument("parameter " + nh.resolveName("explore_run") + " must be >= 0");
+  nh.param<std::string>("map_frame", p.map_frame, p.map_frame);
   return p;
 }
 
@@ -97,6 +105,19 @@ SimulatorNode::SimulatorNode(const ros::NodeHandle& nh, const ros::NodeHandle& p
   options.seed = params_.seed;
   options.physics_step = params_.physics_step;
   options.cameras = params_.cameras;
+  if (!params_.explore_locale.empty())
+  {
+    // The dataset's run: its plan, its simulator seed, no cameras (as build_dataset).
+    const locale_sim::Locale& locale = world_->locale(params_.explore_locale);
+    const locale_sim::DatasetOptions dataset;
+    const locale_sim::ExplorationPlan plan =
+        locale_sim::planExploration(*world_, locale, params_.explore_run, params_.seed, dataset.exploration);
+    options.seed = locale_sim::simulatorSeed(*world_, locale, params_.explore_run, params_.seed);
+    options.cameras = false;
+    start = plan.start;
+    map_frame_ = plan.map_frame;
+    explorer_ = std::make_unique<locale_sim::WaypointFollower>(plan, dataset.exploration.max_duration);
+  }
   sim_ = std::make_unique<locale_sim::Simulator>(*world_, robot_, start, options);
   odom_origin_inverse_ = start.inverse();
 
@@ -104,6 +125,7 @@ SimulatorNode::SimulatorNode(const ros::NodeHandle& nh, const ros::NodeHandle& p
   odom_pub_ = nh_.advertise<nav_msgs::Odometry>("odom", 50);
   truth_pub_ = nh_.advertise<nav_msgs::Odometry>("ground_truth", 50);
   markers_pub_ = nh_.advertise<visualization_msgs::MarkerArray>("world_markers", 1, true);
+  done_pub_ = private_nh_.advertise<std_msgs::Bool>("exploration_done", 1, true);
   for (int k = 0; k < robot_.sonar.count; ++k)
     sonar_pubs_.push_back(nh_.advertise<sensor_msgs::Range>("sonar/" + std::to_string(k), 50));
   for (int k = 0; k < robot_.infrared.count; ++k)
@@ -156,6 +178,8 @@ void SimulatorNode::publishStaticFrames()
   }
   if (params_.publish_world_to_odom)
     frames.push_back(transform(params_.world_frame, params_.odom_frame, now, odom_origin_inverse_.inverse()));
+  if (explorer_)  // the run's map frame where the robot's odometry puts it
+    frames.push_back(transform(params_.odom_frame, params_.map_frame, now, odom_origin_inverse_.compose(map_frame_)));
   static_tf_.sendTransform(frames);
 }
 
@@ -216,12 +240,38 @@ void SimulatorNode::publishWorldMarkers()
   markers_pub_.publish(markers);
 }
 
+bool SimulatorNode::waitForSubscribers(double timeout)
+{
+  const auto deadline = std::chrono::steady_clock::now() + std::chrono::duration<double>(timeout);
+  auto all_connected = [](const std::vector<ros::Publisher>& pubs) {
+    return std::all_of(pubs.begin(), pubs.end(), [](const ros::Publisher& p) { return p.getNumSubscribers() > 0; });
+  };
+  while (ros::ok() && std::chrono::steady_clock::now() < deadline)
+  {
+    if (all_connected(sonar_pubs_) && all_connected(infrared_pubs_) && all_connected(bumper_pubs_))
+      return true;
+    rosgraph_msgs::Clock clock;
+    clock.clock = stamp(0.0);
+    clock_pub_.publish(clock);
+    std::this_thread::sleep_for(std::chrono::milliseconds(50));
+  }
+  return false;
+}
+
 void SimulatorNode::spin()
 {
   // The simulator is the clock: it paces itself against wall time, never against ros::Time.
   const double chunk = 0.05;  // s of simulated time per step of the loop
   ros::AsyncSpinner spinner(1);
   spinner.start();
+  if (explorer_)
+  {
+    // A scripted run must not lose its first readings: start once a mapper listens to every sensor.
+    if (!waitForSubscribers(60.0))
+      ROS_WARN("[rome_simulator] exploring although not every sensor topic has a subscriber after 60 s");
+    std::this_thread::sleep_for(std::chrono::seconds(1));  // let the static tf reach the listeners
+    ROS_INFO("[rome_simulator] exploring %s, run %d", params_.explore_locale.c_str(), params_.explore_run);
+  }
   auto wall_start = std::chrono::steady_clock::now();
   double sim_start = 0.0;
   {
@@ -234,10 +284,31 @@ void SimulatorNode::spin()
     double now;
     {
       std::lock_guard<std::mutex> lock(mutex_);
-      if (sim_->time() - last_cmd_time_ > params_.cmd_timeout)
-        sim_->setCommand(0.0, 0.0);
-      sim_->run(chunk, this);
-      now = sim_->time();
+      if (explorer_)
+      {
+        // As build_dataset: sense until the whole second after the follower is done, then stand
+        // still and silent while the clock goes on, so listeners process what they have.
+        if (!explorer_->done() || sim_->time() < explorer_->runEnd() - 1e-6)
+          sim_->run(chunk, this, explorer_.get());
+        else
+          idle_time_ += chunk;
+        if (explorer_->done() && !announced_done_ && sim_->time() >= explorer_->runEnd() - 1e-6)
+        {
+          announced_done_ = true;
+          std_msgs::Bool done;
+          done.data = true;
+          done_pub_.publish(done);
+          ROS_INFO("[rome_simulator] exploration done at %.1f s, %.1f m driven", sim_->time(),
+                   explorer_->pathLength());
+        }
+      }
+      else
+      {
+        if (sim_->time() - last_cmd_time_ > params_.cmd_timeout)
+          sim_->setCommand(0.0, 0.0);
+        sim_->run(chunk, this);
+      }
+      now = sim_->time() + idle_time_;
     }
     rosgraph_msgs::Clock clock;
     clock.clock = stamp(now);
@@ -363,6 +434,11 @@ void SimulatorNode::onCamera(double time, const locale_sim::CameraImage& image)
 
 void SimulatorNode::onCmdVel(const geometry_msgs::Twist::ConstPtr& msg)
 {
+  if (explorer_)
+  {
+    ROS_WARN_THROTTLE(10.0, "[rome_simulator] ignoring cmd_vel: the robot follows a scripted exploration");
+    return;
+  }
   if (!std::isfinite(msg->linear.x) || !std::isfinite(msg->angular.z))
   {
     ROS_WARN_THROTTLE(5.0, "[rome_simulator] ignored a cmd_vel with a non-finite velocity");

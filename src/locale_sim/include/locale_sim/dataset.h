@@ -63,6 +63,10 @@ std::vector<RunRecord> buildDataset(const World& world, const RobotDescription& 
                                     const DatasetOptions& options,
                                     const std::function<void(int, int)>& progress = nullptr);
 
+/// The simulator's noise seed for one run; the simulator node's exploration mode uses it too.
+/// @throws std::invalid_argument if the locale is not one of the world's.
+uint64_t simulatorSeed(const World& world, const Locale& locale, int run, uint64_t dataset_seed);
+
 /// The grid geometry a run of this locale type is built in.
 const locale_core::GridGeometry& gridFor(const Locale& locale, const DatasetOptions& options);
 

@@ -47,6 +47,9 @@ public:
   explicit WaypointFollower(const ExplorationPlan& plan, double max_duration = 300.0);
   void command(double time, const Pose& truth, bool blocked, double* speed, double* turn_rate) override;
   bool done() const { return done_; }
+  /// When it finished; a run's sensing ends at the next whole second after it (see runEnd()).
+  double doneTime() const { return done_time_; }
+  double runEnd() const { return std::floor(done_time_) + 1.0; }
   double pathLength() const { return path_length_; }
 
 private:
@@ -54,6 +57,7 @@ private:
   double max_duration_;
   size_t next_ = 0;
   bool done_ = false;
+  double done_time_ = 0.0;
   double blocked_since_ = -1.0;
   double path_length_ = 0.0;
   Pose last_;

@@ -19,6 +19,7 @@
 #include <locale_msgs/ConfigureSensors.h>
 #include <locale_msgs/SetDoor.h>
 
+#include "locale_sim/exploration.h"
 #include "locale_sim/simulator.h"
 #include "locale_sim/world.h"
 
@@ -39,6 +40,11 @@ struct SimulatorParameters
   bool cameras = true;
   bool publish_world_to_odom = true;
   std::string world_frame = "world", odom_frame = "odom", base_frame = "base_link";
+  /// Exploration mode: drive run `explore_run` of this locale exactly as build_dataset does
+  /// (seed = the dataset seed), publishing its map frame as tf odom -> map_frame.
+  std::string explore_locale;
+  int explore_run = 0;
+  std::string map_frame = "locale_map";
 
   /// @throws std::invalid_argument naming the parameter.
   static SimulatorParameters read(const ros::NodeHandle& private_nh);
@@ -82,7 +88,13 @@ private:
   double last_odom_publish_ = -1e9;
   locale_sim::Pose odom_origin_inverse_;  // odometry is published relative to where it started
 
-  ros::Publisher clock_pub_, odom_pub_, truth_pub_, markers_pub_;
+  std::unique_ptr<locale_sim::WaypointFollower> explorer_;
+  locale_sim::Pose map_frame_;  // exploration mode: the run's map frame, in the world
+  double idle_time_ = 0.0;      // clock time after the run ended, when the simulator stands still
+  bool announced_done_ = false;
+  bool waitForSubscribers(double timeout);
+
+  ros::Publisher clock_pub_, odom_pub_, truth_pub_, markers_pub_, done_pub_;
   std::vector<ros::Publisher> sonar_pubs_, infrared_pubs_, bumper_pubs_, image_pubs_, info_pubs_;
   ros::Subscriber cmd_sub_;
   ros::ServiceServer reset_srv_, sensors_srv_, door_srv_;

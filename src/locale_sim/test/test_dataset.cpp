@@ -1,0 +1,106 @@
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+#include <set>
+#include <unistd.h>
+
+#include "locale_sim/dataset.h"
+#include "locale_sim/world_io.h"
+
+using namespace locale_sim;
+
+namespace
+{
+const World& floor3()
+{
+  static const World world = loadWorld(std::string(LOCALE_SIM_MAPS) + "/eb_floor3.world.yaml");
+  return world;
+}
+}  // namespace
+
+TEST(Exploration, EveryLocaleOfTheDefaultWorldIsExploredWithinItsRegion)
+{
+  const RobotDescription robot;
+  DatasetOptions options;
+  for (const Locale& locale : floor3().locales())
+  {
+    const ExplorationPlan plan = planExploration(floor3(), locale, 0, 1, options.exploration);
+    EXPECT_GE(plan.waypoints.size(), 2u) << locale.id;
+    const double limit = locale.type == LocaleType::kDoor ? locale.radius + 0.6 : 0.0;
+    for (const Vec2& p : plan.waypoints)
+    {
+      if (locale.type == LocaleType::kDoor)
+        EXPECT_LE((p - locale.frame.position()).norm(), limit) << locale.id;
+      else
+        EXPECT_TRUE(locale.contains(p)) << locale.id << " (" << p.x << ", " << p.y << ")";
+    }
+    EXPECT_LE(std::hypot(plan.map_error.x, plan.map_error.y), options.exploration.map_offset_max + 1e-12);
+    EXPECT_LE(std::abs(plan.map_error.theta), options.exploration.map_heading_max + 1e-12);
+    RunRecord record;
+    const auto grids = mapLocaleRun(floor3(), robot, locale, 0, options, &record);
+    ASSERT_EQ(grids.size(), datasetSensors().size());
+    EXPECT_GT(record.path_length, locale.type == LocaleType::kDoor ? 3.0 : 4.0) << locale.id;
+    EXPECT_GT(record.cells_sensed[0], 300) << locale.id << ": the sonar grid grew";
+    EXPECT_GT(record.cells_sensed[1], 30) << locale.id << ": the IR grid grew";
+  }
+}
+
+TEST(Exploration, RunsDifferAndAreDeterministicBySeed)
+{
+  const Locale& room = floor3().locale("room_eb330");
+  DatasetOptions options;
+  const RobotDescription robot;
+  RunRecord r0, r0_again, r1, other_seed;
+  const auto a = mapLocaleRun(floor3(), robot, room, 0, options, &r0);
+  const auto b = mapLocaleRun(floor3(), robot, room, 0, options, &r0_again);
+  const auto c = mapLocaleRun(floor3(), robot, room, 1, options, &r1);
+  options.seed = 2;
+  const auto d = mapLocaleRun(floor3(), robot, room, 0, options, &other_seed);
+  for (size_t k = 0; k < a.size(); ++k)
+    EXPECT_TRUE(a[k].grid == b[k].grid) << a[k].sensor;
+  EXPECT_FALSE(a[0].grid == c[0].grid) << "another run, another path";
+  EXPECT_FALSE(a[0].grid == d[0].grid) << "another seed, another dataset";
+  EXPECT_NE(r0.map_error.x, r1.map_error.x);
+  EXPECT_DOUBLE_EQ(r0.path_length, r0_again.path_length);
+}
+
+TEST(Dataset, WritesMapsAndAnIndex)
+{
+  const auto dir = std::filesystem::temp_directory_path() / ("locale_sim_dataset_" + std::to_string(::getpid()));
+  DatasetOptions options;
+  options.runs = 2;
+  options.locales = { "door_d312", "room_eb312" };
+  int calls = 0;
+  const auto records = buildDataset(floor3(), RobotDescription(), dir.string(), options, [&](int done, int total) {
+    ++calls;
+    EXPECT_LE(done, total);
+  });
+  EXPECT_EQ(records.size(), 4u);
+  EXPECT_EQ(calls, 4);
+  std::ifstream index(dir / "index.csv");
+  std::string header, line;
+  std::getline(index, header);
+  EXPECT_EQ(header.rfind("locale_id,locale_name,locale_type,run,seed,path_length_m", 0), 0u);
+  int rows = 0;
+  std::set<std::string> names;
+  while (std::getline(index, line))
+  {
+    ++rows;
+    const std::string map = line.substr(0, line.find(','));
+    names.insert(map);
+  }
+  EXPECT_EQ(rows, 4);
+  EXPECT_EQ(names, (std::set<std::string>{ "door_d312", "room_eb312" }));
+  const auto loaded = locale_core::loadLocaleMaps((dir / "room_eb312").string(), "room_eb312_run01");
+  ASSERT_EQ(loaded.size(), 3u);
+  EXPECT_EQ(loaded[0].grid.countSensed(), records[3].cells_sensed[0]);
+  EXPECT_THROW(
+      {
+        DatasetOptions bad = options;
+        bad.locales = { "room_nowhere" };
+        buildDataset(floor3(), RobotDescription(), dir.string(), bad);
+      },
+      std::out_of_range);
+  std::filesystem::remove_all(dir);
+}

@@ -1,0 +1,68 @@
+#!/usr/bin/python3
+"""rostest: the same run through the ROS nodes and through build_dataset gives the same maps."""
+
+import os
+import shutil
+import subprocess
+import tempfile
+import time
+import unittest
+
+import numpy as np
+import roslib.packages
+import rospy
+import rostest
+from PIL import Image
+from locale_msgs.msg import MapperStatus
+from locale_msgs.srv import SaveLocaleMaps
+from std_msgs.msg import Bool
+
+
+def frames(path):
+    image = Image.open(path)
+    out = []
+    for k in range(image.n_frames):
+        image.seek(k)
+        out.append(np.array(image))
+    return out
+
+
+class SimNodeMatchesDataset(unittest.TestCase):
+    def test_same_maps(self):
+        rospy.init_node("sim_node_matches_dataset_check")
+        locale, run, seed = rospy.get_param("~locale"), rospy.get_param("~run"), rospy.get_param("~seed")
+        used, done = [], []
+        rospy.Subscriber("/himm_mapper/status", MapperStatus,
+                         lambda m: used.append(sum(s.readings_used for s in m.sensors)))
+        rospy.Subscriber("/rome_simulator/exploration_done", Bool, lambda m: done.append(m.data))
+        deadline = time.time() + 200
+        while time.time() < deadline and not done:
+            time.sleep(0.2)
+        self.assertTrue(done, "the exploration did not finish")
+        # Wait until the mapper has inserted everything (its count stops changing).
+        while time.time() < deadline and (len(used) < 3 or used[-1] != used[-3] or used[-1] == 0):
+            time.sleep(0.5)
+        rospy.wait_for_service("/himm_mapper/save_locale_maps", timeout=10)
+        saved = rospy.ServiceProxy("/himm_mapper/save_locale_maps", SaveLocaleMaps)("node_run")
+        self.assertTrue(saved.success, saved.message)
+
+        out = tempfile.mkdtemp(prefix="sim_node_matches_dataset_")
+        try:
+            tool = roslib.packages.find_node("locale_sim", "build_dataset")[0]
+            subprocess.run([tool, "--world", rospy.get_param("~world"), "--robot", rospy.get_param("~robot_description"),
+                            "--out", out, "--runs", str(run + 1), "--seed", str(seed), "--jobs", "1",
+                            "--locales", locale], check=True, capture_output=True)
+            node_frames = frames(os.path.join(os.path.dirname(saved.files[-1]), "node_run.tiff"))
+            dataset_frames = frames(os.path.join(out, locale, "%s_run%02d.tiff" % (locale, run)))
+            self.assertEqual(len(node_frames), len(dataset_frames))
+            for name, a, b in zip(("sonar", "infrared", "bumper"), node_frames, dataset_frames):
+                differing = int((a != b).sum())
+                self.assertGreater(int((b > 0).sum()) if name != "bumper" else 1, 0)
+                self.assertEqual(differing, 0, "%s: %d of %d cells differ (node %d sensed, dataset %d sensed)" % (
+                    name, differing, a.size, int((a > 0).sum()), int((b > 0).sum())))
+        finally:
+            shutil.rmtree(out, ignore_errors=True)
+
+
+if __name__ == "__main__":
+    rostest.rosrun("locale_integration_tests", "sim_node_matches_dataset", SimNodeMatchesDataset)
