@@ -5,6 +5,7 @@ project(locale_sim)
 find_package(catkin REQUIRED COMPONENTS locale_core)
 find_package(OpenCV 4 REQUIRED COMPONENTS core imgproc imgcodecs)
 find_package(yaml-cpp REQUIRED)
+find_package(mrpt-maps REQUIRED)
 
 catkin_package(
   INCLUDE_DIRS include
@@ -33,7 +34,11 @@ target_link_libraries(locale_sim PUBLIC ${catkin_LIBRARIES} ${OpenCV_LIBS} yaml-
 add_executable(build_dataset tools/build_dataset.cpp)
 target_link_libraries(build_dataset locale_sim)
 
-install(TARGETS locale_sim build_dataset
+# Benchmark (make bench), not a test.
+add_executable(sim_bench bench/sim_bench.cpp)
+target_link_libraries(sim_bench locale_sim mrpt::maps)
+
+install(TARGETS locale_sim build_dataset sim_bench
   ARCHIVE DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
   LIBRARY DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
   RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
