@@ -35,9 +35,9 @@ test: tests
 
 demo: build
 	@mkdir -p $(OUT) && rm -f $(OUT)/demo_summary.txt
-	@echo "demo: mapping the generated room (full log: out/demo.log) ..."
+	@echo "demo: the simulated ROME maps EB 330 of the default world (full log: out/demo.log) ..."
 	@$(IN_WS) roslaunch $(CURDIR)/launch/demo_mapping.launch out_dir:=$(OUT) > $(OUT)/demo.log 2>&1 || true
-	@if [ -f $(OUT)/demo_summary.txt ] && [ -f $(OUT)/demo_room.yaml ]; then cat $(OUT)/demo_summary.txt; \
+	@if [ -f $(OUT)/demo_summary.txt ] && [ -f $(OUT)/demo_room_eb330.yaml ]; then cat $(OUT)/demo_summary.txt; \
 	 else tail -n 30 $(OUT)/demo.log; echo "demo: no maps were saved under $(OUT)"; exit 1; fi
 
 # The thesis dataset: 10 rooms x 10 maps and 10 doors x 10 maps of the default world, plus out/dataset/index.csv.

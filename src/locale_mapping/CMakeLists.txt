@@ -34,7 +34,7 @@ add_executable(locale_map_publisher_node src/locale_map_publisher_node.cpp)
 set_target_properties(locale_map_publisher_node PROPERTIES OUTPUT_NAME locale_map_publisher)
 target_link_libraries(locale_map_publisher_node locale_mapping ${catkin_LIBRARIES})
 
-catkin_install_python(PROGRAMS scripts/demo_room_player.py
+catkin_install_python(PROGRAMS scripts/mapping_summary.py
   DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
 install(TARGETS locale_mapping locale_mapping_plugins himm_mapper_node locale_map_publisher_node
   ARCHIVE DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}

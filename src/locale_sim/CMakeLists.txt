@@ -23,6 +23,7 @@ add_compile_options(-Wall -Wextra)
 add_library(locale_sim
   src/world.cpp
   src/world_yaml.cpp
+  src/world_image.cpp
   src/robot_description.cpp
   src/simulator.cpp
   src/exploration.cpp
@@ -33,12 +34,14 @@ target_link_libraries(locale_sim PUBLIC ${catkin_LIBRARIES} ${OpenCV_LIBS} yaml-
 
 add_executable(build_dataset tools/build_dataset.cpp)
 target_link_libraries(build_dataset locale_sim)
+add_executable(image_to_world tools/image_to_world.cpp)
+target_link_libraries(image_to_world locale_sim)
 
 # Benchmark (make bench), not a test.
 add_executable(sim_bench bench/sim_bench.cpp)
 target_link_libraries(sim_bench locale_sim mrpt::maps)
 
-install(TARGETS locale_sim build_dataset sim_bench
+install(TARGETS locale_sim build_dataset image_to_world sim_bench
   ARCHIVE DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
   LIBRARY DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
   RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})

@@ -143,7 +143,8 @@ std::vector<locale_core::SensorGrid> mapLocaleRun(const World& world, const Robo
 }
 
 std::vector<RunRecord> buildDataset(const World& world, const RobotDescription& robot, const std::string& out_dir,
-                                    const DatasetOptions& options, const std::function<void(int, int)>& progress)
+                                    const DatasetOptions& options, const std::function<void(int, int)>& progress,
+                                    std::vector<std::string>* skipped)
 {
   if (options.runs < 1 || options.jobs < 1)
     throw std::invalid_argument("runs and jobs must be >= 1");
@@ -165,6 +166,7 @@ std::vector<RunRecord> buildDataset(const World& world, const RobotDescription& 
     for (int r = 0; r < options.runs; ++r)
       jobs.push_back({ l, r });
   std::vector<RunRecord> records(jobs.size());
+  std::vector<bool> built(jobs.size(), false);
   std::atomic<size_t> next{ 0 };
   std::atomic<int> done{ 0 };
   std::mutex error_mutex, progress_mutex;
@@ -175,8 +177,24 @@ std::vector<RunRecord> buildDataset(const World& world, const RobotDescription& 
     {
       try
       {
-        const auto grids = mapLocaleRun(world, robot, *jobs[j].locale, jobs[j].run, options, &records[j]);
-        locale_core::saveLocaleMaps(out_dir + "/" + jobs[j].locale->id, records[j].map_name, grids);
+        std::vector<locale_core::SensorGrid> grids;
+        try
+        {
+          grids = mapLocaleRun(world, robot, *jobs[j].locale, jobs[j].run, options, &records[j]);
+        }
+        catch (const std::runtime_error& e)
+        {
+          if (!options.skip_unexplorable)
+            throw;
+          std::lock_guard<std::mutex> lock(error_mutex);
+          if (skipped)
+            skipped->push_back(e.what());
+        }
+        if (!grids.empty())
+        {
+          locale_core::saveLocaleMaps(out_dir + "/" + jobs[j].locale->id, records[j].map_name, grids);
+          built[j] = true;
+        }
       }
       catch (const std::exception& e)
       {
@@ -208,6 +226,11 @@ std::vector<RunRecord> buildDataset(const World& world, const RobotDescription& 
   for (const std::string& s : datasetSensors())
     csv << ",cells_" << s;
   csv << "\n";
+  std::vector<RunRecord> kept;
+  for (size_t j = 0; j < records.size(); ++j)
+    if (built[j])
+      kept.push_back(records[j]);
+  records = kept;
   for (const RunRecord& r : records)
   {
     char numbers[256];

@@ -2,6 +2,8 @@
 
 #include <cmath>
 #include <filesystem>
+#include <opencv2/imgcodecs.hpp>
+#include <opencv2/imgproc.hpp>
 
 #include "locale_sim/robot_description.h"
 #include "locale_sim/world_io.h"
@@ -166,4 +168,49 @@ TEST(DefaultWorld, IsTheThesisFloor)
   // Door frames put y into the room: for a north room y points north.
   EXPECT_NEAR(world.locale("door_d330").frame.theta, 0.0, 1e-9);
   EXPECT_NEAR(std::abs(world.locale("door_d325").frame.theta), M_PI, 1e-9);
+}
+
+TEST(ImageWorld, WallsRoomsAndDoorwaysFromOccupancyAndLabelImages)
+{
+  // 8 m x 5 m at 5 cm per pixel: two rooms split by a wall at x = 4 m with a 1 m doorway.
+  const int w = 160, h = 100;
+  cv::Mat plan(h, w, CV_8UC1, cv::Scalar(255)), labels(h, w, CV_8UC1, cv::Scalar(255));
+  auto wall = [&](int c0, int r0, int c1, int r1) {
+    cv::rectangle(plan, { c0, r0 }, { c1, r1 }, cv::Scalar(0), cv::FILLED);
+    cv::rectangle(labels, { c0, r0 }, { c1, r1 }, cv::Scalar(0), cv::FILLED);
+  };
+  wall(0, 0, w - 1, 1);
+  wall(0, h - 2, w - 1, h - 1);
+  wall(0, 0, 1, h - 1);
+  wall(w - 2, 0, w - 1, h - 1);
+  wall(79, 0, 80, 39);   // the dividing wall, broken for rows 40..59 (1 m)
+  wall(79, 60, 80, h - 1);
+  cv::line(labels, { 79, 40 }, { 79, 59 }, cv::Scalar(0));  // the ground truth closes the doorway
+  const auto dir = std::filesystem::temp_directory_path();
+  const std::string plan_path = (dir / "locale_sim_plan.png").string(), label_path = (dir / "locale_sim_label.png").string();
+  cv::imwrite(plan_path, plan);
+  cv::imwrite(label_path, labels);
+
+  const World world = loadWorldFromImages(plan_path, label_path, ImageWorldOptions());
+  EXPECT_GT(world.surfaces().size(), 8u);
+  ASSERT_EQ(world.rooms().size(), 2u);
+  EXPECT_EQ(world.doorways().size(), 2u) << "the doorway opens into both rooms";
+  EXPECT_EQ(world.locales().size(), 4u);
+  const Doorway& d = world.doorways().front();
+  EXPECT_NEAR(d.width(), 1.0, 0.06);
+  EXPECT_NEAR(d.centre().x, 3.975, 0.06);
+  EXPECT_NEAR(d.centre().y, 2.5, 0.06);
+  // Image row 0 is the top: the world's y grows upwards. From (1, 1) the ray east meets the
+  // dividing wall at x = 3.95 m; north, the top wall's inner face at y = 4.9 m.
+  RayHit hit;
+  ASSERT_TRUE(world.castRay({ 1.0, 1.0 }, 0.0, 20.0, 0.9, &hit));
+  EXPECT_NEAR(hit.distance, 2.95, 1e-9);
+  ASSERT_TRUE(world.castRay({ 1.0, 1.0 }, M_PI / 2, 20.0, 0.9, &hit));
+  EXPECT_NEAR(hit.distance, 3.9, 1e-9);
+  // And through the doorway nothing until the far wall.
+  ASSERT_TRUE(world.castRay({ 1.0, 2.5 }, 0.0, 20.0, 0.9, &hit));
+  EXPECT_NEAR(hit.distance, 6.9, 1e-9);
+  std::filesystem::remove(plan_path);
+  std::filesystem::remove(label_path);
+  EXPECT_THROW(loadWorldFromImages("/nonexistent.png", "", ImageWorldOptions()), std::runtime_error);
 }

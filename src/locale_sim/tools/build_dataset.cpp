@@ -14,7 +14,7 @@ void usage()
 {
   std::fprintf(stderr,
                "usage: build_dataset --world WORLD.yaml --robot ROBOT.yaml --out DIR [--runs N] [--seed S] [--jobs J]\n"
-               "                     [--locales id,id,...]\n");
+               "                     [--locales id,id,...] [--skip-unexplorable]\n");
 }
 }  // namespace
 
@@ -55,6 +55,8 @@ int main(int argc, char** argv)
       options.seed = static_cast<uint64_t>(number(value()));
     else if (arg == "--jobs")
       options.jobs = static_cast<int>(number(value()));
+    else if (arg == "--skip-unexplorable")
+      options.skip_unexplorable = true;
     else if (arg == "--locales")
     {
       const std::string list = value();
@@ -87,12 +89,15 @@ int main(int argc, char** argv)
     const locale_sim::RobotDescription robot = locale_sim::loadRobotDescription(robot_path);
     const auto t0 = std::chrono::steady_clock::now();
     auto elapsed = [&] { return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count(); };
+    std::vector<std::string> skipped;
     const auto records = locale_sim::buildDataset(world, robot, out_dir, options, [&](int done, int total) {
       const int width = 40, filled = width * done / total;
       std::fprintf(stderr, "\r[%.*s%*s] %d/%d runs, %.1f s", filled, "########################################",
                    width - filled, "", done, total, elapsed());
       std::fflush(stderr);
-    });
+    }, &skipped);
+    for (const std::string& s : skipped)
+      std::fprintf(stderr, "\nbuild_dataset: skipped: %s", s.c_str());
     double path = 0.0, duration = 0.0;
     for (const auto& r : records)
     {
@@ -102,7 +107,8 @@ int main(int argc, char** argv)
     std::fprintf(stderr, "\n");
     std::printf("build_dataset: %zu map sets of %zu locales in %.1f s (%.0f m driven, %.0f s simulated, %.0fx real "
                 "time); index: %s/index.csv\n",
-                records.size(), records.size() / options.runs, elapsed(), path, duration, duration / elapsed(),
+                records.size(), (records.size() + options.runs - 1) / options.runs, elapsed(), path, duration,
+                duration / elapsed(),
                 out_dir.c_str());
   }
   catch (const std::exception& e)

@@ -26,6 +26,8 @@ struct DatasetOptions
   uint64_t seed = 1;
   int jobs = 2;                  ///< worker threads
   std::vector<std::string> locales;  ///< empty: every locale of the world
+  /// Leave out runs whose locale cannot be explored (named in `skipped`) instead of failing.
+  bool skip_unexplorable = false;
   ExplorationOptions exploration;
   locale_core::HimmUpdateRules rules;
   /// Grid placement in the map frame (y into the room): doors centred, rooms reaching 18 m in.
@@ -61,7 +63,8 @@ std::vector<locale_core::SensorGrid> mapLocaleRun(const World& world, const Robo
  */
 std::vector<RunRecord> buildDataset(const World& world, const RobotDescription& robot, const std::string& out_dir,
                                     const DatasetOptions& options,
-                                    const std::function<void(int, int)>& progress = nullptr);
+                                    const std::function<void(int, int)>& progress = nullptr,
+                                    std::vector<std::string>* skipped = nullptr);
 
 /// The simulator's noise seed for one run; the simulator node's exploration mode uses it too.
 /// @throws std::invalid_argument if the locale is not one of the world's.

@@ -139,8 +139,9 @@ public:
   /// Lower-left and upper-right corners of everything in the world.
   Vec2 boundsMin() const { return bounds_min_; }
   Vec2 boundsMax() const { return bounds_max_; }
-  /// Human-readable notes about parts that were accepted with a caveat.
+  /// Human-readable notes about parts that were left out or accepted with a caveat.
   const std::vector<std::string>& warnings() const { return warnings_; }
+  void addWarning(const std::string& note) { warnings_.push_back(note); }
 
 private:
   struct Segment

@@ -1,0 +1,52 @@
+// image_to_world: a map_server-style occupancy image (and an optional room label image) to a world file.
+#include <cstdio>
+#include <cstdlib>
+#include <string>
+
+#include "locale_sim/world_io.h"
+
+int main(int argc, char** argv)
+{
+  std::string occupancy, labels, out;
+  locale_sim::ImageWorldOptions options;
+  for (int i = 1; i + 1 < argc; i += 2)
+  {
+    const std::string key = argv[i], value = argv[i + 1];
+    if (key == "--occupancy")
+      occupancy = value;
+    else if (key == "--labels")
+      labels = value;
+    else if (key == "--out")
+      out = value;
+    else if (key == "--resolution")
+      options.resolution = std::atof(value.c_str());
+    else if (key == "--wall-height")
+      options.wall_height = std::atof(value.c_str());
+    else
+    {
+      std::fprintf(stderr, "image_to_world: unknown option %s\n", key.c_str());
+      return 2;
+    }
+  }
+  if (occupancy.empty() || out.empty())
+  {
+    std::fprintf(stderr, "usage: image_to_world --occupancy PLAN.png [--labels ROOMS.png] [--resolution 0.05] "
+                         "[--wall-height 2.5] --out WORLD.yaml\n");
+    return 2;
+  }
+  try
+  {
+    const locale_sim::World world = locale_sim::loadWorldFromImages(occupancy, labels, options);
+    locale_sim::saveWorld(world, out);
+    std::printf("image_to_world: %s: %zu surfaces, %zu rooms, %zu doorways, %zu locales\n", out.c_str(),
+                world.surfaces().size(), world.rooms().size(), world.doorways().size(), world.locales().size());
+    for (const std::string& note : world.warnings())
+      std::printf("  note: %s\n", note.c_str());
+  }
+  catch (const std::exception& e)
+  {
+    std::fprintf(stderr, "image_to_world: %s\n", e.what());
+    return 1;
+  }
+  return 0;
+}
