@@ -13,6 +13,7 @@
 #include <string>
 #include <vector>
 
+#include "locale_core/bench_report.h"
 #include "locale_core/himm_metric_map.h"
 #include "locale_core/sensor_models.h"
 
@@ -47,13 +48,6 @@ double medianSeconds(Reset reset, Run run)
   return times[kRepetitions / 2];
 }
 
-void printLine(const char* name, double ours, double peer, const char* unit, const char* peer_name)
-{
-  std::printf("{\"bench\": \"%s\", \"ours\": %.1f, \"peer\": %.1f, \"unit\": \"%s\", \"ratio\": %.2f, "
-              "\"peer_name\": \"%s\"}\n",
-              name, ours, peer, unit, ours / peer, peer_name);
-  std::fflush(stdout);
-}
 }  // namespace
 
 int main(int argc, char** argv)
@@ -133,8 +127,8 @@ int main(int argc, char** argv)
                "himm_insert_bench: %ld readings (%ld rings of %d), median of %d runs each; cells sensed: ours %d, ours via MRPT API %d, "
                "MRPT grid %d\n",
                total, rings_count, kRingSize, kRepetitions, grid.countSensed(), himm_map.grid().countSensed(), mrpt_updated);
-  printLine("himm_sonar_insert", ours_rate, mrpt_rate, "readings/s", "mrpt COccupancyGridMap2D, 30 deg cone");
-  printLine("himm_sonar_insert_mrpt_api", ours_api_rate, mrpt_rate, "readings/s",
+  locale_core::printBenchLine("himm_sonar_insert", ours_rate, mrpt_rate, "readings/s", "mrpt COccupancyGridMap2D, 30 deg cone");
+  locale_core::printBenchLine("himm_sonar_insert_mrpt_api", ours_api_rate, mrpt_rate, "readings/s",
             "mrpt COccupancyGridMap2D, 30 deg cone (both via CMetricMap::insertObservation)");
   return 0;
 }

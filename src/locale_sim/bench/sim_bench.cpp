@@ -11,6 +11,7 @@
 #include <cstdio>
 #include <random>
 
+#include "locale_core/bench_report.h"
 #include "locale_sim/exploration.h"
 #include "locale_sim/world_io.h"
 
@@ -23,13 +24,6 @@ double seconds(std::chrono::steady_clock::time_point t0)
   return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
 }
 
-void line(const char* name, double ours, double peer, const char* unit, const char* peer_name)
-{
-  std::printf("{\"bench\": \"%s\", \"ours\": %.1f, \"peer\": %.1f, \"unit\": \"%s\", \"ratio\": %.2f, "
-              "\"peer_name\": \"%s\"}\n",
-              name, ours, peer, unit, ours / peer, peer_name);
-  std::fflush(stdout);
-}
 }  // namespace
 
 int main(int argc, char** argv)
@@ -55,7 +49,7 @@ int main(int argc, char** argv)
       sim.run(1.0, &sink, &follower);
     simulated += sim.time();
   }
-  line("sim_core_realtime_factor", simulated / seconds(t0), 1.0, "x real time", "real time");
+  locale_core::printBenchLine("sim_core_realtime_factor", simulated / seconds(t0), 1.0, "x real time", "real time");
 
   // 2. Sonar rings from the same poses: ours and MRPT's grid-based sonar simulator.
   std::mt19937 rng(7);
@@ -135,7 +129,7 @@ int main(int argc, char** argv)
   std::fprintf(stderr, "sim_bench: %.0f s simulated; mean sonar range over %zu rings: ours %.2f m, MRPT %.2f m\n",
                simulated, poses.size(), checksum / (poses.size() * quiet.sonar.count),
                mrpt_checksum / (poses.size() * quiet.sonar.count));
-  line("sonar_ring_simulation", ours_rate, mrpt_rate, "rings/s",
+  locale_core::printBenchLine("sonar_ring_simulation", ours_rate, mrpt_rate, "rings/s",
        "mrpt COccupancyGridMap2D::sonarSimulator, 5 cm grid of the same world");
   return 0;
 }
