@@ -1,12 +1,12 @@
 #!/usr/bin/python3
 """rostest: himm_mapper refuses bad parameters at start, exits non-zero and names the parameter."""
 
-import subprocess
 import unittest
 
-import roslib.packages
 import rospy
 import rostest
+
+from mapper_test_support import run_node
 
 GOOD = {
     "plugins": [{"name": "sonar", "type": "locale_mapping::SonarPlugin"}],
@@ -15,20 +15,7 @@ GOOD = {
 
 
 def run_mapper(name, params, timeout=20.0):
-    """Sets params under /name, starts the mapper; returns (exit code or None if still running, output)."""
-    for key, value in params.items():
-        rospy.set_param("/%s/%s" % (name, key), value)
-    # Found as roslaunch finds it: Debian's ROS has no rosrun.
-    executable = roslib.packages.find_node("locale_mapping", "himm_mapper")[0]
-    proc = subprocess.Popen([executable, "__name:=" + name],
-                            stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True)
-    try:
-        out, _ = proc.communicate(timeout=timeout)
-        return proc.returncode, out
-    except subprocess.TimeoutExpired:
-        proc.terminate()
-        out, _ = proc.communicate()
-        return None, out
+    return run_node("locale_mapping", "himm_mapper", name, params, timeout)
 
 
 class MapperBadConfig(unittest.TestCase):

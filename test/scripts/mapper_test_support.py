@@ -1,7 +1,10 @@
 """What the mapper rostests share: the test robot's tf, reading builders and grid polling."""
 
 import math
+import subprocess
 import time
+
+import roslib.packages
 
 import rospy
 import tf2_ros
@@ -105,6 +108,22 @@ class TestRobot:
         if self.status is None:
             return None
         return next((s for s in self.status.sensors if s.name == name), None)
+
+
+def run_node(package, executable, name, params, timeout=20.0):
+    """Sets params under /name and starts the node; returns (exit code, or None if it kept running, output)."""
+    for key, value in params.items():
+        rospy.set_param("/%s/%s" % (name, key), value)
+    # Found as roslaunch finds it: Debian's ROS has no rosrun.
+    proc = subprocess.Popen([roslib.packages.find_node(package, executable)[0], "__name:=" + name],
+                            stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True)
+    try:
+        out, _ = proc.communicate(timeout=timeout)
+        return proc.returncode, out
+    except subprocess.TimeoutExpired:
+        proc.terminate()
+        out, _ = proc.communicate()
+        return None, out
 
 
 def cell(grid, x, y):
