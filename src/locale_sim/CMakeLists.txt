@@ -2,7 +2,7 @@ cmake_minimum_required(VERSION 3.16)
 project(locale_sim)
 
 # Like locale_core, free of roscpp: catkin only exports it.
-find_package(catkin REQUIRED COMPONENTS locale_core)
+find_package(catkin REQUIRED COMPONENTS locale_core locale_vision)
 find_package(OpenCV 4 REQUIRED COMPONENTS core imgproc imgcodecs)
 find_package(yaml-cpp REQUIRED)
 find_package(mrpt-maps REQUIRED)
@@ -10,7 +10,7 @@ find_package(mrpt-maps REQUIRED)
 catkin_package(
   INCLUDE_DIRS include
   LIBRARIES locale_sim
-  CATKIN_DEPENDS locale_core
+  CATKIN_DEPENDS locale_core locale_vision
 )
 
 set(CMAKE_CXX_STANDARD 17)

@@ -10,6 +10,7 @@ import unittest
 
 import numpy as np
 import roslib.packages
+import yaml
 import rospy
 import rostest
 from PIL import Image
@@ -18,12 +19,14 @@ from locale_msgs.srv import SaveLocaleMaps
 from std_msgs.msg import Bool
 
 
-def frames(path):
-    image = Image.open(path)
-    out = []
-    for k in range(image.n_frames):
+def frames(directory, name):
+    """{sensor: frame} of a saved locale map, by its manifest."""
+    manifest = yaml.safe_load(open(os.path.join(directory, name + ".yaml")))
+    image = Image.open(os.path.join(directory, manifest["multi_frame_image"]))
+    out = {}
+    for k, frame in enumerate(manifest["frames"]):
         image.seek(k)
-        out.append(np.array(image))
+        out[frame["sensor"]] = np.array(image)
     return out
 
 
@@ -52,10 +55,13 @@ class SimNodeMatchesDataset(unittest.TestCase):
             subprocess.run([tool, "--world", rospy.get_param("~world"), "--robot", rospy.get_param("~robot_description"),
                             "--out", out, "--runs", str(run + 1), "--seed", str(seed), "--jobs", "1",
                             "--locales", locale], check=True, capture_output=True)
-            node_frames = frames(os.path.join(os.path.dirname(saved.files[-1]), "node_run.tiff"))
-            dataset_frames = frames(os.path.join(out, locale, "%s_run%02d.tiff" % (locale, run)))
-            self.assertEqual(len(node_frames), len(dataset_frames))
-            for name, a, b in zip(("sonar", "infrared", "bumper"), node_frames, dataset_frames):
+            node_frames = frames(os.path.dirname(saved.files[-1]), "node_run")
+            dataset_frames = frames(os.path.join(out, locale), "%s_run%02d" % (locale, run))
+            # The mapper here runs the sonar, IR and bumper plugins; the vision map takes its speed from
+            # the odom topic rather than from the simulator's step, so it is compared elsewhere.
+            self.assertEqual(sorted(node_frames), ["bumper", "infrared", "sonar"])
+            for name in ("sonar", "infrared", "bumper"):
+                a, b = node_frames[name], dataset_frames[name]
                 differing = int((a != b).sum())
                 self.assertGreater(int((b > 0).sum()) if name != "bumper" else 1, 0)
                 self.assertEqual(differing, 0, "%s: %d of %d cells differ (node %d sensed, dataset %d sensed)" % (

@@ -4,6 +4,9 @@
 
 #include <algorithm>
 #include <atomic>
+#include <cmath>
+#include <deque>
+#include <limits>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
@@ -26,17 +29,48 @@ class HimmRecorder : public SensorSink
 {
 public:
   HimmRecorder(const RobotDescription& robot, const Pose& map_frame, const locale_core::GridGeometry& geometry,
-               const locale_core::HimmUpdateRules& rules)
+               const locale_core::HimmUpdateRules& rules, const locale_vision::LmvOptions& lmv, bool ground_truth)
     : robot_(robot)
+    , ground_truth_(ground_truth)
     , map_inverse_(map_frame.inverse())
     , sonar_(rules)
     , sonar_grid_(geometry)
     , infrared_grid_(geometry)
     , bumper_grid_(geometry)
+    , vision_grid_(geometry)
+    , lmv_(lmv)
   {
+    const auto camera = locale_vision::CameraModel::fromFieldOfView(robot.cameras.width, robot.cameras.fov);
+    for (size_t k = 0; k < robot.cameras.cameras.size(); ++k)
+      epis_.emplace_back(camera, lmv);
   }
 
-  void onMotion(double, const Pose& odometry, const Pose&, double, double) override { odometry_ = odometry; }
+  void onMotion(double time, const Pose& odometry, const Pose& truth, double speed, double) override
+  {
+    odometry_ = ground_truth_ ? truth : odometry;
+    speed_ = speed;
+    history_.emplace_back(time, odometry_);
+    while (history_.size() > 1000)  // 10 s at 100 Hz: longer than any EPI window
+      history_.pop_front();
+  }
+
+  void onCamera(double time, const CameraImage& image) override
+  {
+    const Pose mount = robot_.cameras.cameras[image.index].mount;
+    // The camera's velocity to its own left when the robot drives forward at `speed`.
+    const double lateral_velocity = -speed_ * std::sin(mount.theta);
+    const auto row = locale_vision::averageScanlines(image.pixels.data(), image.width, image.height, image.width,
+                                                     lmv_.scanline_rows);
+    for (const auto& p : epis_[image.index].addRow(time, row, lateral_velocity, odometry_.theta + mount.theta))
+    {
+      const Pose camera = map_inverse_.compose(odometryAt(p.time).compose(mount));
+      const double bearing = std::atan2(p.lateral, p.depth), distance = std::hypot(p.depth, p.lateral);
+      // HIMM along the line of sight: +3 at the located edge, -1 from the optical centre to it.
+      sonar_.insert(locale_core::RangeReading{ { camera.x, camera.y, camera.theta + bearing }, distance,
+                                               std::numeric_limits<double>::infinity() },
+                    &vision_grid_);
+    }
+  }
 
   void onSonar(double, const std::vector<SonarReading>& readings) override
   {
@@ -73,16 +107,31 @@ public:
 
   std::vector<locale_core::SensorGrid> grids() const
   {
-    return { { "sonar", sonar_grid_ }, { "infrared", infrared_grid_ }, { "bumper", bumper_grid_ } };
+    return { { "sonar", sonar_grid_ }, { "infrared", infrared_grid_ }, { "bumper", bumper_grid_ },
+             { "vision", vision_grid_ } };
   }
 
 private:
+  /// The odometry at an earlier physics step (camera rows refer back to when they were taken).
+  Pose odometryAt(double time) const
+  {
+    for (auto it = history_.rbegin(); it != history_.rend(); ++it)
+      if (it->first <= time + 1e-9)
+        return it->second;
+    return history_.empty() ? odometry_ : history_.front().second;
+  }
+
   const RobotDescription& robot_;
+  bool ground_truth_;
   Pose map_inverse_, odometry_;
+  double speed_ = 0.0;
+  std::deque<std::pair<double, Pose>> history_;
   locale_core::SonarModel sonar_;
   locale_core::InfraredModel infrared_;
   locale_core::BumperModel bumper_;
-  locale_core::HimmGrid sonar_grid_, infrared_grid_, bumper_grid_;
+  locale_core::HimmGrid sonar_grid_, infrared_grid_, bumper_grid_, vision_grid_;
+  locale_vision::LmvOptions lmv_;
+  std::vector<locale_vision::LateralMotionEpi> epis_;
 };
 
 std::string csvField(const std::string& s)
@@ -93,17 +142,34 @@ std::string csvField(const std::string& s)
 
 const std::vector<std::string>& datasetSensors()
 {
-  static const std::vector<std::string> sensors{ "sonar", "infrared", "bumper" };
+  static const std::vector<std::string> sensors{ "sonar", "infrared", "bumper", "vision" };
   return sensors;
 }
 
-uint64_t simulatorSeed(const World& world, const Locale& locale, int run, uint64_t dataset_seed)
+std::vector<int> sideCameras(const RobotDescription& robot)
+{
+  std::vector<int> side;
+  for (size_t k = 0; k < robot.cameras.cameras.size(); ++k)
+    if (std::abs(std::abs(robot.cameras.cameras[k].mount.theta) - M_PI / 2) < M_PI / 6)
+      side.push_back(static_cast<int>(k));
+  return side;
+}
+
+SimulatorOptions runSimulatorOptions(const World& world, const RobotDescription& robot, const Locale& locale, int run,
+                                     uint64_t dataset_seed)
 {
   const auto& all = world.locales();
   const auto position = std::find_if(all.begin(), all.end(), [&](const Locale& l) { return l.id == locale.id; });
   if (position == all.end())
     throw std::invalid_argument("locale '" + locale.id + "' is not a locale of world '" + world.name + "'");
-  return dataset_seed * 1000003u + static_cast<uint64_t>(run) * 7919u + static_cast<uint64_t>(position - all.begin());
+  SimulatorOptions options;
+  options.seed = dataset_seed * 1000003u + static_cast<uint64_t>(run) * 7919u +
+                 static_cast<uint64_t>(position - all.begin());
+  options.camera_mask = 0;
+  for (int k : sideCameras(robot))
+    options.camera_mask |= 1u << k;
+  options.cameras = options.camera_mask != 0;
+  return options;
 }
 
 const locale_core::GridGeometry& gridFor(const Locale& locale, const DatasetOptions& options)
@@ -116,12 +182,11 @@ std::vector<locale_core::SensorGrid> mapLocaleRun(const World& world, const Robo
                                                   RunRecord* record)
 {
   const ExplorationPlan plan = planExploration(world, locale, run, options.seed, options.exploration);
-  SimulatorOptions sim_options;
-  sim_options.seed = simulatorSeed(world, locale, run, options.seed);
-  sim_options.cameras = false;  // vision maps come with the motion-vision mapper
+  const SimulatorOptions sim_options = runSimulatorOptions(world, robot, locale, run, options.seed);
   Simulator sim(world, robot, plan.start, sim_options);
   WaypointFollower follower(plan, options.exploration.max_duration);
-  HimmRecorder recorder(robot, plan.map_frame, gridFor(locale, options), options.rules);
+  HimmRecorder recorder(robot, plan.map_frame, gridFor(locale, options), options.rules, options.lmv,
+                        options.map_with_ground_truth);
   // Whole seconds until the follower is done: the run ends at follower.runEnd().
   while (!follower.done())
     sim.run(1.0, &recorder, &follower);

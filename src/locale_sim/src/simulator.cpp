@@ -190,6 +190,8 @@ void Simulator::run(double duration, SensorSink* sink, Controller* controller)
     {
       for (int k = 0; k < static_cast<int>(r.cameras.cameras.size()); ++k)
       {
+        if (!(options_.camera_mask & (1u << k)))
+          continue;
         const CameraImage image = renderCamera(k);
         if (sink)
           sink->onCamera(time_, image);

@@ -93,7 +93,7 @@ TEST(Dataset, WritesMapsAndAnIndex)
   EXPECT_EQ(rows, 4);
   EXPECT_EQ(names, (std::set<std::string>{ "door_d312", "room_eb312" }));
   const auto loaded = locale_core::loadLocaleMaps((dir / "room_eb312").string(), "room_eb312_run01");
-  ASSERT_EQ(loaded.size(), 3u);
+  ASSERT_EQ(loaded.size(), datasetSensors().size());
   EXPECT_EQ(loaded[0].grid.countSensed(), records[3].cells_sensed[0]);
   EXPECT_THROW(
       {
@@ -103,4 +103,35 @@ TEST(Dataset, WritesMapsAndAnIndex)
       },
       std::out_of_range);
   std::filesystem::remove_all(dir);
+}
+
+TEST(VisionMaps, LieOnTheSurfacesTheCamerasSee)
+{
+  // Placed with the true pose, so what is measured is lateral-motion vision, not odometry drift.
+  DatasetOptions options;
+  options.map_with_ground_truth = true;
+  const RobotDescription robot;
+  int occupied = 0, near_surface = 0;
+  for (const char* id : { "room_eb325", "room_eb340", "room_eb360", "room_eb330" })
+    for (int run = 0; run < 2; ++run)
+    {
+      const Locale& room = floor3().locale(id);
+      RunRecord record;
+      const auto grids = mapLocaleRun(floor3(), robot, room, run, options, &record);
+      const locale_core::HimmGrid& vision = grids.back().grid;
+      ASSERT_EQ(grids.back().sensor, "vision");
+      const Pose map_frame = planExploration(floor3(), room, run, options.seed, options.exploration).map_frame;
+      for (int y = 0; y < vision.height(); ++y)
+        for (int x = 0; x < vision.width(); ++x)
+          if (vision.at(x, y) >= 3)  // at least one located edge more than the rays that cleared it
+          {
+            double cx, cy;
+            vision.cellCentre({ x, y }, &cx, &cy);
+            const Vec2 world = map_frame.compose(Pose{ cx, cy, 0.0 }).position();
+            ++occupied;
+            near_surface += floor3().clearance(world, robot.cameras.mount_height, 1.0) <= 0.4;
+          }
+    }
+  ASSERT_GT(occupied, 100) << "the rooms' posters, frames and furniture edges give points";
+  EXPECT_GE(near_surface, 0.8 * occupied) << near_surface << " of " << occupied << " occupied vision cells";
 }

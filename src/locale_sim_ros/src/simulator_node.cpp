@@ -107,13 +107,13 @@ SimulatorNode::SimulatorNode(const ros::NodeHandle& nh, const ros::NodeHandle& p
   options.cameras = params_.cameras;
   if (!params_.explore_locale.empty())
   {
-    // The dataset's run: its plan, its simulator seed, no cameras (as build_dataset).
+    // The dataset's run: its plan, its simulator options (seed, side cameras), as build_dataset.
     const locale_sim::Locale& locale = world_->locale(params_.explore_locale);
     const locale_sim::DatasetOptions dataset;
     const locale_sim::ExplorationPlan plan =
         locale_sim::planExploration(*world_, locale, params_.explore_run, params_.seed, dataset.exploration);
-    options.seed = locale_sim::simulatorSeed(*world_, locale, params_.explore_run, params_.seed);
-    options.cameras = false;
+    options = locale_sim::runSimulatorOptions(*world_, robot_, locale, params_.explore_run, params_.seed);
+    options.physics_step = params_.physics_step;
     start = plan.start;
     map_frame_ = plan.map_frame;
     explorer_ = std::make_unique<locale_sim::WaypointFollower>(plan, dataset.exploration.max_duration);

@@ -81,16 +81,27 @@ void LateralMotionEpi::reset()
   rows_.clear();
   times_.clear();
   speeds_.clear();
+  travelled_.clear();
+  turned_.clear();
   traces_.clear();
   active_.clear();
 }
 
+double LateralMotionEpi::derotated(double column, int index) const
+{
+  // The camera turned left by turned_[index]: a fixed direction now appears that much further right.
+  return camera_.focal * std::tan(std::atan(camera_.offset(column) / camera_.focal) - turned_[index]);
+}
+
 std::vector<LocatedPoint> LateralMotionEpi::addRow(double time, const std::vector<float>& row, double lateral_velocity,
-                                                   double turn_rate)
+                                                   double heading)
 {
   if (static_cast<int>(row.size()) != camera_.width)
     throw std::invalid_argument("EPI row of " + std::to_string(row.size()) + " pixels, the camera has " +
                                 std::to_string(camera_.width));
+  double turn_rate = 0.0;
+  if (!times_.empty() && time > times_.back())
+    turn_rate = std::remainder(heading - (turned_.back() + heading0_), 2 * M_PI) / (time - times_.back());
   // LMV needs straight, near-constant motion: anything else starts the EPI afresh.
   if (std::abs(turn_rate) > options_.max_turn_rate)
   {
@@ -111,6 +122,18 @@ std::vector<LocatedPoint> LateralMotionEpi::addRow(double time, const std::vecto
     reset();
   }
   const int index = static_cast<int>(rows_.size());
+  if (index == 0)
+  {
+    heading0_ = heading;
+    travelled_.push_back(0.0);
+    turned_.push_back(0.0);
+  }
+  else
+  {
+    const double dt = time - times_.back();
+    travelled_.push_back(travelled_.back() + 0.5 * (lateral_velocity + speeds_.back()) * dt);
+    turned_.push_back(std::remainder(heading - heading0_, 2 * M_PI));
+  }
   rows_.push_back(row);
   times_.push_back(time);
   speeds_.push_back(lateral_velocity);
@@ -123,10 +146,11 @@ std::vector<LocatedPoint> LateralMotionEpi::addRow(double time, const std::vecto
   {
     int best = -1;
     double best_distance = options_.link_radius + 1e-9;
+    const double r = derotated(e.column, index);
     for (int t : active_)
     {
       const Trace& trace = traces_[t];
-      const double d = std::abs(trace.columns.back() - e.column);
+      const double d = std::abs(derotated(trace.columns.back(), trace.rows.back()) - r);
       if (!taken[t] && trace.polarity == e.polarity && d <= best_distance)
       {
         best = t;
@@ -159,9 +183,6 @@ std::vector<LocatedPoint> LateralMotionEpi::addRow(double time, const std::vecto
 std::vector<LocatedPoint> LateralMotionEpi::fitWindow()
 {
   std::vector<LocatedPoint> points;
-  double speed = 0.0;
-  for (double v : speeds_)
-    speed += v / speeds_.size();
   for (Trace& trace : traces_)
   {
     const size_t n = trace.rows.size();
@@ -170,28 +191,27 @@ std::vector<LocatedPoint> LateralMotionEpi::fitWindow()
       ++stats_.rejected_short;
       continue;
     }
-    // Least squares r = a + b t (t relative to the trace's first row, for conditioning).
-    const double t0 = times_[trace.rows.front()];
-    double st = 0, sr = 0, stt = 0, str = 0;
+    // Least squares r = a + b s over the trace's rows (r derotated, s the lateral distance).
+    double ss = 0, sr = 0, sss = 0, ssr = 0;
     for (size_t i = 0; i < n; ++i)
     {
-      const double t = times_[trace.rows[i]] - t0, r = camera_.offset(trace.columns[i]);
-      st += t;
+      const double x = travelled_[trace.rows[i]], r = derotated(trace.columns[i], trace.rows[i]);
+      ss += x;
       sr += r;
-      stt += t * t;
-      str += t * r;
+      sss += x * x;
+      ssr += x * r;
     }
-    const double denom = n * stt - st * st;
-    if (denom <= 0.0)
+    const double denom = n * sss - ss * ss;
+    if (!(denom > 1e-12))
     {
-      ++stats_.rejected_short;
+      ++stats_.rejected_short;  // no lateral motion across the trace
       continue;
     }
-    const double b = (n * str - st * sr) / denom, a = (sr - b * st) / n;
+    const double b = (n * ssr - ss * sr) / denom, a = (sr - b * ss) / n;
     double residual = 0.0;
     for (size_t i = 0; i < n; ++i)
     {
-      const double e = camera_.offset(trace.columns[i]) - (a + b * (times_[trace.rows[i]] - t0));
+      const double e = derotated(trace.columns[i], trace.rows[i]) - (a + b * travelled_[trace.rows[i]]);
       residual += e * e;
     }
     ++stats_.traces_fitted;
@@ -200,16 +220,17 @@ std::vector<LocatedPoint> LateralMotionEpi::fitWindow()
       ++stats_.rejected_not_straight;
       continue;
     }
-    // A camera moving to its left (+y) sees a still point move right in the image: dr/dt = f v / depth.
-    const double depth = b != 0.0 ? camera_.focal * speed / b : -1.0;
-    if (!(depth > 0.0))
-    {
-      ++stats_.rejected_direction;
-      continue;
-    }
-    if (depth > options_.max_depth)
+    // A camera moving to its left by s sees a still point move right: dr/ds = f / depth, whichever way it moves.
+    // A near-vertical trace is a far point whatever the sign of its tiny slope.
+    if (std::abs(b) < camera_.focal / options_.max_depth)
     {
       ++stats_.rejected_far;
+      continue;
+    }
+    const double depth = camera_.focal / b;
+    if (depth < 0.0)
+    {
+      ++stats_.rejected_direction;
       continue;
     }
     if (depth < options_.min_depth)
@@ -217,9 +238,11 @@ std::vector<LocatedPoint> LateralMotionEpi::fitWindow()
       ++stats_.rejected_near;
       continue;
     }
+    // The point in the window's first orientation, then in the camera as it was at the trace's last row.
     const int last = trace.rows.back();
-    const double r = a + b * (times_[last] - t0);
-    points.push_back(LocatedPoint{ depth, -depth * r / camera_.focal, times_[last], last });
+    const double lateral0 = -depth * (a + b * travelled_[last]) / camera_.focal;
+    const double c = std::cos(turned_[last]), s = std::sin(turned_[last]);
+    points.push_back(LocatedPoint{ c * depth + s * lateral0, -s * depth + c * lateral0, times_[last], last });
     trace.used = true;
     ++stats_.points_located;
   }

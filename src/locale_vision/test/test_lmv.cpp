@@ -95,6 +95,34 @@ TEST(Lmv, SteeperTracesAreNearerAndTheSignFollowsTheMotion)
   EXPECT_LT(near[0].depth, kCamera.focal * 0.3 / 20.0);
 }
 
+TEST(Lmv, DerotationRecoversDepthWhileTurningGently)
+{
+  // A still edge at depth 3 m, 0.5 m ahead of the camera's optical axis; the camera moves left at
+  // 0.3 m/s while turning left at 0.1 rad/s (derotated) about its optical centre.
+  LmvOptions options;
+  options.window_rows = 20;
+  options.max_fit_rms = 1.0;
+  LateralMotionEpi epi(kCamera, options);
+  std::vector<LocatedPoint> points;
+  for (int k = 0; k < 20; ++k)
+  {
+    const double t = 0.1 * k, heading = 0.1 * t, s = 0.3 * t;
+    // The point in the camera frame: world (3, 0.5) seen from (0, s) rotated by heading.
+    const double dx = 3.0, dy = 0.5 - s;
+    const double x = std::cos(heading) * dx + std::sin(heading) * dy, y = -std::sin(heading) * dx + std::cos(heading) * dy;
+    const double column = -kCamera.focal * y / x + kCamera.width / 2.0 - 0.5;
+    const int start = static_cast<int>(std::lround(column)) + 1;  // the rising edge lands one pixel left of start
+    const auto located = epi.addRow(t, block(start, 40), 0.3, heading);
+    points.insert(points.end(), located.begin(), located.end());
+  }
+  ASSERT_FALSE(points.empty());
+  // The point's true position in the camera as it was at the row the point refers to.
+  const double t = points[0].time, heading = 0.1 * t, dx = 3.0, dy = 0.5 - 0.3 * t;
+  const double x = std::cos(heading) * dx + std::sin(heading) * dy, y = -std::sin(heading) * dx + std::cos(heading) * dy;
+  EXPECT_NEAR(points[0].depth, x, 0.1 * x) << "within pixel quantisation";
+  EXPECT_NEAR(points[0].lateral, y, 0.15);
+}
+
 TEST(Lmv, UniformWallGivesNoPoints)
 {
   LateralMotionEpi epi(kCamera);
@@ -116,21 +144,21 @@ TEST(Lmv, TurningStoppingAndSpeedChangesRestartTheEpi)
   options.window_rows = 10;
   LateralMotionEpi epi(kCamera, options);
   long located = 0;
-  auto add = [&](int k, double v, double w) {
-    located += static_cast<long>(epi.addRow(k * 0.1, block(60 + 2 * k, 30), v, w).size());
+  auto add = [&](int k, double v, double heading) {
+    located += static_cast<long>(epi.addRow(k * 0.1, block(60 + 2 * k, 30), v, heading).size());
   };
   for (int k = 0; k < 6; ++k)
     add(k, 0.3, 0.0);
-  add(6, 0.3, 0.4);  // a turn
+  add(6, 0.3, 0.05);  // 0.05 rad in 0.1 s: a 0.5 rad/s turn
   EXPECT_EQ(epi.stats().resets_turning, 1);
   EXPECT_TRUE(epi.rows().empty());
   for (int k = 7; k < 12; ++k)
-    add(k, 0.3, 0.0);
-  add(12, 0.0, 0.0);  // a stop
+    add(k, 0.3, 0.05);
+  add(12, 0.0, 0.05);  // a stop
   EXPECT_EQ(epi.stats().resets_slow, 1);
   for (int k = 13; k < 18; ++k)
-    add(k, 0.3, 0.0);
-  add(18, 0.5, 0.0);  // 67% faster
+    add(k, 0.3, 0.05);
+  add(18, 0.5, 0.05);  // 67% faster
   EXPECT_EQ(epi.stats().resets_speed_change, 1);
   EXPECT_EQ(epi.rows().size(), 1u);
   EXPECT_EQ(located, 0) << "no window was ever complete";

@@ -17,6 +17,7 @@
 #include "locale_sim/exploration.h"
 #include "locale_sim/robot_description.h"
 #include "locale_sim/world.h"
+#include "locale_vision/epi.h"
 
 namespace locale_sim
 {
@@ -26,10 +27,14 @@ struct DatasetOptions
   uint64_t seed = 1;
   int jobs = 2;                  ///< worker threads
   std::vector<std::string> locales;  ///< empty: every locale of the world
+  /// Evaluation only: place readings with the true pose instead of the odometry, to measure a
+  /// sensor model apart from odometry drift.
+  bool map_with_ground_truth = false;
   /// Leave out runs whose locale cannot be explored (named in `skipped`) instead of failing.
   bool skip_unexplorable = false;
   ExplorationOptions exploration;
   locale_core::HimmUpdateRules rules;
+  locale_vision::LmvOptions lmv;  ///< the vision map: lateral-motion vision of the side cameras
   /// Grid placement in the map frame (y into the room): doors centred, rooms reaching 18 m in.
   locale_core::GridGeometry door_grid{ 100, 100, 0.2, -10.0, -10.0 };
   locale_core::GridGeometry room_grid{ 100, 100, 0.2, -10.0, -2.0 };
@@ -66,9 +71,13 @@ std::vector<RunRecord> buildDataset(const World& world, const RobotDescription& 
                                     const std::function<void(int, int)>& progress = nullptr,
                                     std::vector<std::string>* skipped = nullptr);
 
-/// The simulator's noise seed for one run; the simulator node's exploration mode uses it too.
-/// @throws std::invalid_argument if the locale is not one of the world's.
-uint64_t simulatorSeed(const World& world, const Locale& locale, int run, uint64_t dataset_seed);
+/// The simulator's options for one run (its noise seed, the side cameras only); the simulator node's
+/// exploration mode uses them too. @throws std::invalid_argument if the locale is not one of the world's.
+SimulatorOptions runSimulatorOptions(const World& world, const RobotDescription& robot, const Locale& locale, int run,
+                                     uint64_t dataset_seed);
+
+/// Cameras looking sideways (mounted within 30 degrees of +-90 degrees): the ones LMV can use.
+std::vector<int> sideCameras(const RobotDescription& robot);
 
 /// The grid geometry a run of this locale type is built in.
 const locale_core::GridGeometry& gridFor(const Locale& locale, const DatasetOptions& options);

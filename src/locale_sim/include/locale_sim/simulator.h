@@ -85,6 +85,7 @@ struct SimulatorOptions
   uint64_t seed = 1;
   double physics_step = 0.01;  ///< s
   bool sonar = true, infrared = true, bumpers = true, cameras = true;
+  unsigned camera_mask = ~0u;  ///< bit k set: camera k renders (when cameras is on)
 };
 
 class Simulator

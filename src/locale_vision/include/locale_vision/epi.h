@@ -63,10 +63,11 @@ struct LmvOptions
   int link_radius = 3;            ///< pixels an edge may move between rows and still continue a trace
   double max_fit_rms = 0.8;       ///< pixels: traces that are not straight lines are rejected
   double min_speed = 0.05;        ///< m/s lateral: slower and the EPI restarts
-  double max_turn_rate = 0.05;    ///< rad/s: a turn restarts the EPI
-  double max_speed_change = 0.2;  ///< fraction: the speed must stay near-constant through a window
+  double max_turn_rate = 0.3;     ///< rad/s: faster turns restart the EPI (slower ones are derotated)
+  double max_speed_change = 0.5;  ///< fraction: the speed must stay near-constant through a window
   double min_depth = 0.3;         ///< m
-  double max_depth = 8.0;         ///< m: near-vertical traces (far points) are rejected
+  double max_depth = 6.0;         ///< m: near-vertical traces (far points) are rejected; measured: beyond 6 m
+                                  ///< fewer than 85% of points land within 0.4 m of a surface
   /// @throws std::invalid_argument naming the field.
   void validate() const;
 };
@@ -94,9 +95,13 @@ struct Trace
 /**
  * @brief Lateral-motion vision for a side-looking camera moving straight at near-constant speed.
  *
- * Rows are added with the camera's lateral velocity (m/s along its own +y, i.e. to its left) and the
- * robot's turn rate; when a window is full its traces are fitted (r = a + b t), and each straight,
- * long enough trace moving the right way gives depth = f v / (dr/dt) and lateral = -depth r / f.
+ * Rows are added with the camera's lateral velocity (m/s along its own +y, i.e. to its left) and its
+ * heading (rad, from odometry). The EPI is parametrised by the lateral distance s travelled rather
+ * than by time: r = -f (y0 - s) / depth, so depth = f / (dr/ds), which is the thesis's
+ * y = f v / (dr/dt) when v is constant and stays right when it is not quite. Columns are derotated
+ * by the heading change since the window began, so gentle turns do not bend the traces. When a
+ * window is full its traces are fitted, and each straight, long enough trace moving the right way
+ * gives a point.
  */
 class LateralMotionEpi
 {
@@ -105,7 +110,7 @@ public:
 
   /// @return the points located by a window this row completed (usually none).
   std::vector<LocatedPoint> addRow(double time, const std::vector<float>& row, double lateral_velocity,
-                                   double turn_rate);
+                                   double heading);
   void reset();
 
   const MotionVisionStats& stats() const { return stats_; }
@@ -125,6 +130,11 @@ private:
   MotionVisionStats stats_;
   std::vector<std::vector<float>> rows_;
   std::vector<double> times_, speeds_;
+  std::vector<double> travelled_;  // s: lateral distance since the window began, per row
+  std::vector<double> turned_;     // heading change since the window began, per row
+  double heading0_ = 0.0;
+  /// The derotated image coordinate r of a column in row `index`.
+  double derotated(double column, int index) const;
   std::vector<Trace> traces_;
   std::vector<int> active_;  // indices of traces that reached the previous row
   std::vector<Trace> last_traces_;
