@@ -1,7 +1,8 @@
 cmake_minimum_required(VERSION 3.16)
 project(locale_mapping)
 
-set(CATKIN_DEPS roscpp pluginlib tf2 tf2_ros geometry_msgs nav_msgs sensor_msgs std_srvs locale_msgs locale_core)
+set(CATKIN_DEPS roscpp pluginlib tf2 tf2_ros geometry_msgs nav_msgs sensor_msgs std_srvs locale_msgs locale_core
+                locale_vision)
 find_package(catkin REQUIRED COMPONENTS ${CATKIN_DEPS})
 
 catkin_package(
@@ -23,7 +24,8 @@ add_library(locale_mapping src/msg_conversion.cpp src/sensor_plugin.cpp src/himm
 target_link_libraries(locale_mapping ${catkin_LIBRARIES})
 add_dependencies(locale_mapping ${catkin_EXPORTED_TARGETS})
 
-add_library(locale_mapping_plugins src/sonar_plugin.cpp src/infrared_plugin.cpp src/bumper_plugin.cpp)
+add_library(locale_mapping_plugins src/sonar_plugin.cpp src/infrared_plugin.cpp src/bumper_plugin.cpp
+                                   src/vision_plugin.cpp)
 target_link_libraries(locale_mapping_plugins locale_mapping ${catkin_LIBRARIES})
 
 add_executable(himm_mapper_node src/himm_mapper_node.cpp)

@@ -13,6 +13,7 @@
   <buildtool_depend>catkin</buildtool_depend>
   <depend>locale_core</depend>
   <depend>locale_msgs</depend>
+  <depend>locale_vision</depend>
   <depend>roscpp</depend>
   <depend>pluginlib</depend>
   <depend>tf2</depend>

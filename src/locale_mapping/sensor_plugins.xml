@@ -18,4 +18,12 @@
       the bumper frame's origin (the contact point).
     </description>
   </class>
+  <class type="locale_mapping::VisionPlugin" base_class_type="locale_mapping::SensorPlugin">
+    <description>
+      Lateral-motion vision: side-looking cameras (sensor_msgs/Image with CameraInfo) and odometry.
+      Middle scanlines are averaged into rows of an epipolar-plane image; Prewitt edges are traced
+      and fitted; each located edge gets +3 and the cells on its line of sight from the optical
+      centre -1, in one vision grid for all cameras.
+    </description>
+  </class>
 </library>

@@ -18,6 +18,7 @@ plugins:
   - {name: sonar, type: locale_mapping::SonarPlugin}
   - {name: infrared, type: locale_mapping::InfraredPlugin}
   - {name: bumper, type: locale_mapping::BumperPlugin}
+  - {name: vision, type: locale_mapping::VisionPlugin}
 
 sonar:
   topics: [sonar/0, sonar/1, sonar/2, sonar/3, sonar/4, sonar/5, sonar/6, sonar/7,
@@ -31,3 +32,9 @@ infrared:
 bumper:
   topics: [bumper/front, bumper/left, bumper/back, bumper/right]
   contact_increment: 3
+vision:
+  topics: [camera/left/image_raw, camera/right/image_raw]   # camera_info beside each
+  odom_topic: odom
+  base_frame: base_link
+  max_depth: 6.0           # m
+  debug_images: true       # ~vision/<camera>/epi and ~vision/<camera>/traces

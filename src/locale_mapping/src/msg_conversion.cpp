@@ -62,3 +62,14 @@ locale_core::Pose2D toPose2D(const geometry_msgs::Transform& transform)
 }
 
 }  // namespace locale_mapping
+
+namespace locale_mapping
+{
+locale_core::Pose2D toOpticalPose2D(const geometry_msgs::Transform& transform)
+{
+  const auto& q = transform.rotation;
+  // The rotated z axis: R * (0, 0, 1).
+  const double zx = 2.0 * (q.x * q.z + q.w * q.y), zy = 2.0 * (q.y * q.z - q.w * q.x);
+  return locale_core::Pose2D{ transform.translation.x, transform.translation.y, std::atan2(zy, zx) };
+}
+}  // namespace locale_mapping

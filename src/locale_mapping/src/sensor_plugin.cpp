@@ -82,6 +82,15 @@ void SensorPlugin::enqueue(const PendingReading& reading)
                     reading.min_range, reading.max_range);
 }
 
+void SensorPlugin::rejectBadInput(const std::string& reason)
+{
+  {
+    std::lock_guard<std::mutex> lock(mutex_);
+    ++counters_.rejected_bad_input;
+  }
+  ROS_WARN_THROTTLE(5.0, "[%s] rejected a message: %s", name_.c_str(), reason.c_str());
+}
+
 void SensorPlugin::enqueueRange(const sensor_msgs::Range::ConstPtr& msg)
 {
   PendingReading r;
@@ -108,7 +117,8 @@ SensorPlugin::Outcome SensorPlugin::place(const PendingReading& reading, const r
   }
   try
   {
-    *pose = toPose2D(context_.tf->lookupTransform(context_.locale_frame, frame, stamp).transform);
+    const auto transform = context_.tf->lookupTransform(context_.locale_frame, frame, stamp).transform;
+    *pose = reading.optical_frame ? toOpticalPose2D(transform) : toPose2D(transform);
     return Outcome::kInserted;
   }
   catch (const tf2::TransformException& e)

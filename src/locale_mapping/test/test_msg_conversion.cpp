@@ -70,3 +70,21 @@ TEST(MsgConversion, Pose2DFromTransform)
   EXPECT_DOUBLE_EQ(pose.y, -2.0);
   EXPECT_NEAR(pose.theta, 0.75, 1e-12);
 }
+
+TEST(MsgConversion, OpticalFrameHeadingIsItsZAxis)
+{
+  // An optical frame under a camera body frame facing +90 deg: RPY(-pi/2, 0, -pi/2) then yaw pi/2.
+  tf2::Quaternion body, optical;
+  body.setRPY(0, 0, M_PI / 2);
+  optical.setRPY(-M_PI / 2, 0.0, -M_PI / 2);
+  const tf2::Quaternion q = body * optical;
+  geometry_msgs::Transform t;
+  t.translation.x = 0.5;
+  t.rotation.x = q.x();
+  t.rotation.y = q.y();
+  t.rotation.z = q.z();
+  t.rotation.w = q.w();
+  const auto pose = toOpticalPose2D(t);
+  EXPECT_NEAR(pose.theta, M_PI / 2, 1e-9);
+  EXPECT_DOUBLE_EQ(pose.x, 0.5);
+}

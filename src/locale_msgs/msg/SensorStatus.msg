@@ -8,5 +8,6 @@ uint64 rejected_out_of_limits   # finite range outside [min_range, max_range]
 uint64 rejected_unknown_frame   # header.frame_id not in the tf tree
 uint64 rejected_stale           # stamp older than the mapper's max_reading_age
 uint64 rejected_no_transform    # no transform to the locale frame at the stamp within tf_wait
+uint64 rejected_bad_input       # messages that cannot be used: an image of the wrong encoding or size, no camera info
 uint64 ignored_not_scanning     # arrived while scanning was off
 uint32 cells_sensed             # grid cells with a certainty value > 0

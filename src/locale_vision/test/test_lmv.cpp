@@ -142,6 +142,7 @@ TEST(Lmv, TurningStoppingAndSpeedChangesRestartTheEpi)
 {
   LmvOptions options;
   options.window_rows = 10;
+  options.max_speed_change = 0.5;
   LateralMotionEpi epi(kCamera, options);
   long located = 0;
   auto add = [&](int k, double v, double heading) {

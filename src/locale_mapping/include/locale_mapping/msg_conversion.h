@@ -29,4 +29,7 @@ locale_core::HimmGrid fromOccupancyGrid(const nav_msgs::OccupancyGrid& msg);
 /// The planar part of a transform: translation x, y and yaw (the sensor axis is its frame's +x, REP-103).
 locale_core::Pose2D toPose2D(const geometry_msgs::Transform& transform);
 
+/// The same for an optical frame (REP-103: z forward, x right, y down): the heading of its z axis.
+locale_core::Pose2D toOpticalPose2D(const geometry_msgs::Transform& transform);
+
 }  // namespace locale_mapping

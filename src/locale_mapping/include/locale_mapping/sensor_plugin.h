@@ -46,6 +46,10 @@ struct PendingReading
   double min_range = 0.0;
   double max_range = 0.0;
   bool contact = false;  ///< bumpers only
+  /// Camera readings: header.frame_id is an optical frame (z along the optical axis, REP-103) and
+  /// the reading lies `bearing` rad to the left of that axis.
+  bool optical_frame = false;
+  double bearing = 0.0;
 };
 
 class SensorPlugin
@@ -91,6 +95,8 @@ protected:
   std::vector<std::string> topicsParameter() const;
   /// An optional positive int parameter; @throws std::invalid_argument if present and not in 1..15.
   int incrementParameter(const std::string& key, int default_value) const;
+  /// Counts a message that cannot be used and warns (throttled) with the reason.
+  void rejectBadInput(const std::string& reason);
 
   ros::NodeHandle private_nh_;  ///< ~/<plugin name>
   ros::NodeHandle nh_;          ///< the mapper's namespace, for topics

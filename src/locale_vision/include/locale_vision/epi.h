@@ -64,7 +64,10 @@ struct LmvOptions
   double max_fit_rms = 0.8;       ///< pixels: traces that are not straight lines are rejected
   double min_speed = 0.05;        ///< m/s lateral: slower and the EPI restarts
   double max_turn_rate = 0.3;     ///< rad/s: faster turns restart the EPI (slower ones are derotated)
-  double max_speed_change = 0.5;  ///< fraction: the speed must stay near-constant through a window
+  /// Fraction by which the speed may change within a window. Depth comes from the distance travelled,
+  /// so this only guards the tracking; measured on the default world, 1.0 gave 20% more points at
+  /// higher accuracy (93% within 0.4 m of a surface) than 0.5.
+  double max_speed_change = 1.0;
   double min_depth = 0.3;         ///< m
   double max_depth = 6.0;         ///< m: near-vertical traces (far points) are rejected; measured: beyond 6 m
                                   ///< fewer than 85% of points land within 0.4 m of a surface
