@@ -50,7 +50,7 @@ class TestRobot:
         }
         self.grids = {}
         self.status = None
-        for name in ("sonar", "infrared", "bumper"):
+        for name in ("sonar", "infrared", "bumper", "vision"):
             rospy.Subscriber("%s/%s/grid" % (MAPPER, name), OccupancyGrid, self._on_grid, name)
         rospy.Subscriber(MAPPER + "/status", MapperStatus, self._on_status)
 

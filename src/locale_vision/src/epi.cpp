@@ -63,6 +63,7 @@ void LmvOptions::validate() const
   require(window_rows >= 3, "window_rows must be >= 3");
   require(min_trace_rows >= 3 && min_trace_rows <= window_rows, "min_trace_rows must be within 3..window_rows");
   require(link_radius >= 1, "link_radius must be >= 1");
+  require(first_link_radius >= link_radius, "first_link_radius must be >= link_radius");
   require(max_fit_rms > 0.0, "max_fit_rms must be > 0");
   require(min_speed > 0.0, "min_speed must be > 0");
   require(max_turn_rate > 0.0, "max_turn_rate must be > 0");
@@ -145,13 +146,20 @@ std::vector<LocatedPoint> LateralMotionEpi::addRow(double time, const std::vecto
   for (const EdgePoint& e : detectEdges(row, options_.edge_threshold))
   {
     int best = -1;
-    double best_distance = options_.link_radius + 1e-9;
+    double best_distance = 1e9;
     const double r = derotated(e.column, index);
     for (int t : active_)
     {
       const Trace& trace = traces_[t];
-      const double d = std::abs(derotated(trace.columns.back(), trace.rows.back()) - r);
-      if (!taken[t] && trace.polarity == e.polarity && d <= best_distance)
+      if (taken[t] || trace.polarity != e.polarity)
+        continue;
+      // Predict from the trace's own velocity once it has one: near points move many pixels a row.
+      const size_t n = trace.rows.size();
+      const double last = derotated(trace.columns[n - 1], trace.rows[n - 1]);
+      const double predicted = n >= 2 ? 2 * last - derotated(trace.columns[n - 2], trace.rows[n - 2]) : last;
+      const double radius = n >= 2 ? options_.link_radius : options_.first_link_radius;
+      const double d = std::abs(predicted - r);
+      if (d <= radius && d < best_distance)
       {
         best = t;
         best_distance = d;

@@ -60,7 +60,8 @@ struct LmvOptions
   float edge_threshold = 10.0f;   ///< |gradient| in grey levels (Prewitt over two pixels)
   int window_rows = 20;           ///< EPI rows per window; traces are fitted when a window is full
   int min_trace_rows = 8;         ///< shorter traces are rejected
-  int link_radius = 3;            ///< pixels an edge may move between rows and still continue a trace
+  int link_radius = 3;            ///< pixels from a trace's predicted position (its own velocity) an edge may lie
+  int first_link_radius = 8;      ///< pixels a trace of one point may move to its second
   double max_fit_rms = 0.8;       ///< pixels: traces that are not straight lines are rejected
   double min_speed = 0.05;        ///< m/s lateral: slower and the EPI restarts
   double max_turn_rate = 0.3;     ///< rad/s: faster turns restart the EPI (slower ones are derotated)
