@@ -107,7 +107,8 @@ SensorPlugin::Outcome SensorPlugin::place(const PendingReading& reading, const r
 {
   const ros::Time& stamp = reading.header.stamp;
   const std::string& frame = reading.header.frame_id;
-  if (stamp.isZero() || now - stamp > context_.max_reading_age || stamp - now > context_.max_reading_age)
+  const ros::Duration allowed = context_.max_reading_age + ros::Duration(reading.delay);
+  if (stamp.isZero() || now - stamp > allowed || stamp - now > context_.max_reading_age)
   {
     std::lock_guard<std::mutex> lock(mutex_);
     ++counters_.rejected_stale;
@@ -123,7 +124,7 @@ SensorPlugin::Outcome SensorPlugin::place(const PendingReading& reading, const r
   }
   catch (const tf2::TransformException& e)
   {
-    if (now - stamp < context_.tf_wait && !frame.empty())
+    if (now - stamp < context_.tf_wait + ros::Duration(reading.delay) && !frame.empty())
       return Outcome::kRetry;
     std::lock_guard<std::mutex> lock(mutex_);
     if (frame.empty() || !context_.tf->_frameExists(frame))

@@ -156,6 +156,7 @@ private:
       r.range = std::hypot(p.depth, p.lateral);
       r.min_range = options_.min_depth;
       r.max_range = std::numeric_limits<double>::infinity();
+      r.delay = std::max(0.0, (image->header.stamp - r.header.stamp).toSec());
       enqueue(r);
     }
     if (debug_images_)

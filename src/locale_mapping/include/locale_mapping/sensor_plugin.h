@@ -50,6 +50,9 @@ struct PendingReading
   /// the reading lies `bearing` rad to the left of that axis.
   bool optical_frame = false;
   double bearing = 0.0;
+  /// s the reading was already old when it was made (an EPI locates points up to a window late):
+  /// added to max_reading_age for it.
+  double delay = 0.0;
 };
 
 class SensorPlugin
