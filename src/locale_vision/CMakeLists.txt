@@ -23,6 +23,6 @@ install(TARGETS locale_vision
 install(DIRECTORY include/${PROJECT_NAME}/ DESTINATION ${CATKIN_PACKAGE_INCLUDE_DESTINATION})
 
 if(CATKIN_ENABLE_TESTING)
-  catkin_add_gtest(locale_vision_tests test/test_lmv.cpp)
+  catkin_add_gtest(locale_vision_tests test/test_lmv.cpp test/test_fmv.cpp)
   target_link_libraries(locale_vision_tests locale_vision ${GTEST_MAIN_LIBRARIES})
 endif()

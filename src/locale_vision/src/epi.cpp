@@ -1,5 +1,6 @@
 #include "locale_vision/epi.h"
 
+#include <algorithm>
 #include <cmath>
 #include <stdexcept>
 #include <string>
@@ -252,6 +253,319 @@ std::vector<LocatedPoint> LateralMotionEpi::fitWindow()
     const double c = std::cos(turned_[last]), s = std::sin(turned_[last]);
     points.push_back(LocatedPoint{ c * depth + s * lateral0, -s * depth + c * lateral0, times_[last], last });
     trace.used = true;
+    ++stats_.points_located;
+  }
+  return points;
+}
+
+}  // namespace locale_vision
+
+namespace locale_vision
+{
+namespace
+{
+/// Least squares y = a + b x; returns false if x does not vary. rms gets the residual's RMS.
+bool fitLine(const std::vector<double>& x, const std::vector<double>& y, double* a, double* b, double* rms)
+{
+  const size_t n = x.size();
+  double sx = 0, sy = 0, sxx = 0, sxy = 0;
+  for (size_t i = 0; i < n; ++i)
+  {
+    sx += x[i];
+    sy += y[i];
+    sxx += x[i] * x[i];
+    sxy += x[i] * y[i];
+  }
+  const double denom = n * sxx - sx * sx;
+  if (!(denom > 1e-12))
+    return false;
+  *b = (n * sxy - sx * sy) / denom;
+  *a = (sy - *b * sx) / n;
+  double e2 = 0;
+  for (size_t i = 0; i < n; ++i)
+    e2 += std::pow(y[i] - (*a + *b * x[i]), 2);
+  *rms = std::sqrt(e2 / n);
+  return true;
+}
+/// Least squares y = a + b (x - x0) + c (x - x0)^2: the value a and slope b at x0.
+bool fitQuadratic(const std::vector<double>& x, const std::vector<double>& y, double x0, double* value, double* slope)
+{
+  const size_t n = x.size();
+  if (n < 3)
+    return false;
+  double m[3][4] = {};
+  for (size_t i = 0; i < n; ++i)
+  {
+    const double d = x[i] - x0, p[3] = { 1.0, d, d * d };
+    for (int r = 0; r < 3; ++r)
+    {
+      for (int c = 0; c < 3; ++c)
+        m[r][c] += p[r] * p[c];
+      m[r][3] += p[r] * y[i];
+    }
+  }
+  for (int col = 0; col < 3; ++col)  // Gauss-Jordan with partial pivoting on the 3x3 normal equations
+  {
+    int pivot = col;
+    for (int r = col + 1; r < 3; ++r)
+      if (std::abs(m[r][col]) > std::abs(m[pivot][col]))
+        pivot = r;
+    if (std::abs(m[pivot][col]) < 1e-12)
+      return false;
+    for (int c = 0; c < 4; ++c)
+      std::swap(m[col][c], m[pivot][c]);
+    for (int r = 0; r < 3; ++r)
+      if (r != col)
+      {
+        const double k = m[r][col] / m[col][col];
+        for (int c = 0; c < 4; ++c)
+          m[r][c] -= k * m[col][c];
+      }
+  }
+  *value = m[0][3] / m[0][0];
+  *slope = m[1][3] / m[1][1];
+  return true;
+}
+}  // namespace
+
+void FmvOptions::validate() const
+{
+  tracking.validate();
+  if (!(max_misalignment > 0.0 && max_misalignment < M_PI / 4))
+    throw std::invalid_argument("FMV option max_misalignment must be within (0, pi/4)");
+  if (!(max_hyperbola_rms > 0.0) || !(min_offset >= 0.0))
+    throw std::invalid_argument("FMV options max_hyperbola_rms must be > 0 and min_offset >= 0");
+}
+
+ForwardMotionEpi::ForwardMotionEpi(const CameraModel& camera, const FmvOptions& options)
+  : camera_(camera), options_(options), centre_(std::nan(""))
+{
+  options_.validate();
+}
+
+void ForwardMotionEpi::reset()
+{
+  rows_.clear();
+  times_.clear();
+  speeds_.clear();
+  travelled_.clear();
+  traces_.clear();
+  active_.clear();
+}
+
+std::vector<LocatedPoint> ForwardMotionEpi::addRow(double time, const std::vector<float>& row, double forward_speed,
+                                                   double heading)
+{
+  if (static_cast<int>(row.size()) != camera_.width)
+    throw std::invalid_argument("EPI row of " + std::to_string(row.size()) + " pixels, the camera has " +
+                                std::to_string(camera_.width));
+  const LmvOptions& o = options_.tracking;
+  // FMV needs pure forward translation: a turn or a stop starts afresh.
+  if (!times_.empty() && time > times_.back() &&
+      std::abs(std::remainder(heading - heading0_, 2 * M_PI)) / (time - times_.front() + 1e-9) > o.max_turn_rate)
+  {
+    ++stats_.resets_turning;
+    reset();
+  }
+  if (forward_speed < o.min_speed)
+  {
+    stats_.resets_slow += !rows_.empty();
+    reset();
+    return {};
+  }
+  const int index = static_cast<int>(rows_.size());
+  if (index == 0)
+  {
+    heading0_ = heading;
+    travelled_.push_back(0.0);
+  }
+  else
+    travelled_.push_back(travelled_.back() + 0.5 * (forward_speed + speeds_.back()) * (time - times_.back()));
+  rows_.push_back(row);
+  times_.push_back(time);
+  speeds_.push_back(forward_speed);
+  ++stats_.rows_added;
+
+  // Link as LMV does, predicting each trace from its own velocity (traces accelerate outwards).
+  std::vector<int> next_active;
+  std::vector<bool> taken(traces_.size(), false);
+  for (const EdgePoint& e : detectEdges(row, o.edge_threshold))
+  {
+    int best = -1;
+    double best_distance = 1e9;
+    for (int t : active_)
+    {
+      const Trace& trace = traces_[t];
+      if (taken[t] || trace.polarity != e.polarity)
+        continue;
+      const size_t n = trace.columns.size();
+      const double predicted = n >= 2 ? 2 * trace.columns[n - 1] - trace.columns[n - 2] : trace.columns[n - 1];
+      const double d = std::abs(predicted - e.column);
+      if (d <= (n >= 2 ? o.link_radius : o.first_link_radius) && d < best_distance)
+      {
+        best = t;
+        best_distance = d;
+      }
+    }
+    if (best < 0)
+    {
+      traces_.push_back(Trace{ { index }, { static_cast<double>(e.column) }, e.polarity, false });
+      taken.push_back(true);
+      next_active.push_back(static_cast<int>(traces_.size()) - 1);
+    }
+    else
+    {
+      traces_[best].rows.push_back(index);
+      traces_[best].columns.push_back(e.column);
+      taken[best] = true;
+      next_active.push_back(best);
+    }
+  }
+  active_ = next_active;
+  if (static_cast<int>(rows_.size()) < o.window_rows)
+    return {};
+  std::vector<LocatedPoint> points = fitWindow();
+  last_traces_ = traces_;
+  reset();
+  return points;
+}
+
+std::vector<LocatedPoint> ForwardMotionEpi::fitWindow()
+{
+  const LmvOptions& o = options_.tracking;
+  // 1. The centre of expansion from each long trace's R and R' at two distances (its two halves).
+  std::vector<double> estimates;
+  std::vector<Trace*> candidates;
+  for (Trace& trace : traces_)
+  {
+    if (static_cast<int>(trace.rows.size()) < o.min_trace_rows)
+    {
+      ++stats_.rejected_short;
+      continue;
+    }
+    candidates.push_back(&trace);
+    const size_t n = trace.rows.size(), half = n / 2;
+    std::vector<double> s0, r0, s1, r1;
+    for (size_t i = 0; i < n; ++i)
+    {
+      (i < half ? s0 : s1).push_back(travelled_[trace.rows[i]]);
+      (i < half ? r0 : r1).push_back(trace.columns[i] + 0.5);  // R: pixels from the image's left end
+    }
+    // R and R' at each half's middle from a local quadratic: the trace is a hyperbola, and a straight
+    // fit to a curve biases both.
+    double R0, b0, R1, b1;
+    const double t0 = (s0.front() + s0.back()) / 2, t1 = (s1.front() + s1.back()) / 2;
+    if (!fitQuadratic(s0, r0, t0, &R0, &b0) || !fitQuadratic(s1, r1, t1, &R1, &b1))
+      continue;
+    if (std::abs(b0 - b1) < 1e-6)
+      continue;  // no acceleration: far or at the centre of expansion
+    estimates.push_back((b0 * R1 - b1 * R0 + b1 * b0 * (t1 - t0)) / (b0 - b1));
+  }
+  std::vector<LocatedPoint> points;
+  if (estimates.empty())
+    return points;
+  std::nth_element(estimates.begin(), estimates.begin() + estimates.size() / 2, estimates.end());
+  // The two-time estimates are noisy (R' of integer columns): refine their median to the centre for
+  // which all traces together are best hyperbolas, 1/(R - C) linear in s.
+  auto misfit = [&](double centre) {
+    double total = 0.0;
+    for (const Trace* trace : candidates)
+    {
+      std::vector<double> s, inverse;
+      for (size_t i = 0; i < trace->rows.size(); ++i)
+      {
+        const double r = trace->columns[i] + 0.5 - centre;
+        if (std::abs(r) < options_.min_offset)
+          return 1e18;
+        s.push_back(travelled_[trace->rows[i]]);
+        inverse.push_back(1.0 / r);
+      }
+      double a, b, rms;
+      if (!fitLine(s, inverse, &a, &b, &rms))
+        continue;
+      for (size_t i = 0; i < s.size(); ++i)
+        total += std::pow(trace->columns[i] + 0.5 - centre - 1.0 / (a + b * s[i]), 2);
+    }
+    return total;
+  };
+  double centre = estimates[estimates.size() / 2], best = misfit(centre);
+  for (double step : { 1.0, 0.25, 0.05 })
+    for (bool improved = true; improved;)
+    {
+      improved = false;
+      for (double candidate : { centre - step, centre + step })
+      {
+        const double m = misfit(candidate);
+        if (m < best && std::abs(candidate - estimates[estimates.size() / 2]) <= 10.0)
+        {
+          best = m;
+          centre = candidate;
+          improved = true;
+        }
+      }
+    }
+  const double c = centre - camera_.width / 2.0;  // centre of view to centre of expansion
+  if (std::abs(std::atan(c / camera_.focal)) > options_.max_misalignment)
+  {
+    stats_.rejected_direction += static_cast<long>(candidates.size());
+    return points;
+  }
+  centre_ = centre;
+  const double f2 = std::hypot(c, camera_.focal);
+
+  // 2. Each trace as a hyperbola: 1/r = a + b s with r = R - C_E; y2 = -(a + b s) / b.
+  for (Trace* trace : candidates)
+  {
+    std::vector<double> s, inverse;
+    bool usable = true;
+    for (size_t i = 0; i < trace->rows.size(); ++i)
+    {
+      const double r = trace->columns[i] + 0.5 - centre;
+      if (std::abs(r) < options_.min_offset)
+        usable = false;
+      s.push_back(travelled_[trace->rows[i]]);
+      inverse.push_back(1.0 / r);
+    }
+    double a, b, rms;
+    ++stats_.traces_fitted;
+    if (!usable || !fitLine(s, inverse, &a, &b, &rms))
+    {
+      ++stats_.rejected_far;
+      continue;
+    }
+    // The fit's residual, in pixels.
+    double e2 = 0;
+    for (size_t i = 0; i < s.size(); ++i)
+      e2 += std::pow(trace->columns[i] + 0.5 - centre - 1.0 / (a + b * s[i]), 2);
+    if (std::sqrt(e2 / s.size()) > options_.max_hyperbola_rms)
+    {
+      ++stats_.rejected_not_straight;
+      continue;
+    }
+    const double s_last = s.back();
+    const double y2 = -(a + b * s_last) / b;
+    if (!(y2 > 0.0))
+    {
+      ++stats_.rejected_direction;
+      continue;
+    }
+    const double r = 1.0 / (a + b * s_last);
+    const double y = y2 + c * r * y2 / (f2 * f2);
+    const double x2 = r * y2 / f2;
+    const double x = std::copysign(std::sqrt(std::max(0.0, x2 * x2 - (y - y2) * (y - y2))), r);
+    if (y > o.max_depth)
+    {
+      ++stats_.rejected_far;
+      continue;
+    }
+    if (y < o.min_depth)
+    {
+      ++stats_.rejected_near;
+      continue;
+    }
+    // x grows to the right in the image; the camera frame's lateral axis points left.
+    points.push_back(LocatedPoint{ y, -x, times_[trace->rows.back()], trace->rows.back() });
+    trace->used = true;
     ++stats_.points_located;
   }
   return points;

@@ -9,6 +9,7 @@
  */
 #pragma once
 
+#include <cmath>
 #include <cstdint>
 #include <vector>
 
@@ -142,6 +143,52 @@ private:
   std::vector<Trace> traces_;
   std::vector<int> active_;  // indices of traces that reached the previous row
   std::vector<Trace> last_traces_;
+};
+
+struct FmvOptions
+{
+  LmvOptions tracking;             ///< edges, windows, trace length, linking, motion checks
+  double max_misalignment = 5.0 * M_PI / 180.0;  ///< rad: a centre of expansion further off is rejected
+  double max_hyperbola_rms = 1.0;  ///< pixels: traces that are not hyperbolas are rejected
+  double min_offset = 4.0;         ///< pixels from the centre of expansion: nearer, a trace hardly moves
+  void validate() const;
+};
+
+/**
+ * @brief Forward-motion vision (Brooks, thesis section 3.2.4) for a forward-looking camera that may
+ * be misaligned from the direction of motion by a few degrees.
+ *
+ * Rows are added with the forward speed and the heading. The EPI is parametrised by the distance
+ * travelled s. Each window, the centre of expansion C_E is estimated from every trace's R and R' at
+ * two distances, C_E = (R'0 R1 - R'1 R0 + R'1 R'0 (s1 - s0)) / (R'0 - R'1), the median taken and
+ * refined (within 10 pixels) to the C_E for which all traces together are best hyperbolas;
+ * then each trace, a hyperbola r = f2 x2 / y2 with r = R - C_E and y2 falling by s, is fitted as a
+ * line 1/r = a + b s, and gives y2, x2 and the point's (x, y) by the thesis's formulas.
+ */
+class ForwardMotionEpi
+{
+public:
+  explicit ForwardMotionEpi(const CameraModel& camera, const FmvOptions& options = FmvOptions());
+  std::vector<LocatedPoint> addRow(double time, const std::vector<float>& row, double forward_speed, double heading);
+  void reset();
+  const MotionVisionStats& stats() const { return stats_; }
+  /// The last window's centre of expansion, pixels from the image's left end (NaN before one).
+  double centreOfExpansion() const { return centre_; }
+  const std::vector<Trace>& lastWindowTraces() const { return last_traces_; }
+  const std::vector<std::vector<float>>& rows() const { return rows_; }
+
+private:
+  std::vector<LocatedPoint> fitWindow();
+
+  CameraModel camera_;
+  FmvOptions options_;
+  MotionVisionStats stats_;
+  std::vector<std::vector<float>> rows_;
+  std::vector<double> times_, speeds_, travelled_;
+  double heading0_ = 0.0;
+  std::vector<Trace> traces_, last_traces_;
+  std::vector<int> active_;
+  double centre_;
 };
 
 }  // namespace locale_vision
