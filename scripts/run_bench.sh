@@ -17,6 +17,8 @@ here=$(cd "$(dirname "$0")/.." && pwd)
 "$(libexec locale_core himm_insert_bench)" 1000000 | tee -a "$lines"
 "$(libexec locale_sim sim_bench)" "$here/maps/eb_floor3.world.yaml" "$here/src/locale_sim/config/rome.yaml" |
   tee -a "$lines"
+"$(libexec locale_sim vision_bench)" "$here/maps/eb_floor3.world.yaml" "$here/src/locale_sim/config/rome.yaml" |
+  tee -a "$lines"
 /usr/bin/python3 "$here/scripts/bench_sim_node.py" | tee -a "$lines"
 
 {

@@ -40,8 +40,10 @@ target_link_libraries(image_to_world locale_sim)
 # Benchmark (make bench), not a test.
 add_executable(sim_bench bench/sim_bench.cpp)
 target_link_libraries(sim_bench locale_sim mrpt::maps)
+add_executable(vision_bench bench/vision_bench.cpp)
+target_link_libraries(vision_bench locale_sim ${OpenCV_LIBS})
 
-install(TARGETS locale_sim build_dataset image_to_world sim_bench
+install(TARGETS locale_sim build_dataset image_to_world sim_bench vision_bench
   ARCHIVE DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
   LIBRARY DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
   RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})

@@ -51,10 +51,20 @@ protected:
     private_nh_.param<std::string>("odom_topic", odom_topic, "odom");
     model_ = locale_core::SonarModel(context_.rules);  // HIMM along the line of sight
     odom_sub_ = nh_.subscribe(odom_topic, 20, &VisionPlugin::onOdometry, this);
-    for (const std::string& topic : topicsParameter())
+    // Side-looking cameras use lateral-motion vision; forward-looking ones, if listed, forward-motion
+    // vision (off by default: measured less accurate, see the README).
+    std::vector<std::string> forward;
+    private_nh_.param("forward_topics", forward, forward);
+    std::vector<std::pair<std::string, bool>> topics;
+    for (const std::string& t : topicsParameter())
+      topics.emplace_back(t, false);
+    for (const std::string& t : forward)
+      topics.emplace_back(t, true);
+    for (const auto& [topic, is_forward] : topics)
     {
       auto camera = std::make_shared<Camera>();
       camera->topic = topic;
+      camera->forward = is_forward;
       // image_transport's layout: <ns>/image_raw beside <ns>/camera_info.
       const std::string ns = topic.substr(0, topic.find_last_of('/') + 1);
       camera->info_topic = ns + "camera_info";
@@ -71,8 +81,8 @@ protected:
       }
       cameras_.push_back(camera);
     }
-    ROS_INFO("[%s] lateral-motion vision on %zu cameras, odometry from %s", name().c_str(), cameras_.size(),
-             nh_.resolveName(odom_topic).c_str());
+    ROS_INFO("[%s] lateral-motion vision on %zu cameras, forward-motion vision on %zu, odometry from %s",
+             name().c_str(), cameras_.size() - forward.size(), forward.size(), nh_.resolveName(odom_topic).c_str());
   }
 
   void insert(const PendingReading& r, const locale_core::Pose2D& camera, locale_core::HimmGrid* grid) override
@@ -88,7 +98,15 @@ private:
     std::string topic, info_topic;
     ros::Subscriber image_sub, info_sub;
     ros::Publisher epi_pub, traces_pub;
-    std::unique_ptr<locale_vision::LateralMotionEpi> epi;
+    bool forward = false;
+    std::unique_ptr<locale_vision::LateralMotionEpi> epi;     // side-looking
+    std::unique_ptr<locale_vision::ForwardMotionEpi> fmv;     // forward-looking
+    const locale_vision::CameraModel* model() const { return epi ? &epi->camera() : fmv ? &fmv->camera() : nullptr; }
+    const std::vector<std::vector<float>>& rows() const { return epi ? epi->rows() : fmv->rows(); }
+    const std::vector<locale_vision::Trace>& traces() const
+    {
+      return epi ? epi->lastWindowTraces() : fmv->lastWindowTraces();
+    }
     std::string frame;
     bool axis_known = false;
     double axis_yaw = 0.0;  // the optical axis' heading in the base frame
@@ -111,20 +129,26 @@ private:
                      " and fx " + std::to_string(info->K[0]));
       return;
     }
-    if (camera.epi && camera.epi->camera().width == static_cast<int>(info->width) &&
-        camera.epi->camera().focal == info->K[0])
+    const locale_vision::CameraModel model{ static_cast<int>(info->width), info->K[0] };
+    if (camera.model() && camera.model()->width == model.width && camera.model()->focal == model.focal)
       return;
-    camera.epi = std::make_unique<locale_vision::LateralMotionEpi>(
-        locale_vision::CameraModel{ static_cast<int>(info->width), info->K[0] }, options_);
+    if (camera.forward)
+    {
+      locale_vision::FmvOptions fmv;
+      fmv.tracking = options_;
+      camera.fmv = std::make_unique<locale_vision::ForwardMotionEpi>(model, fmv);
+    }
+    else
+      camera.epi = std::make_unique<locale_vision::LateralMotionEpi>(model, options_);
   }
 
   void onImage(Camera& camera, const sensor_msgs::Image::ConstPtr& image)
   {
-    if (!camera.epi)
+    if (!camera.model())
       return rejectBadInput("no camera_info on " + camera.info_topic + " yet for " + camera.topic);
-    if (static_cast<int>(image->width) != camera.epi->camera().width)
+    if (static_cast<int>(image->width) != camera.model()->width)
       return rejectBadInput(camera.topic + ": image " + std::to_string(image->width) + " pixels wide, camera_info says " +
-                            std::to_string(camera.epi->camera().width));
+                            std::to_string(camera.model()->width));
     std::vector<uint8_t> grey;
     if (!toGrey(*image, &grey))
       return rejectBadInput(camera.topic + ": encoding '" + image->encoding + "' is not mono8, rgb8 or bgr8");
@@ -141,8 +165,9 @@ private:
     camera.recent_stamps.push_back(image->header.stamp);
     while (camera.recent_stamps.size() > static_cast<size_t>(2 * options_.window_rows))
       camera.recent_stamps.pop_front();
-    const auto points = camera.epi->addRow(image->header.stamp.toSec(), row, lateral_velocity,
-                                           heading_ + camera.axis_yaw);
+    const double t = image->header.stamp.toSec(), heading = heading_ + camera.axis_yaw;
+    const auto points = camera.epi ? camera.epi->addRow(t, row, lateral_velocity, heading)
+                                   : camera.fmv->addRow(t, row, speed_ * std::cos(camera.axis_yaw), heading);
     for (const auto& p : points)
     {
       PendingReading r;
@@ -209,8 +234,8 @@ private:
   /// The EPI as it is built (mono8) and the last window's traces: used ones green, abandoned red.
   void publishDebug(Camera& camera, const std_msgs::Header& header)
   {
-    const auto& rows = camera.epi->rows();
-    const int w = camera.epi->camera().width, h = options_.window_rows;
+    const auto& rows = camera.rows();
+    const int w = camera.model()->width, h = options_.window_rows;
     if (camera.epi_pub.getNumSubscribers() > 0)
     {
       sensor_msgs::Image epi;
@@ -234,7 +259,7 @@ private:
       traces.encoding = "rgb8";
       traces.step = 3 * w;
       traces.data.assign(static_cast<size_t>(3) * w * h, 0);
-      for (const auto& t : camera.epi->lastWindowTraces())
+      for (const auto& t : camera.traces())
         for (size_t i = 0; i < t.rows.size(); ++i)
         {
           const int u = static_cast<int>(t.columns[i]), v = t.rows[i];

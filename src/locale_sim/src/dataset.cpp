@@ -29,7 +29,8 @@ class HimmRecorder : public SensorSink
 {
 public:
   HimmRecorder(const RobotDescription& robot, const Pose& map_frame, const locale_core::GridGeometry& geometry,
-               const locale_core::HimmUpdateRules& rules, const locale_vision::LmvOptions& lmv, bool ground_truth)
+               const locale_core::HimmUpdateRules& rules, const locale_vision::LmvOptions& lmv, bool ground_truth,
+               bool forward_motion_vision)
     : robot_(robot)
     , ground_truth_(ground_truth)
     , map_inverse_(map_frame.inverse())
@@ -41,8 +42,15 @@ public:
     , lmv_(lmv)
   {
     const auto camera = locale_vision::CameraModel::fromFieldOfView(robot.cameras.width, robot.cameras.fov);
+    locale_vision::FmvOptions fmv;
+    fmv.tracking = lmv;
     for (size_t k = 0; k < robot.cameras.cameras.size(); ++k)
+    {
+      const bool side = std::abs(std::abs(robot.cameras.cameras[k].mount.theta) - M_PI / 2) < M_PI / 6;
       epis_.emplace_back(camera, lmv);
+      fmvs_.emplace_back(camera, fmv);
+      use_fmv_.push_back(!side && forward_motion_vision);
+    }
   }
 
   void onMotion(double time, const Pose& odometry, const Pose& truth, double speed, double) override
@@ -61,7 +69,11 @@ public:
     const double lateral_velocity = -speed_ * std::sin(mount.theta);
     const auto row = locale_vision::averageScanlines(image.pixels.data(), image.width, image.height, image.width,
                                                      lmv_.scanline_rows);
-    for (const auto& p : epis_[image.index].addRow(time, row, lateral_velocity, odometry_.theta + mount.theta))
+    const double heading = odometry_.theta + mount.theta;
+    const auto points = use_fmv_[image.index]
+                            ? fmvs_[image.index].addRow(time, row, speed_ * std::cos(mount.theta), heading)
+                            : epis_[image.index].addRow(time, row, lateral_velocity, heading);
+    for (const auto& p : points)
     {
       const Pose camera = map_inverse_.compose(odometryAt(p.time).compose(mount));
       const double bearing = std::atan2(p.lateral, p.depth), distance = std::hypot(p.depth, p.lateral);
@@ -132,6 +144,8 @@ private:
   locale_core::HimmGrid sonar_grid_, infrared_grid_, bumper_grid_, vision_grid_;
   locale_vision::LmvOptions lmv_;
   std::vector<locale_vision::LateralMotionEpi> epis_;
+  std::vector<locale_vision::ForwardMotionEpi> fmvs_;
+  std::vector<bool> use_fmv_;
 };
 
 std::string csvField(const std::string& s)
@@ -182,11 +196,13 @@ std::vector<locale_core::SensorGrid> mapLocaleRun(const World& world, const Robo
                                                   RunRecord* record)
 {
   const ExplorationPlan plan = planExploration(world, locale, run, options.seed, options.exploration);
-  const SimulatorOptions sim_options = runSimulatorOptions(world, robot, locale, run, options.seed);
+  SimulatorOptions sim_options = runSimulatorOptions(world, robot, locale, run, options.seed);
+  if (options.forward_motion_vision)
+    sim_options.camera_mask = ~0u;  // the forward camera too
   Simulator sim(world, robot, plan.start, sim_options);
   WaypointFollower follower(plan, options.exploration.max_duration);
   HimmRecorder recorder(robot, plan.map_frame, gridFor(locale, options), options.rules, options.lmv,
-                        options.map_with_ground_truth);
+                        options.map_with_ground_truth, options.forward_motion_vision);
   // Whole seconds until the follower is done: the run ends at follower.runEnd().
   while (!follower.done())
     sim.run(1.0, &recorder, &follower);

@@ -9,12 +9,14 @@
 
 namespace locale_core
 {
-/// Prints one benchmark result line to stdout and flushes it; the units are "more is better".
-inline void printBenchLine(const char* name, double ours, double peer, const char* unit, const char* peer_name)
+/// Prints one benchmark result line to stdout and flushes it. For a cost (time, a share of a core)
+/// pass higher_is_better = false: the ratio is then peer / ours, still > 1 when ours is better.
+inline void printBenchLine(const char* name, double ours, double peer, const char* unit, const char* peer_name,
+                           bool higher_is_better = true)
 {
-  std::printf("{\"bench\": \"%s\", \"ours\": %.1f, \"peer\": %.1f, \"unit\": \"%s\", \"ratio\": %.2f, "
+  std::printf("{\"bench\": \"%s\", \"ours\": %.4g, \"peer\": %.4g, \"unit\": \"%s\", \"ratio\": %.2f, "
               "\"peer_name\": \"%s\"}\n",
-              name, ours, peer, unit, ours / peer, peer_name);
+              name, ours, peer, unit, higher_is_better ? ours / peer : peer / ours, peer_name);
   std::fflush(stdout);
 }
 }  // namespace locale_core

@@ -35,6 +35,9 @@ struct DatasetOptions
   ExplorationOptions exploration;
   locale_core::HimmUpdateRules rules;
   locale_vision::LmvOptions lmv;  ///< the vision map: lateral-motion vision of the side cameras
+  /// Also forward-motion vision of the forward camera into the vision map. Off: measured on the
+  /// default world, 72% of FMV's points lie within 0.4 m of a surface against LMV's 97%.
+  bool forward_motion_vision = false;
   /// Grid placement in the map frame (y into the room): doors centred, rooms reaching 18 m in.
   locale_core::GridGeometry door_grid{ 100, 100, 0.2, -10.0, -10.0 };
   locale_core::GridGeometry room_grid{ 100, 100, 0.2, -10.0, -2.0 };

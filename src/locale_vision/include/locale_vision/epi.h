@@ -172,6 +172,7 @@ public:
   std::vector<LocatedPoint> addRow(double time, const std::vector<float>& row, double forward_speed, double heading);
   void reset();
   const MotionVisionStats& stats() const { return stats_; }
+  const CameraModel& camera() const { return camera_; }
   /// The last window's centre of expansion, pixels from the image's left end (NaN before one).
   double centreOfExpansion() const { return centre_; }
   const std::vector<Trace>& lastWindowTraces() const { return last_traces_; }
