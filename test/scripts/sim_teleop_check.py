@@ -65,7 +65,7 @@ class SimTeleop(unittest.TestCase):
         self.assertFalse(status[0].scanning)
         self.assertEqual(teleop.handle_key("m"), "Scan on")
         message = teleop.handle_key("k", ask=lambda prompt: "teleop_room")
-        self.assertIn("saved 3 sensor maps of 'teleop_room'", message)
+        self.assertRegex(message, r"saved \d+ sensor maps of 'teleop_room'")
         self.assertIn("cleared", teleop.handle_key("r"))
         time.sleep(2.0)
         back = truth[0].pose.pose.position

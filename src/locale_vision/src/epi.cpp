@@ -53,6 +53,58 @@ std::vector<EdgePoint> detectEdges(const std::vector<float>& row, float threshol
   return edges;
 }
 
+namespace
+{
+/**
+ * Continues each trace that reached the previous row with this row's nearest edge of the same
+ * polarity, near the trace's position predicted from its own velocity (`position` maps a column of
+ * a row to the coordinate the traces move in); other edges start traces. @return the traces that
+ * reached this row.
+ */
+template <class Position>
+std::vector<int> linkEdges(const std::vector<EdgePoint>& edges, int index, const LmvOptions& o,
+                           std::vector<Trace>* traces, const std::vector<int>& active, Position position)
+{
+  std::vector<int> next_active;
+  std::vector<bool> taken(traces->size(), false);
+  for (const EdgePoint& e : edges)
+  {
+    const double here = position(e.column, index);
+    int best = -1;
+    double best_distance = 1e9;
+    for (int t : active)
+    {
+      const Trace& trace = (*traces)[t];
+      if (taken[t] || trace.polarity != e.polarity)
+        continue;
+      const size_t n = trace.rows.size();
+      const double last = position(trace.columns[n - 1], trace.rows[n - 1]);
+      const double predicted = n >= 2 ? 2 * last - position(trace.columns[n - 2], trace.rows[n - 2]) : last;
+      const double d = std::abs(predicted - here);
+      if (d <= (n >= 2 ? o.link_radius : o.first_link_radius) && d < best_distance)
+      {
+        best = t;
+        best_distance = d;
+      }
+    }
+    if (best < 0)
+    {
+      traces->push_back(Trace{ { index }, { static_cast<double>(e.column) }, e.polarity, false });
+      taken.push_back(true);
+      next_active.push_back(static_cast<int>(traces->size()) - 1);
+    }
+    else
+    {
+      (*traces)[best].rows.push_back(index);
+      (*traces)[best].columns.push_back(e.column);
+      taken[best] = true;
+      next_active.push_back(best);
+    }
+  }
+  return next_active;
+}
+}  // namespace
+
 void LmvOptions::validate() const
 {
   auto require = [](bool ok, const char* what) {
@@ -141,46 +193,9 @@ std::vector<LocatedPoint> LateralMotionEpi::addRow(double time, const std::vecto
   speeds_.push_back(lateral_velocity);
   ++stats_.rows_added;
 
-  // Link this row's edges to the traces that reached the previous row: nearest, same polarity.
-  std::vector<int> next_active;
-  std::vector<bool> taken(traces_.size(), false);
-  for (const EdgePoint& e : detectEdges(row, options_.edge_threshold))
-  {
-    int best = -1;
-    double best_distance = 1e9;
-    const double r = derotated(e.column, index);
-    for (int t : active_)
-    {
-      const Trace& trace = traces_[t];
-      if (taken[t] || trace.polarity != e.polarity)
-        continue;
-      // Predict from the trace's own velocity once it has one: near points move many pixels a row.
-      const size_t n = trace.rows.size();
-      const double last = derotated(trace.columns[n - 1], trace.rows[n - 1]);
-      const double predicted = n >= 2 ? 2 * last - derotated(trace.columns[n - 2], trace.rows[n - 2]) : last;
-      const double radius = n >= 2 ? options_.link_radius : options_.first_link_radius;
-      const double d = std::abs(predicted - r);
-      if (d <= radius && d < best_distance)
-      {
-        best = t;
-        best_distance = d;
-      }
-    }
-    if (best < 0)
-    {
-      traces_.push_back(Trace{ { index }, { static_cast<double>(e.column) }, e.polarity, false });
-      taken.push_back(true);
-      next_active.push_back(static_cast<int>(traces_.size()) - 1);
-    }
-    else
-    {
-      traces_[best].rows.push_back(index);
-      traces_[best].columns.push_back(e.column);
-      taken[best] = true;
-      next_active.push_back(best);
-    }
-  }
-  active_ = next_active;
+  // Link this row's edges to the traces that reached the previous row, in derotated coordinates.
+  active_ = linkEdges(detectEdges(row, options_.edge_threshold), index, options_, &traces_, active_,
+                      [this](double column, int row_index) { return derotated(column, row_index); });
   if (static_cast<int>(rows_.size()) < options_.window_rows)
     return {};
   std::vector<LocatedPoint> points = fitWindow();
@@ -386,42 +401,9 @@ std::vector<LocatedPoint> ForwardMotionEpi::addRow(double time, const std::vecto
   speeds_.push_back(forward_speed);
   ++stats_.rows_added;
 
-  // Link as LMV does, predicting each trace from its own velocity (traces accelerate outwards).
-  std::vector<int> next_active;
-  std::vector<bool> taken(traces_.size(), false);
-  for (const EdgePoint& e : detectEdges(row, o.edge_threshold))
-  {
-    int best = -1;
-    double best_distance = 1e9;
-    for (int t : active_)
-    {
-      const Trace& trace = traces_[t];
-      if (taken[t] || trace.polarity != e.polarity)
-        continue;
-      const size_t n = trace.columns.size();
-      const double predicted = n >= 2 ? 2 * trace.columns[n - 1] - trace.columns[n - 2] : trace.columns[n - 1];
-      const double d = std::abs(predicted - e.column);
-      if (d <= (n >= 2 ? o.link_radius : o.first_link_radius) && d < best_distance)
-      {
-        best = t;
-        best_distance = d;
-      }
-    }
-    if (best < 0)
-    {
-      traces_.push_back(Trace{ { index }, { static_cast<double>(e.column) }, e.polarity, false });
-      taken.push_back(true);
-      next_active.push_back(static_cast<int>(traces_.size()) - 1);
-    }
-    else
-    {
-      traces_[best].rows.push_back(index);
-      traces_[best].columns.push_back(e.column);
-      taken[best] = true;
-      next_active.push_back(best);
-    }
-  }
-  active_ = next_active;
+  // Link as LMV does, in image columns (FMV's traces are hyperbolas about the centre of expansion).
+  active_ = linkEdges(detectEdges(row, o.edge_threshold), index, o, &traces_, active_,
+                      [](double column, int) { return column; });
   if (static_cast<int>(rows_.size()) < o.window_rows)
     return {};
   std::vector<LocatedPoint> points = fitWindow();
