@@ -57,9 +57,9 @@ class SimNodeMatchesDataset(unittest.TestCase):
                             "--locales", locale], check=True, capture_output=True)
             node_frames = frames(os.path.dirname(saved.files[-1]), "node_run")
             dataset_frames = frames(os.path.join(out, locale), "%s_run%02d" % (locale, run))
-            # The mapper here runs the sonar, IR and bumper plugins; the vision map takes its speed from
-            # the odom topic rather than from the simulator's step, so it is compared elsewhere.
-            self.assertEqual(sorted(node_frames), ["bumper", "infrared", "sonar"])
+            # Sonar, IR and bumper must be identical. The vision map takes its speed from the 50 Hz odom
+            # topic rather than from the simulator's step, so it is not identical (see the README).
+            self.assertTrue({"sonar", "infrared", "bumper"} <= set(node_frames), sorted(node_frames))
             for name in ("sonar", "infrared", "bumper"):
                 a, b = node_frames[name], dataset_frames[name]
                 differing = int((a != b).sum())
