@@ -10,7 +10,7 @@ CMAKE_ARGS := -DCMAKE_BUILD_TYPE=Release -DPYTHON_EXECUTABLE=/usr/bin/python3
 # devel/setup.bash is not `set -u` safe; source it in a plain shell.
 IN_WS     := cd $(WS) && source devel/setup.bash &&
 
-.PHONY: all deps build tests test demo dataset bench clean
+.PHONY: all deps build tests test demo dataset features bench clean
 
 all: build
 
@@ -52,6 +52,10 @@ dataset: build
 	  --jobs $(JOBS) --out $(OUT)/dataset.partial
 	@rm -rf $(OUT)/dataset.old && { [ ! -d $(OUT)/dataset ] || mv $(OUT)/dataset $(OUT)/dataset.old; } && \
 	  mv $(OUT)/dataset.partial $(OUT)/dataset && rm -rf $(OUT)/dataset.old
+
+# The Table 4.1 features of every map set of out/dataset, one CSV row each, labels first.
+features: dataset
+	@$(WS)/devel/lib/locale_features/dataset_features --dataset $(OUT)/dataset --out $(OUT)/features.csv
 
 bench: build
 	@mkdir -p $(OUT)

@@ -19,6 +19,7 @@ here=$(cd "$(dirname "$0")/.." && pwd)
   tee -a "$lines"
 "$(libexec locale_sim vision_bench)" "$here/maps/eb_floor3.world.yaml" "$here/src/locale_sim/config/rome.yaml" |
   tee -a "$lines"
+"$(libexec locale_features features_bench)" | tee -a "$lines"
 /usr/bin/python3 "$here/scripts/bench_sim_node.py" | tee -a "$lines"
 
 {

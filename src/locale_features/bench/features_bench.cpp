@@ -1,0 +1,53 @@
+// Benchmark, not a test: the 24 features of a three-map locale (three 100 x 100 grids), ours against
+// OpenCV's cv::moments plus cv::HuMoments on the same maps, in one run (microseconds per vector).
+#include <opencv2/imgproc.hpp>
+
+#include <chrono>
+#include <cstdio>
+#include <random>
+
+#include "locale_core/bench_report.h"
+#include "locale_features/features.h"
+
+int main()
+{
+  // Map-like grids: about a third of the cells sensed, free cells light, walls heavy.
+  std::mt19937 rng(24);
+  std::uniform_int_distribution<int> coin(0, 99), cv(1, 15);
+  std::map<std::string, locale_core::HimmGrid> maps;
+  for (const char* sensor : { "sonar", "vision", "infrared" })
+  {
+    locale_core::HimmGrid g;
+    for (int y = 20; y < 80; ++y)
+      for (int x = 15; x < 85; ++x)
+        if (coin(rng) < 45)
+          g.set(locale_core::CellIndex{ x, y }, static_cast<uint8_t>(cv(rng)));
+    maps.emplace(sensor, g);
+  }
+  const locale_features::FeatureOptions options;
+  const int repeat = 20000;
+  double checksum = 0.0;
+  auto t0 = std::chrono::steady_clock::now();
+  for (int r = 0; r < repeat; ++r)
+    checksum += locale_features::computeFeatureValues(maps, options, nullptr)[1];
+  const double ours = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count() / repeat * 1e6;
+
+  std::vector<cv::Mat> images;
+  for (const auto& [name, g] : maps)
+    images.emplace_back(g.height(), g.width(), CV_8UC1, const_cast<uint8_t*>(g.cells().data()));
+  double cv_checksum = 0.0;
+  t0 = std::chrono::steady_clock::now();
+  for (int r = 0; r < repeat; ++r)
+    for (const cv::Mat& image : images)
+    {
+      const cv::Moments m = cv::moments(image, false);
+      double hu[7];
+      cv::HuMoments(m, hu);
+      cv_checksum += m.m00 + hu[0];
+    }
+  const double peer = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count() / repeat * 1e6;
+  std::fprintf(stderr, "features_bench: checksums %.6g / %.6g\n", checksum, cv_checksum);
+  locale_core::printBenchLine("locale_features_24", ours, peer, "us per feature vector",
+                              "OpenCV cv::moments + cv::HuMoments on the same three maps", false);
+  return 0;
+}
