@@ -3,7 +3,7 @@ project(locale_features)
 
 # Free of roscpp, like locale_core.
 find_package(catkin REQUIRED COMPONENTS locale_core)
-find_package(OpenCV 4 REQUIRED COMPONENTS core imgproc)
+find_package(OpenCV 4 REQUIRED COMPONENTS core imgproc imgcodecs)
 
 catkin_package(INCLUDE_DIRS include LIBRARIES locale_features CATKIN_DEPENDS locale_core)
 
@@ -14,24 +14,26 @@ if(NOT CMAKE_BUILD_TYPE)
 endif()
 add_compile_options(-Wall -Wextra)
 
-add_library(locale_features src/moments.cpp src/features.cpp)
-target_include_directories(locale_features PUBLIC include ${catkin_INCLUDE_DIRS})
-target_link_libraries(locale_features PUBLIC ${catkin_LIBRARIES})
+add_library(locale_features src/moments.cpp src/features.cpp src/shape.cpp)
+target_include_directories(locale_features PUBLIC include ${catkin_INCLUDE_DIRS} ${OpenCV_INCLUDE_DIRS})
+target_link_libraries(locale_features PUBLIC ${catkin_LIBRARIES} ${OpenCV_LIBS})
 
 add_executable(dataset_features tools/dataset_features.cpp)
 target_link_libraries(dataset_features locale_features)
+add_executable(figure41 tools/figure41.cpp)
+target_link_libraries(figure41 locale_features)
 
 # Benchmark (make bench), not a test.
 add_executable(features_bench bench/features_bench.cpp)
 target_link_libraries(features_bench locale_features ${OpenCV_LIBS})
 
-install(TARGETS locale_features dataset_features features_bench
+install(TARGETS locale_features dataset_features figure41 features_bench
   ARCHIVE DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
   LIBRARY DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
   RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
 install(DIRECTORY include/${PROJECT_NAME}/ DESTINATION ${CATKIN_PACKAGE_INCLUDE_DESTINATION})
 
 if(CATKIN_ENABLE_TESTING)
-  catkin_add_gtest(locale_features_tests test/test_moments.cpp test/test_features.cpp)
+  catkin_add_gtest(locale_features_tests test/test_moments.cpp test/test_features.cpp test/test_shape.cpp)
   target_link_libraries(locale_features_tests locale_features ${OpenCV_LIBS} ${GTEST_MAIN_LIBRARIES})
 endif()
