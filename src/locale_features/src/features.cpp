@@ -2,6 +2,8 @@
 
 #include <cmath>
 
+#include "locale_features/shape.h"
+
 namespace locale_features
 {
 std::string sensorSuffix(const std::string& sensor)
@@ -24,6 +26,15 @@ std::vector<std::string> featureNames(const FeatureOptions& options)
     names.push_back("mu00" + s);
     for (int k = 1; k <= 7; ++k)
       names.push_back("phi" + std::to_string(k) + s);
+  }
+  for (const std::string& sensor : options.sensors)
+  {
+    const std::string s = "_" + sensorSuffix(sensor);
+    if (options.standard_moments)
+      for (const char* n : { "N20", "N11", "N02", "N30", "N21", "N12", "N03" })
+        names.push_back(n + s);
+    for (int k = 1; k <= options.fourier_descriptors; ++k)
+      names.push_back("fd" + std::to_string(k) + s);
   }
   return names;
 }
@@ -50,6 +61,18 @@ std::vector<double> computeFeatureValues(const std::map<std::string, locale_core
     values.push_back(scale(moments.mu[0][0]));
     for (double v : phi)
       values.push_back(scale(v));
+  }
+  for (const std::string& sensor : options.sensors)
+  {
+    const auto it = maps.find(sensor);
+    const locale_core::HimmGrid empty;
+    const locale_core::HimmGrid& grid = it == maps.end() ? empty : it->second;
+    if (options.standard_moments)
+      for (double v : standardMoments(grid))
+        values.push_back(scale(v));
+    if (options.fourier_descriptors > 0)
+      for (double v : fourierDescriptors(preprocess(grid), options.fourier_descriptors))
+        values.push_back(scale(v));
   }
   return values;
 }

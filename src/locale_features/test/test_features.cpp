@@ -84,3 +84,21 @@ TEST(Features, Phi7SignCanBeDropped)
   ASSERT_NE(with_sign, 0.0);
   EXPECT_EQ(computeFeatures(maps, drop).values[7], std::abs(with_sign));
 }
+
+TEST(Features, ExtraDescriptorsFollowTheTable41Block)
+{
+  FeatureOptions options;
+  options.standard_moments = true;
+  options.fourier_descriptors = 4;
+  const auto names = featureNames(options);
+  ASSERT_EQ(names.size(), 24u + 3u * (7u + 4u));
+  EXPECT_EQ(names[24], "N20_S");
+  EXPECT_EQ(names[31], "fd1_S");
+  EXPECT_EQ(names.back(), "fd4_I");
+  const std::map<std::string, HimmGrid> maps{ { "sonar", square(10, 20, 5) } };
+  const FeatureVector f = computeFeatures(maps, options);
+  ASSERT_EQ(f.values.size(), names.size());
+  EXPECT_GT(f.values[24], 0.0) << "N20_S of a wide rectangle";
+  for (double v : f.values)
+    EXPECT_FALSE(std::isnan(v));
+}

@@ -52,6 +52,11 @@ int main(int argc, char** argv)
       options.log_scale = true;
     else if (arg == "--drop-phi7-sign")
       options.keep_phi7_sign = false;
+    else if (arg == "--extras")
+    {
+      options.standard_moments = true;
+      options.fourier_descriptors = 8;
+    }
     else if (arg == "--sensors" && i + 1 < argc)
     {
       options.sensors.clear();
@@ -63,7 +68,7 @@ int main(int argc, char** argv)
     else
     {
       std::fprintf(stderr, "usage: dataset_features --dataset DIR --out FEATURES.csv [--log-scale] [--drop-phi7-sign] "
-                           "[--sensors sonar,vision,infrared]\n");
+                           "[--sensors sonar,vision,infrared] [--extras]\n");
       return 2;
     }
   }

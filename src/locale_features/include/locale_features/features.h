@@ -22,6 +22,9 @@ struct FeatureOptions
   bool log_scale = false;        ///< each feature v -> sign(v) log10(|v|) (0 stays 0)
   bool keep_phi7_sign = true;    ///< false: |phi7|, for maps whose handedness should not matter
   Centroid centroid = Centroid::kSensedMask;
+  /// Extra descriptors appended after the Table 4.1 block, per sensor in the same order:
+  bool standard_moments = false;  ///< N20 N11 N02 N30 N21 N12 N03 (names `N20_S` ...)
+  int fourier_descriptors = 0;    ///< |X(1)| .. |X(n)| of the free space's boundary (names `fd1_S` ...)
 };
 
 /// A feature vector with its names, and the sensors whose maps were empty.
