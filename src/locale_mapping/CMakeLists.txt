@@ -2,7 +2,7 @@ cmake_minimum_required(VERSION 3.16)
 project(locale_mapping)
 
 set(CATKIN_DEPS roscpp pluginlib tf2 tf2_ros geometry_msgs nav_msgs sensor_msgs std_srvs locale_msgs locale_core
-                locale_vision)
+                locale_vision locale_features)
 find_package(catkin REQUIRED COMPONENTS ${CATKIN_DEPS})
 
 catkin_package(

@@ -14,6 +14,7 @@
   <depend>locale_core</depend>
   <depend>locale_msgs</depend>
   <depend>locale_vision</depend>
+  <depend>locale_features</depend>
   <depend>roscpp</depend>
   <depend>pluginlib</depend>
   <depend>tf2</depend>

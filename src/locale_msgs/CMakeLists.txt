@@ -4,7 +4,7 @@ project(locale_msgs)
 find_package(catkin REQUIRED COMPONENTS message_generation std_msgs)
 
 add_message_files(FILES SensorStatus.msg MapperStatus.msg BumperState.msg)
-add_service_files(FILES SaveLocaleMaps.srv ConfigureSensors.srv SetDoor.srv)
+add_service_files(FILES SaveLocaleMaps.srv ConfigureSensors.srv SetDoor.srv GetLocaleFeatures.srv)
 generate_messages(DEPENDENCIES std_msgs)
 
 catkin_package(CATKIN_DEPENDS message_runtime std_msgs)

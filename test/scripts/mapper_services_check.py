@@ -11,7 +11,7 @@ import rospy
 import rostest
 import yaml
 from PIL import Image
-from locale_msgs.srv import SaveLocaleMaps
+from locale_msgs.srv import GetLocaleFeatures, SaveLocaleMaps
 from std_srvs.srv import SetBool, Trigger
 
 from mapper_test_support import MAPPER, TestRobot, occupancy, sensed_cells
@@ -24,11 +24,12 @@ class MapperServices(unittest.TestCase):
         cls.robot = TestRobot()
         cls.robot.publish_tf()
         assert cls.robot.wait_for_mapper(), "himm_mapper did not subscribe"
-        for name in ("set_scanning", "save_locale_maps", "reset"):
+        for name in ("set_scanning", "save_locale_maps", "reset", "locale_features"):
             rospy.wait_for_service(MAPPER + "/" + name, timeout=10.0)
         cls.set_scanning = rospy.ServiceProxy(MAPPER + "/set_scanning", SetBool)
         cls.save = rospy.ServiceProxy(MAPPER + "/save_locale_maps", SaveLocaleMaps)
         cls.reset = rospy.ServiceProxy(MAPPER + "/reset", Trigger)
+        cls.features = rospy.ServiceProxy(MAPPER + "/locale_features", GetLocaleFeatures)
         cls.directory = rospy.get_param(MAPPER + "/save_directory")
 
     @classmethod
@@ -81,6 +82,21 @@ class MapperServices(unittest.TestCase):
         self.assertEqual(sonar_frame[99 - 50, 55], 6)
         self.assertEqual(sonar_frame[99 - 50, 54], 1)
         self.assertEqual(int((sonar_frame > 0).sum()), 4)
+
+        # The feature vector of the current grids and of the saved set are the same; this test robot
+        # has no vision plugin, so its vision features are 0 and flagged.
+        current = self.features("", "", [], False)
+        self.assertTrue(current.success, current.message)
+        self.assertEqual(len(current.names), 24)
+        self.assertEqual(current.names[0], "mu00_S")
+        self.assertEqual(current.values[0], 9, "mu00_S: three cleared cells at CV 1 and the hit cell at CV 6")
+        self.assertEqual(list(current.empty_sensors), ["vision", "infrared"])
+        saved_features = self.features("room_a", "", [], False)
+        self.assertTrue(saved_features.success, saved_features.message)
+        self.assertEqual(list(saved_features.values), list(current.values))
+        missing = self.features("no_such_map", "", [], False)
+        self.assertFalse(missing.success)
+        self.assertIn("no_such_map.yaml", missing.message)
 
         # A bad name is refused with a message naming it, and nothing is written.
         bad = self.save("../escape")

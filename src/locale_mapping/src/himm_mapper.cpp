@@ -7,6 +7,7 @@
 #include <nav_msgs/OccupancyGrid.h>
 
 #include "locale_core/locale_map_io.h"
+#include "locale_features/features.h"
 #include "locale_mapping/msg_conversion.h"
 #include "locale_mapping/node_constants.h"
 
@@ -131,6 +132,7 @@ HimmMapper::HimmMapper(const ros::NodeHandle& nh, const ros::NodeHandle& private
   reset_service_ = private_nh_.advertiseService(kResetService, &HimmMapper::onReset, this);
   scanning_service_ = private_nh_.advertiseService(kSetScanningService, &HimmMapper::onSetScanning, this);
   save_service_ = private_nh_.advertiseService(kSaveLocaleMapsService, &HimmMapper::onSave, this);
+  features_service_ = private_nh_.advertiseService(kLocaleFeaturesService, &HimmMapper::onFeatures, this);
   update_timer_ = nh_.createTimer(ros::Duration(1.0 / params_.update_rate), &HimmMapper::onUpdateTimer, this);
   publish_timer_ = nh_.createTimer(ros::Duration(1.0 / params_.publish_rate), &HimmMapper::onPublishTimer, this);
   publish(true);
@@ -211,6 +213,44 @@ bool HimmMapper::onSave(locale_msgs::SaveLocaleMaps::Request& req, locale_msgs::
     res.success = false;
     res.message = e.what();
     ROS_ERROR("[himm_mapper] save of '%s' failed: %s", req.name.c_str(), e.what());
+  }
+  return true;
+}
+
+bool HimmMapper::onFeatures(locale_msgs::GetLocaleFeatures::Request& req,
+                            locale_msgs::GetLocaleFeatures::Response& res)
+{
+  std::map<std::string, locale_core::HimmGrid> maps;
+  try
+  {
+    if (req.name.empty())
+    {
+      for (auto& plugin : plugins_)
+        plugin->update();
+      for (const auto& plugin : plugins_)
+        maps.emplace(plugin->name(), plugin->grid());
+    }
+    else
+      for (const auto& g :
+           locale_core::loadLocaleMaps(req.directory.empty() ? params_.save_directory : req.directory, req.name))
+        maps.emplace(g.sensor, g.grid);
+    locale_features::FeatureOptions options;
+    if (!req.sensors.empty())
+      options.sensors = req.sensors;
+    options.log_scale = req.log_scale;
+    const auto features = locale_features::computeFeatures(maps, options);
+    res.names = features.names;
+    res.values = features.values;
+    res.empty_sensors = features.empty_sensors;
+    res.success = true;
+    res.message = std::to_string(res.values.size()) + " features of " +
+                  (req.name.empty() ? std::string("the current grids") : "'" + req.name + "'");
+  }
+  catch (const std::exception& e)
+  {
+    res.success = false;
+    res.message = e.what();
+    ROS_WARN("[himm_mapper] locale_features of '%s' failed: %s", req.name.c_str(), e.what());
   }
   return true;
 }

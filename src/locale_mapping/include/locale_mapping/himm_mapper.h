@@ -15,6 +15,7 @@
 #include <string>
 #include <vector>
 
+#include <locale_msgs/GetLocaleFeatures.h>
 #include <locale_msgs/SaveLocaleMaps.h>
 
 #include "locale_mapping/sensor_plugin.h"
@@ -52,6 +53,7 @@ private:
   bool onReset(std_srvs::Trigger::Request&, std_srvs::Trigger::Response& res);
   bool onSetScanning(std_srvs::SetBool::Request& req, std_srvs::SetBool::Response& res);
   bool onSave(locale_msgs::SaveLocaleMaps::Request& req, locale_msgs::SaveLocaleMaps::Response& res);
+  bool onFeatures(locale_msgs::GetLocaleFeatures::Request& req, locale_msgs::GetLocaleFeatures::Response& res);
 
   ros::NodeHandle nh_, private_nh_;
   MapperParameters params_;
@@ -61,7 +63,7 @@ private:
   std::vector<pluginlib::UniquePtr<SensorPlugin>> plugins_;
   std::vector<ros::Publisher> grid_publishers_;
   ros::Publisher status_publisher_;
-  ros::ServiceServer reset_service_, scanning_service_, save_service_;
+  ros::ServiceServer reset_service_, scanning_service_, save_service_, features_service_;
   ros::Timer update_timer_, publish_timer_;
   bool scanning_;
 };

@@ -12,4 +12,5 @@ constexpr char kGridTopicSuffix[] = "grid";  ///< one per plugin: ~<plugin name>
 constexpr char kResetService[] = "reset";
 constexpr char kSetScanningService[] = "set_scanning";
 constexpr char kSaveLocaleMapsService[] = "save_locale_maps";
+constexpr char kLocaleFeaturesService[] = "locale_features";
 }  // namespace locale_mapping
