@@ -24,7 +24,7 @@ PACKAGES=(
   # tests
   libgtest-dev googletest
   # Python side (from apt: a pip numpy 2 breaks Debian's cv_bridge)
-  python3-numpy python3-yaml python3-pil
+  python3-numpy python3-yaml python3-pil python3-opencv python3-dev pybind11-dev
   # headless rviz checks
   xvfb xauth x11-apps imagemagick libgl1-mesa-dri xterm
 )

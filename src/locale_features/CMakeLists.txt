@@ -23,6 +23,14 @@ target_link_libraries(dataset_features locale_features)
 add_executable(figure41 tools/figure41.cpp)
 target_link_libraries(figure41 locale_features)
 
+# Python access: the same code as a module in the workspace's Python path (import locale_features_py).
+find_package(pybind11 CONFIG REQUIRED)
+pybind11_add_module(locale_features_py src/python_binding.cpp)
+target_link_libraries(locale_features_py PRIVATE locale_features)
+set_target_properties(locale_features_py PROPERTIES
+  LIBRARY_OUTPUT_DIRECTORY ${CATKIN_DEVEL_PREFIX}/${CATKIN_GLOBAL_PYTHON_DESTINATION})
+install(TARGETS locale_features_py LIBRARY DESTINATION ${CATKIN_GLOBAL_PYTHON_DESTINATION})
+
 # Benchmark (make bench), not a test.
 add_executable(features_bench bench/features_bench.cpp)
 target_link_libraries(features_bench locale_features ${OpenCV_LIBS})
@@ -36,4 +44,7 @@ install(DIRECTORY include/${PROJECT_NAME}/ DESTINATION ${CATKIN_PACKAGE_INCLUDE_
 if(CATKIN_ENABLE_TESTING)
   catkin_add_gtest(locale_features_tests test/test_moments.cpp test/test_features.cpp test/test_shape.cpp)
   target_link_libraries(locale_features_tests locale_features ${OpenCV_LIBS} ${GTEST_MAIN_LIBRARIES})
+  # The binding's test, in the workspace's environment (it imports the built module).
+  add_test(NAME locale_features_python
+           COMMAND ${CATKIN_ENV} /usr/bin/python3 -m unittest discover -v -s ${CMAKE_CURRENT_SOURCE_DIR}/test -p "test_*.py")
 endif()

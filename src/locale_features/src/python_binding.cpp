@@ -1,0 +1,111 @@
+// Python access to locale_features (and to locale_core's map loader): the same C++ code, not a second
+// implementation. Grids are 2-D numpy uint8 arrays of certainty values, row j = y (as the grids store them).
+#include <pybind11/numpy.h>
+#include <pybind11/pybind11.h>
+#include <pybind11/stl.h>
+
+#include <stdexcept>
+
+#include "locale_core/locale_map_io.h"
+#include "locale_features/features.h"
+#include "locale_features/shape.h"
+
+namespace py = pybind11;
+using namespace locale_features;
+
+namespace
+{
+locale_core::HimmGrid toGrid(const py::array_t<uint8_t, py::array::c_style | py::array::forcecast>& array)
+{
+  if (array.ndim() != 2)
+    throw std::invalid_argument("a grid must be a 2-D array of certainty values, got " + std::to_string(array.ndim()) +
+                                " dimensions");
+  locale_core::GridGeometry g;
+  g.height = static_cast<int>(array.shape(0));
+  g.width = static_cast<int>(array.shape(1));
+  locale_core::HimmGrid grid(g);
+  const uint8_t* data = array.data();
+  grid.assign(std::vector<uint8_t>(data, data + array.size()));  // refuses values above 15
+  return grid;
+}
+
+py::array_t<uint8_t> toArray(const locale_core::HimmGrid& grid)
+{
+  py::array_t<uint8_t> out({ grid.height(), grid.width() });
+  std::copy(grid.cells().begin(), grid.cells().end(), out.mutable_data());
+  return out;
+}
+
+Centroid centroidOf(const std::string& name)
+{
+  if (name == "sensed")
+    return Centroid::kSensedMask;
+  if (name == "weighted")
+    return Centroid::kWeighted;
+  throw std::invalid_argument("centroid must be 'sensed' or 'weighted', got '" + name + "'");
+}
+}  // namespace
+
+PYBIND11_MODULE(locale_features_py, m)
+{
+  m.doc() = "Locale features of HIMM grids (thesis chapter 4): the C++ core of locale_features.";
+
+  m.def(
+      "moments",
+      [](const py::array_t<uint8_t, py::array::c_style | py::array::forcecast>& grid, const std::string& centroid) {
+        const Moments mo = computeMoments(toGrid(grid), centroidOf(centroid));
+        py::dict out;
+        for (int p = 0; p <= 3; ++p)
+          for (int q = 0; p + q <= 3; ++q)
+          {
+            out[py::str("m" + std::to_string(p) + std::to_string(q))] = mo.m[p][q];
+            out[py::str("mu" + std::to_string(p) + std::to_string(q))] = mo.mu[p][q];
+          }
+        out["centroid_x"] = mo.centroid_x;
+        out["centroid_y"] = mo.centroid_y;
+        return out;
+      },
+      py::arg("grid"), py::arg("centroid") = "sensed",
+      "Raw m_pq and central mu_pq (p + q <= 3), weighted by the certainty values; centroid 'sensed' (the "
+      "thesis's B(i,j)) or 'weighted' (OpenCV's).");
+
+  m.def(
+      "hu_invariants",
+      [](const py::array_t<uint8_t, py::array::c_style | py::array::forcecast>& grid, const std::string& centroid) {
+        const auto phi = huInvariants(computeMoments(toGrid(grid), centroidOf(centroid)));
+        return std::vector<double>(phi.begin(), phi.end());
+      },
+      py::arg("grid"), py::arg("centroid") = "sensed", "Hu's phi1..phi7.");
+
+  m.def(
+      "features",
+      [](const std::map<std::string, py::array_t<uint8_t, py::array::c_style | py::array::forcecast>>& maps,
+         const std::vector<std::string>& sensors, bool log_scale, bool keep_phi7_sign, bool standard_moments,
+         int fourier_descriptors) {
+        std::map<std::string, locale_core::HimmGrid> grids;
+        for (const auto& [name, array] : maps)
+          grids.emplace(name, toGrid(array));
+        FeatureOptions options;
+        if (!sensors.empty())
+          options.sensors = sensors;
+        options.log_scale = log_scale;
+        options.keep_phi7_sign = keep_phi7_sign;
+        options.standard_moments = standard_moments;
+        options.fourier_descriptors = fourier_descriptors;
+        const FeatureVector f = computeFeatures(grids, options);
+        return py::make_tuple(f.names, f.values, f.empty_sensors);
+      },
+      py::arg("maps"), py::arg("sensors") = std::vector<std::string>{}, py::arg("log_scale") = false,
+      py::arg("keep_phi7_sign") = true, py::arg("standard_moments") = false, py::arg("fourier_descriptors") = 0,
+      "The Table 4.1 feature vector of {sensor: grid}: (names, values, empty_sensors).");
+
+  m.def(
+      "load_locale_maps",
+      [](const std::string& directory, const std::string& name) {
+        py::dict out;
+        for (const auto& g : locale_core::loadLocaleMaps(directory, name))
+          out[py::str(g.sensor)] = toArray(g.grid);
+        return out;
+      },
+      py::arg("directory"), py::arg("name"), "A saved locale map set as {sensor: grid}.");
+}
