@@ -58,6 +58,14 @@ if(CATKIN_ENABLE_TESTING)
     test/test_dataset.cpp
     WORKING_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR}/test)
   target_link_libraries(locale_sim_tests locale_sim ${GTEST_MAIN_LIBRARIES})
+  # Issue 5's check of the features on simulated maps: locale_features is a test dependency only.
+  find_package(locale_features REQUIRED)
+  catkin_add_gtest(locale_sim_feature_tests test/test_features_on_simulated_maps.cpp)
+  target_include_directories(locale_sim_feature_tests PRIVATE ${locale_features_INCLUDE_DIRS})
+  target_link_libraries(locale_sim_feature_tests locale_sim ${locale_features_LIBRARIES} ${OpenCV_LIBS}
+                        ${GTEST_MAIN_LIBRARIES})
+  target_compile_definitions(locale_sim_feature_tests PRIVATE
+    LOCALE_SIM_MAPS="${CMAKE_CURRENT_SOURCE_DIR}/../../maps")
   target_compile_definitions(locale_sim_tests PRIVATE
     LOCALE_SIM_CONFIG="${CMAKE_CURRENT_SOURCE_DIR}/config"
     LOCALE_SIM_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/test/data"

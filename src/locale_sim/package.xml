@@ -16,4 +16,5 @@
   <depend>libopencv-dev</depend>
   <depend>yaml-cpp</depend>
   <test_depend>gtest</test_depend>
+  <test_depend>locale_features</test_depend>
 </package>
