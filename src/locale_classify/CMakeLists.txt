@@ -1,0 +1,28 @@
+cmake_minimum_required(VERSION 3.16)
+project(locale_classify)
+
+# Free of roscpp.
+find_package(catkin REQUIRED)
+find_package(Eigen3 REQUIRED)
+
+catkin_package(INCLUDE_DIRS include LIBRARIES locale_classify)
+
+set(CMAKE_CXX_STANDARD 17)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+if(NOT CMAKE_BUILD_TYPE)
+  set(CMAKE_BUILD_TYPE Release)
+endif()
+add_compile_options(-Wall -Wextra)
+
+add_library(locale_classify src/classifiers.cpp)
+target_include_directories(locale_classify PUBLIC include ${EIGEN3_INCLUDE_DIR})
+
+install(TARGETS locale_classify
+  ARCHIVE DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
+  LIBRARY DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION})
+install(DIRECTORY include/${PROJECT_NAME}/ DESTINATION ${CATKIN_PACKAGE_INCLUDE_DESTINATION})
+
+if(CATKIN_ENABLE_TESTING)
+  catkin_add_gtest(locale_classify_tests test/test_classifiers.cpp)
+  target_link_libraries(locale_classify_tests locale_classify ${GTEST_MAIN_LIBRARIES})
+endif()

@@ -1,0 +1,95 @@
+/**
+ * @file classifiers.h
+ * @brief Locale classifiers of the thesis's chapter 5 and their leave-one-out error (ROS-free).
+ *
+ * Patterns are the rows of an Eigen matrix; labels are class indices 0..classes-1.
+ */
+#pragma once
+
+#include <Eigen/Dense>
+#include <functional>
+#include <memory>
+#include <vector>
+
+namespace locale_classify
+{
+/// z-score normalisation, fitted on training patterns only and applied to any.
+class ZScore
+{
+public:
+  void fit(const Eigen::MatrixXd& X);
+  Eigen::MatrixXd apply(const Eigen::MatrixXd& X) const;
+  Eigen::RowVectorXd apply(const Eigen::RowVectorXd& x) const;
+
+private:
+  Eigen::RowVectorXd mean_, scale_;  // a feature constant in training keeps scale 1
+};
+
+class Classifier
+{
+public:
+  virtual ~Classifier() = default;
+  /// @throws std::invalid_argument for mismatched sizes or a class without patterns.
+  virtual void fit(const Eigen::MatrixXd& X, const std::vector<int>& y, int classes) = 0;
+  virtual int predict(const Eigen::RowVectorXd& x) const = 0;
+};
+
+/**
+ * @brief k nearest neighbours (Euclidean). The class with most of the k votes wins; on a tie between
+ * classes, the tied class of the nearest neighbour. Equal distances keep the training order.
+ */
+class KNearestNeighbours : public Classifier
+{
+public:
+  explicit KNearestNeighbours(int k = 3);
+  void fit(const Eigen::MatrixXd& X, const std::vector<int>& y, int classes) override;
+  int predict(const Eigen::RowVectorXd& x) const override;
+
+private:
+  int k_;
+  Eigen::MatrixXd X_;
+  std::vector<int> y_;
+  int classes_ = 0;
+};
+
+enum class Covariance
+{
+  kDiagonal,   ///< per class, the thesis's section 5.1.2
+  kFull,       ///< per class, with a tiny ridge so a class with few patterns stays invertible
+  kShrinkage,  ///< per class, (1 - a) S + a (trace(S) / d) I
+};
+
+/// Minimum Mahalanobis distance to the class means, each class with its own covariance.
+class MinimumMahalanobis : public Classifier
+{
+public:
+  explicit MinimumMahalanobis(Covariance covariance = Covariance::kDiagonal, double shrinkage = 0.2);
+  void fit(const Eigen::MatrixXd& X, const std::vector<int>& y, int classes) override;
+  int predict(const Eigen::RowVectorXd& x) const override;
+  /// The squared Mahalanobis distance of x to class c's mean.
+  double distance(const Eigen::RowVectorXd& x, int c) const;
+
+private:
+  Covariance covariance_;
+  double shrinkage_;
+  std::vector<Eigen::RowVectorXd> means_;
+  std::vector<Eigen::MatrixXd> inverses_;
+};
+
+/// A leave-one-out estimate: each pattern classified by a classifier fitted on all the others.
+struct ErrorEstimate
+{
+  double error = 0.0;
+  int misclassified = 0;
+  Eigen::MatrixXi confusion;  ///< rows: true class, columns: predicted class
+};
+
+/**
+ * @brief Leave-one-out error of a classifier on the columns `features` of X (all if empty); with
+ * `normalise`, the z-score is fitted on the training part of each split only.
+ */
+ErrorEstimate leaveOneOut(const std::function<std::unique_ptr<Classifier>()>& make, const Eigen::MatrixXd& X,
+                          const std::vector<int>& y, int classes, const std::vector<int>& features = {},
+                          bool normalise = true);
+
+}  // namespace locale_classify

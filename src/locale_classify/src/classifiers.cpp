@@ -1,0 +1,183 @@
+#include "locale_classify/classifiers.h"
+
+#include <algorithm>
+#include <functional>
+#include <numeric>
+#include <stdexcept>
+#include <string>
+
+namespace locale_classify
+{
+namespace
+{
+void checkTraining(const Eigen::MatrixXd& X, const std::vector<int>& y, int classes)
+{
+  if (X.rows() != static_cast<Eigen::Index>(y.size()) || X.rows() == 0)
+    throw std::invalid_argument(std::to_string(X.rows()) + " patterns but " + std::to_string(y.size()) + " labels");
+  for (int label : y)
+    if (label < 0 || label >= classes)
+      throw std::invalid_argument("label " + std::to_string(label) + " is outside 0.." + std::to_string(classes - 1));
+}
+}  // namespace
+
+void ZScore::fit(const Eigen::MatrixXd& X)
+{
+  mean_ = X.colwise().mean();
+  scale_ = ((X.rowwise() - mean_).array().square().colwise().sum() / std::max<Eigen::Index>(1, X.rows() - 1))
+               .sqrt()
+               .matrix();
+  for (Eigen::Index j = 0; j < scale_.size(); ++j)
+    if (!(scale_(j) > 0.0))
+      scale_(j) = 1.0;
+}
+
+Eigen::MatrixXd ZScore::apply(const Eigen::MatrixXd& X) const
+{
+  return ((X.rowwise() - mean_).array().rowwise() / scale_.array()).matrix();
+}
+
+Eigen::RowVectorXd ZScore::apply(const Eigen::RowVectorXd& x) const
+{
+  return ((x - mean_).array() / scale_.array()).matrix();
+}
+
+KNearestNeighbours::KNearestNeighbours(int k) : k_(k)
+{
+  if (k < 1)
+    throw std::invalid_argument("k must be >= 1, got " + std::to_string(k));
+}
+
+void KNearestNeighbours::fit(const Eigen::MatrixXd& X, const std::vector<int>& y, int classes)
+{
+  checkTraining(X, y, classes);
+  X_ = X;
+  y_ = y;
+  classes_ = classes;
+}
+
+int KNearestNeighbours::predict(const Eigen::RowVectorXd& x) const
+{
+  const Eigen::Index n = X_.rows();
+  std::vector<double> d(n);
+  for (Eigen::Index i = 0; i < n; ++i)
+    d[i] = (X_.row(i) - x).squaredNorm();
+  std::vector<int> order(n);
+  std::iota(order.begin(), order.end(), 0);
+  const int k = std::min<int>(k_, static_cast<int>(n));
+  std::partial_sort(order.begin(), order.begin() + k, order.end(),
+                    [&](int a, int b) { return d[a] < d[b] || (d[a] == d[b] && a < b); });
+  std::vector<int> votes(classes_, 0);
+  for (int i = 0; i < k; ++i)
+    ++votes[y_[order[i]]];
+  const int most = *std::max_element(votes.begin(), votes.end());
+  for (int i = 0; i < k; ++i)  // the nearest neighbour whose class is among the tied ones
+    if (votes[y_[order[i]]] == most)
+      return y_[order[i]];
+  return y_[order[0]];
+}
+
+MinimumMahalanobis::MinimumMahalanobis(Covariance covariance, double shrinkage)
+  : covariance_(covariance), shrinkage_(shrinkage)
+{
+  if (!(shrinkage >= 0.0 && shrinkage <= 1.0))
+    throw std::invalid_argument("shrinkage must be within 0..1");
+}
+
+void MinimumMahalanobis::fit(const Eigen::MatrixXd& X, const std::vector<int>& y, int classes)
+{
+  checkTraining(X, y, classes);
+  const Eigen::Index d = X.cols();
+  means_.assign(classes, Eigen::RowVectorXd::Zero(d));
+  inverses_.assign(classes, Eigen::MatrixXd::Identity(d, d));
+  for (int c = 0; c < classes; ++c)
+  {
+    std::vector<Eigen::Index> rows;
+    for (size_t i = 0; i < y.size(); ++i)
+      if (y[i] == c)
+        rows.push_back(static_cast<Eigen::Index>(i));
+    if (rows.empty())
+      throw std::invalid_argument("class " + std::to_string(c) + " has no training patterns");
+    Eigen::MatrixXd Xc(rows.size(), d);
+    for (size_t r = 0; r < rows.size(); ++r)
+      Xc.row(r) = X.row(rows[r]);
+    means_[c] = Xc.colwise().mean();
+    const Eigen::MatrixXd centred = Xc.rowwise() - means_[c];
+    Eigen::MatrixXd S = centred.transpose() * centred / std::max<double>(1.0, static_cast<double>(rows.size()) - 1.0);
+    const double floor = 1e-9 * std::max(1.0, S.diagonal().maxCoeff());  // a constant feature stays invertible
+    switch (covariance_)
+    {
+      case Covariance::kDiagonal:
+        S = Eigen::MatrixXd(S.diagonal().array().max(floor).matrix().asDiagonal());
+        break;
+      case Covariance::kFull:
+        S += floor * Eigen::MatrixXd::Identity(d, d);
+        break;
+      case Covariance::kShrinkage:
+        S = (1.0 - shrinkage_) * S + shrinkage_ * (S.trace() / d) * Eigen::MatrixXd::Identity(d, d);
+        S += floor * Eigen::MatrixXd::Identity(d, d);
+        break;
+    }
+    inverses_[c] = S.ldlt().solve(Eigen::MatrixXd::Identity(d, d));
+  }
+}
+
+double MinimumMahalanobis::distance(const Eigen::RowVectorXd& x, int c) const
+{
+  const Eigen::RowVectorXd e = x - means_.at(c);
+  return e * inverses_[c] * e.transpose();
+}
+
+int MinimumMahalanobis::predict(const Eigen::RowVectorXd& x) const
+{
+  int best = 0;
+  for (int c = 1; c < static_cast<int>(means_.size()); ++c)
+    if (distance(x, c) < distance(x, best))
+      best = c;
+  return best;
+}
+
+ErrorEstimate leaveOneOut(const std::function<std::unique_ptr<Classifier>()>& make, const Eigen::MatrixXd& X,
+                          const std::vector<int>& y, int classes, const std::vector<int>& features, bool normalise)
+{
+  checkTraining(X, y, classes);
+  std::vector<int> columns = features;
+  if (columns.empty())
+  {
+    columns.resize(X.cols());
+    std::iota(columns.begin(), columns.end(), 0);
+  }
+  const Eigen::Index n = X.rows();
+  Eigen::MatrixXd Xs(n, columns.size());
+  for (size_t j = 0; j < columns.size(); ++j)
+    Xs.col(j) = X.col(columns[j]);
+  ErrorEstimate out;
+  out.confusion = Eigen::MatrixXi::Zero(classes, classes);
+  for (Eigen::Index held = 0; held < n; ++held)
+  {
+    Eigen::MatrixXd train(n - 1, Xs.cols());
+    std::vector<int> labels;
+    for (Eigen::Index i = 0, r = 0; i < n; ++i)
+      if (i != held)
+      {
+        train.row(r++) = Xs.row(i);
+        labels.push_back(y[i]);
+      }
+    Eigen::RowVectorXd test = Xs.row(held);
+    if (normalise)
+    {
+      ZScore z;
+      z.fit(train);  // the training part only
+      train = z.apply(train);
+      test = z.apply(test);
+    }
+    auto classifier = make();
+    classifier->fit(train, labels, classes);
+    const int predicted = classifier->predict(test);
+    ++out.confusion(y[held], predicted);
+    out.misclassified += predicted != y[held];
+  }
+  out.error = static_cast<double>(out.misclassified) / n;
+  return out;
+}
+
+}  // namespace locale_classify

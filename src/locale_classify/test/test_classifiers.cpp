@@ -1,0 +1,98 @@
+#include <gtest/gtest.h>
+
+#include "locale_classify/classifiers.h"
+
+using namespace locale_classify;
+
+namespace
+{
+Eigen::MatrixXd rows(std::initializer_list<std::initializer_list<double>> r)
+{
+  Eigen::MatrixXd X(r.size(), r.begin()->size());
+  int i = 0;
+  for (const auto& row : r)
+  {
+    int j = 0;
+    for (double v : row)
+      X(i, j++) = v;
+    ++i;
+  }
+  return X;
+}
+}  // namespace
+
+TEST(ZScore, FittedOnTrainingAndConstantFeaturesKeepScale)
+{
+  ZScore z;
+  z.fit(rows({ { 1, 5 }, { 3, 5 } }));
+  const Eigen::RowVectorXd x = z.apply(Eigen::RowVectorXd(Eigen::Vector2d(2, 7)));
+  EXPECT_DOUBLE_EQ(x(0), 0.0);  // mean 2, sample std sqrt(2)
+  EXPECT_DOUBLE_EQ(x(1), 2.0) << "a constant training feature keeps scale 1";
+  EXPECT_DOUBLE_EQ(z.apply(Eigen::RowVectorXd(Eigen::Vector2d(4, 5)))(0), 2.0 / std::sqrt(2.0));
+}
+
+TEST(KNearestNeighbours, MajorityAndTheTieRule)
+{
+  // Class 0 at x = 0 and 1, class 1 at 10, 11, class 2 at 5.
+  const Eigen::MatrixXd X = rows({ { 0 }, { 1 }, { 10 }, { 11 }, { 5 } });
+  const std::vector<int> y{ 0, 0, 1, 1, 2 };
+  KNearestNeighbours three(3);
+  three.fit(X, y, 3);
+  EXPECT_EQ(three.predict(Eigen::RowVectorXd::Constant(1, 2.0)), 0) << "0, 1 (class 0) and 5: majority 0";
+  // At 7: neighbours 5 (class 2), 10 (class 1), 11 (class 1): majority 1.
+  EXPECT_EQ(three.predict(Eigen::RowVectorXd::Constant(1, 7.0)), 1);
+  // k = 2 at 4: 5 (class 2) and 1 (class 0) tie 1-1: the nearest, class 2.
+  KNearestNeighbours two(2);
+  two.fit(X, y, 3);
+  EXPECT_EQ(two.predict(Eigen::RowVectorXd::Constant(1, 4.0)), 2);
+  // k = 3 at 3.2: 5 (2), 1 (0), 0 (0)... a 2-1 majority for class 0 despite class 2 being nearest.
+  EXPECT_EQ(three.predict(Eigen::RowVectorXd::Constant(1, 3.2)), 0);
+  EXPECT_THROW(KNearestNeighbours(0), std::invalid_argument);
+}
+
+TEST(MinimumMahalanobis, DiagonalDistanceByHand)
+{
+  // Class 0: (0,0) (2,0) (0,2) (2,2): mean (1,1), variances 4/3 each. Class 1 far away.
+  const Eigen::MatrixXd X = rows({ { 0, 0 }, { 2, 0 }, { 0, 2 }, { 2, 2 }, { 10, 10 }, { 12, 10 }, { 10, 12 } });
+  const std::vector<int> y{ 0, 0, 0, 0, 1, 1, 1 };
+  MinimumMahalanobis mmd;
+  mmd.fit(X, y, 2);
+  const Eigen::RowVectorXd x = Eigen::RowVectorXd(Eigen::Vector2d(1, 3));
+  EXPECT_NEAR(mmd.distance(x, 0), 4.0 / (4.0 / 3.0), 1e-9) << "(3 - 1)^2 / (4/3)";
+  EXPECT_EQ(mmd.predict(x), 0);
+  EXPECT_EQ(mmd.predict(Eigen::RowVectorXd(Eigen::Vector2d(11, 11))), 1);
+}
+
+TEST(MinimumMahalanobis, FullCovarianceFollowsACorrelation)
+{
+  // Class 0 lies along the diagonal; class 1 is a round cloud whose mean is nearer the test point.
+  const Eigen::MatrixXd X = rows({ { 0, 0 }, { 1, 1.1 }, { 2, 1.9 }, { 3, 3.05 }, { 4, 4 }, { 2.5, 1 }, { 3.5, 1 },
+                                   { 3, 0.5 }, { 3, 1.5 } });
+  const std::vector<int> y{ 0, 0, 0, 0, 0, 1, 1, 1, 1 };
+  const Eigen::RowVectorXd x = Eigen::RowVectorXd(Eigen::Vector2d(2.6, 2.6));
+  MinimumMahalanobis full(Covariance::kFull), shrunk(Covariance::kShrinkage, 0.1);
+  full.fit(X, y, 2);
+  shrunk.fit(X, y, 2);
+  EXPECT_EQ(full.predict(x), 0) << "on class 0's line";
+  EXPECT_EQ(shrunk.predict(x), 0);
+  EXPECT_LT(full.distance(x, 0), full.distance(x, 1));
+}
+
+TEST(LeaveOneOut, ErrorConfusionAndNormalisationInsideTheSplit)
+{
+  // Two classes separated only in feature 0; feature 1 is large noise. kNN needs the z-score.
+  const Eigen::MatrixXd X = rows({ { 0.0, 900 }, { 0.1, -700 }, { 0.2, 300 }, { 1.0, -200 }, { 1.1, 800 },
+                                   { 1.2, -900 } });
+  const std::vector<int> y{ 0, 0, 0, 1, 1, 1 };
+  auto knn = [] { return std::make_unique<KNearestNeighbours>(1); };
+  const ErrorEstimate only_feature0 = leaveOneOut(knn, X, y, 2, { 0 });
+  EXPECT_EQ(only_feature0.misclassified, 0);
+  EXPECT_EQ(only_feature0.confusion(0, 0), 3);
+  EXPECT_EQ(only_feature0.confusion(1, 1), 3);
+  const ErrorEstimate raw = leaveOneOut(knn, X, y, 2, {}, false);
+  EXPECT_GT(raw.misclassified, 0) << "unnormalised, the noise feature dominates";
+  EXPECT_DOUBLE_EQ(raw.error, raw.misclassified / 6.0);
+  EXPECT_EQ(raw.confusion.sum(), 6);
+  auto mmd = [] { return std::make_unique<MinimumMahalanobis>(); };
+  EXPECT_EQ(leaveOneOut(mmd, X, y, 2).misclassified, 0) << "per-class variances discount the noise feature";
+}
