@@ -180,4 +180,31 @@ ErrorEstimate leaveOneOut(const std::function<std::unique_ptr<Classifier>()>& ma
   return out;
 }
 
+std::vector<SelectionStep> forwardSelection(const std::function<std::unique_ptr<Classifier>()>& make,
+                                            const Eigen::MatrixXd& X, const std::vector<int>& y, int classes,
+                                            int max_features, bool normalise)
+{
+  std::vector<SelectionStep> steps;
+  std::vector<int> chosen;
+  std::vector<bool> used(static_cast<size_t>(X.cols()), false);
+  for (int size = 0; size < std::min<int>(max_features, static_cast<int>(X.cols())); ++size)
+  {
+    SelectionStep best;
+    for (int f = 0; f < X.cols(); ++f)
+    {
+      if (used[f])
+        continue;
+      std::vector<int> candidate = chosen;
+      candidate.push_back(f);
+      const ErrorEstimate e = leaveOneOut(make, X, y, classes, candidate, normalise);
+      if (best.feature < 0 || e.misclassified < best.misclassified)
+        best = SelectionStep{ f, e.misclassified, e.error };
+    }
+    chosen.push_back(best.feature);
+    used[best.feature] = true;
+    steps.push_back(best);
+  }
+  return steps;
+}
+
 }  // namespace locale_classify

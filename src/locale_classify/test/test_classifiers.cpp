@@ -96,3 +96,17 @@ TEST(LeaveOneOut, ErrorConfusionAndNormalisationInsideTheSplit)
   auto mmd = [] { return std::make_unique<MinimumMahalanobis>(); };
   EXPECT_EQ(leaveOneOut(mmd, X, y, 2).misclassified, 0) << "per-class variances discount the noise feature";
 }
+
+TEST(ForwardSelection, PicksTheInformativeFeatureFirst)
+{
+  // Feature 1 separates the classes; 0 and 2 are noise.
+  const Eigen::MatrixXd X = rows({ { 3, 0.0, 7 }, { -1, 0.1, 2 }, { 4, 0.2, -5 }, { 0, 1.0, 6 }, { 2, 1.1, -3 },
+                                   { -2, 1.2, 1 } });
+  const std::vector<int> y{ 0, 0, 0, 1, 1, 1 };
+  const auto steps = forwardSelection([] { return std::make_unique<KNearestNeighbours>(1); }, X, y, 2, 2);
+  ASSERT_EQ(steps.size(), 2u);
+  EXPECT_EQ(steps[0].feature, 1);
+  EXPECT_EQ(steps[0].misclassified, 0);
+  EXPECT_NE(steps[1].feature, 1);
+  EXPECT_DOUBLE_EQ(steps[1].error, steps[1].misclassified / 6.0);
+}

@@ -92,4 +92,20 @@ ErrorEstimate leaveOneOut(const std::function<std::unique_ptr<Classifier>()>& ma
                           const std::vector<int>& y, int classes, const std::vector<int>& features = {},
                           bool normalise = true);
 
+/// One step of a forward selection: the feature added, and the leave-one-out result with it.
+struct SelectionStep
+{
+  int feature = -1;
+  int misclassified = 0;  ///< tau of Tables 5.1 and 5.4
+  double error = 0.0;
+};
+
+/**
+ * @brief Sequential forward selection (Whitney): starting empty, add each time the feature whose
+ * addition gives the lowest leave-one-out error (ties: the lowest feature index), up to `max_features`.
+ */
+std::vector<SelectionStep> forwardSelection(const std::function<std::unique_ptr<Classifier>()>& make,
+                                            const Eigen::MatrixXd& X, const std::vector<int>& y, int classes,
+                                            int max_features, bool normalise = true);
+
 }  // namespace locale_classify
