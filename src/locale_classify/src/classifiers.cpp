@@ -1,6 +1,8 @@
 #include "locale_classify/classifiers.h"
 
 #include <algorithm>
+#include <cmath>
+#include <random>
 #include <functional>
 #include <numeric>
 #include <stdexcept>
@@ -17,6 +19,15 @@ void checkTraining(const Eigen::MatrixXd& X, const std::vector<int>& y, int clas
   for (int label : y)
     if (label < 0 || label >= classes)
       throw std::invalid_argument("label " + std::to_string(label) + " is outside 0.." + std::to_string(classes - 1));
+}
+Eigen::MatrixXd select(const Eigen::MatrixXd& X, const std::vector<int>& features)
+{
+  if (features.empty())
+    return X;
+  Eigen::MatrixXd out(X.rows(), features.size());
+  for (size_t j = 0; j < features.size(); ++j)
+    out.col(j) = X.col(features[j]);
+  return out;
 }
 }  // namespace
 
@@ -86,6 +97,7 @@ MinimumMahalanobis::MinimumMahalanobis(Covariance covariance, double shrinkage)
 void MinimumMahalanobis::fit(const Eigen::MatrixXd& X, const std::vector<int>& y, int classes)
 {
   checkTraining(X, y, classes);
+  present_.assign(classes, false);
   const Eigen::Index d = X.cols();
   means_.assign(classes, Eigen::RowVectorXd::Zero(d));
   inverses_.assign(classes, Eigen::MatrixXd::Identity(d, d));
@@ -96,7 +108,8 @@ void MinimumMahalanobis::fit(const Eigen::MatrixXd& X, const std::vector<int>& y
       if (y[i] == c)
         rows.push_back(static_cast<Eigen::Index>(i));
     if (rows.empty())
-      throw std::invalid_argument("class " + std::to_string(c) + " has no training patterns");
+      continue;  // absent: never predicted
+    present_[c] = true;
     Eigen::MatrixXd Xc(rows.size(), d);
     for (size_t r = 0; r < rows.size(); ++r)
       Xc.row(r) = X.row(rows[r]);
@@ -129,10 +142,18 @@ double MinimumMahalanobis::distance(const Eigen::RowVectorXd& x, int c) const
 
 int MinimumMahalanobis::predict(const Eigen::RowVectorXd& x) const
 {
-  int best = 0;
-  for (int c = 1; c < static_cast<int>(means_.size()); ++c)
-    if (distance(x, c) < distance(x, best))
-      best = c;
+  int best = -1;
+  double best_distance = 0.0;
+  for (int c = 0; c < static_cast<int>(means_.size()); ++c)
+    if (present_[c])
+    {
+      const double d = distance(x, c);
+      if (best < 0 || d < best_distance)
+      {
+        best = c;
+        best_distance = d;
+      }
+    }
   return best;
 }
 
@@ -140,16 +161,8 @@ ErrorEstimate leaveOneOut(const std::function<std::unique_ptr<Classifier>()>& ma
                           const std::vector<int>& y, int classes, const std::vector<int>& features, bool normalise)
 {
   checkTraining(X, y, classes);
-  std::vector<int> columns = features;
-  if (columns.empty())
-  {
-    columns.resize(X.cols());
-    std::iota(columns.begin(), columns.end(), 0);
-  }
-  const Eigen::Index n = X.rows();
-  Eigen::MatrixXd Xs(n, columns.size());
-  for (size_t j = 0; j < columns.size(); ++j)
-    Xs.col(j) = X.col(columns[j]);
+  const Eigen::MatrixXd Xs = select(X, features);
+  const Eigen::Index n = Xs.rows();
   ErrorEstimate out;
   out.confusion = Eigen::MatrixXi::Zero(classes, classes);
   for (Eigen::Index held = 0; held < n; ++held)
@@ -205,6 +218,91 @@ std::vector<SelectionStep> forwardSelection(const std::function<std::unique_ptr<
     steps.push_back(best);
   }
   return steps;
+}
+
+
+ErrorEstimate resubstitution(const std::function<std::unique_ptr<Classifier>()>& make, const Eigen::MatrixXd& X,
+                             const std::vector<int>& y, int classes, const std::vector<int>& features, bool normalise)
+{
+  checkTraining(X, y, classes);
+  Eigen::MatrixXd Xs = select(X, features);
+  if (normalise)
+  {
+    ZScore z;
+    z.fit(Xs);
+    Xs = z.apply(Xs);
+  }
+  auto classifier = make();
+  classifier->fit(Xs, y, classes);
+  ErrorEstimate out;
+  out.confusion = Eigen::MatrixXi::Zero(classes, classes);
+  for (Eigen::Index i = 0; i < Xs.rows(); ++i)
+  {
+    const int predicted = classifier->predict(Xs.row(i));
+    ++out.confusion(y[i], predicted);
+    out.misclassified += predicted != y[i];
+  }
+  out.error = static_cast<double>(out.misclassified) / Xs.rows();
+  return out;
+}
+
+std::vector<std::vector<int>> bootstrapSamples(int n, int samples, uint64_t seed)
+{
+  std::mt19937_64 rng(seed);
+  std::uniform_int_distribution<int> pick(0, n - 1);
+  std::vector<std::vector<int>> out(static_cast<size_t>(samples), std::vector<int>(static_cast<size_t>(n)));
+  for (auto& sample : out)
+    for (int& i : sample)
+      i = pick(rng);
+  return out;
+}
+
+BootstrapEstimate bootstrap(const std::function<std::unique_ptr<Classifier>()>& make, const Eigen::MatrixXd& X,
+                            const std::vector<int>& y, int classes, const std::vector<std::vector<int>>& samples,
+                            const std::vector<int>& features, bool normalise)
+{
+  checkTraining(X, y, classes);
+  const Eigen::MatrixXd Xs = select(X, features);
+  const int n = static_cast<int>(Xs.rows());
+  long wrong = 0, left_out = 0;
+  for (const auto& sample : samples)
+  {
+    std::vector<bool> in(static_cast<size_t>(n), false);
+    Eigen::MatrixXd train(sample.size(), Xs.cols());
+    std::vector<int> labels;
+    for (size_t r = 0; r < sample.size(); ++r)
+    {
+      in[sample[r]] = true;
+      train.row(r) = Xs.row(sample[r]);
+      labels.push_back(y[sample[r]]);
+    }
+    ZScore z;
+    if (normalise)
+    {
+      z.fit(train);  // the bootstrap sample only
+      train = z.apply(train);
+    }
+    auto classifier = make();
+    classifier->fit(train, labels, classes);
+    for (int i = 0; i < n; ++i)
+      if (!in[i])
+      {
+        const Eigen::RowVectorXd x = normalise ? z.apply(Eigen::RowVectorXd(Xs.row(i))) : Eigen::RowVectorXd(Xs.row(i));
+        wrong += classifier->predict(x) != y[i];
+        ++left_out;
+      }
+  }
+  BootstrapEstimate out;
+  out.e0 = left_out > 0 ? static_cast<double>(wrong) / left_out : 0.0;
+  out.apparent = resubstitution(make, X, y, classes, features, normalise).error;
+  out.e632 = 0.368 * out.apparent + 0.632 * out.e0;
+  return out;
+}
+
+Interval binomialInterval(double error, int n, double z)
+{
+  const double half = z * std::sqrt(error * (1.0 - error) / std::max(1, n));
+  return Interval{ std::max(0.0, error - half), std::min(1.0, error + half), n * error * (1.0 - error) > 5.0 };
 }
 
 }  // namespace locale_classify

@@ -110,3 +110,31 @@ TEST(ForwardSelection, PicksTheInformativeFeatureFirst)
   EXPECT_NE(steps[1].feature, 1);
   EXPECT_DOUBLE_EQ(steps[1].error, steps[1].misclassified / 6.0);
 }
+
+TEST(ErrorEstimates, ResubstitutionBootstrapAndTheBinomialInterval)
+{
+  // Two overlapping classes in one feature: some errors, so the estimates differ.
+  const Eigen::MatrixXd X = rows({ { 0.0 }, { 0.4 }, { 0.8 }, { 1.2 }, { 0.9 }, { 1.3 }, { 1.7 }, { 2.1 } });
+  const std::vector<int> y{ 0, 0, 0, 0, 1, 1, 1, 1 };
+  auto knn = [] { return std::make_unique<KNearestNeighbours>(1); };
+  EXPECT_EQ(resubstitution(knn, X, y, 2).misclassified, 0) << "1-NN recognises its own training patterns";
+  const auto samples = bootstrapSamples(8, 200, 42);
+  ASSERT_EQ(samples.size(), 200u);
+  EXPECT_EQ(samples, bootstrapSamples(8, 200, 42)) << "the same for a seed";
+  EXPECT_NE(samples, bootstrapSamples(8, 200, 43));
+  const BootstrapEstimate b = bootstrap(knn, X, y, 2, samples);
+  EXPECT_GT(b.e0, 0.0);
+  EXPECT_LT(b.e0, 1.0);
+  EXPECT_DOUBLE_EQ(b.apparent, 0.0);
+  EXPECT_DOUBLE_EQ(b.e632, 0.368 * b.apparent + 0.632 * b.e0);
+  // A bootstrap sample may miss a whole class: MMD still predicts (never the absent class).
+  auto mmd = [] { return std::make_unique<MinimumMahalanobis>(); };
+  const BootstrapEstimate m = bootstrap(mmd, X, y, 2, { { 0, 1, 2, 3, 0, 1, 2, 3 } });
+  EXPECT_DOUBLE_EQ(m.e0, 1.0) << "only class 0 trained: every left-out class 1 pattern is wrong";
+  const Interval i = binomialInterval(0.1, 100);
+  EXPECT_NEAR(i.low, 0.1 - 1.96 * 0.03, 1e-12);
+  EXPECT_NEAR(i.high, 0.1 + 1.96 * 0.03, 1e-12);
+  EXPECT_TRUE(i.approximation_valid);
+  EXPECT_FALSE(binomialInterval(0.01, 100).approximation_valid) << "n e (1 - e) = 0.99";
+  EXPECT_DOUBLE_EQ(binomialInterval(0.0, 100).low, 0.0);
+}

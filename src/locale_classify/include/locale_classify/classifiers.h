@@ -7,6 +7,7 @@
 #pragma once
 
 #include <Eigen/Dense>
+#include <cstdint>
 #include <functional>
 #include <memory>
 #include <vector>
@@ -59,7 +60,8 @@ enum class Covariance
   kShrinkage,  ///< per class, (1 - a) S + a (trace(S) / d) I
 };
 
-/// Minimum Mahalanobis distance to the class means, each class with its own covariance.
+/// Minimum Mahalanobis distance to the class means, each class with its own covariance. A class without
+/// training patterns (a bootstrap sample may miss one) is never predicted.
 class MinimumMahalanobis : public Classifier
 {
 public:
@@ -74,6 +76,7 @@ private:
   double shrinkage_;
   std::vector<Eigen::RowVectorXd> means_;
   std::vector<Eigen::MatrixXd> inverses_;
+  std::vector<bool> present_;
 };
 
 /// A leave-one-out estimate: each pattern classified by a classifier fitted on all the others.
@@ -91,6 +94,34 @@ struct ErrorEstimate
 ErrorEstimate leaveOneOut(const std::function<std::unique_ptr<Classifier>()>& make, const Eigen::MatrixXd& X,
                           const std::vector<int>& y, int classes, const std::vector<int>& features = {},
                           bool normalise = true);
+
+/// The apparent (resubstitution) error: trained and tested on all patterns.
+ErrorEstimate resubstitution(const std::function<std::unique_ptr<Classifier>()>& make, const Eigen::MatrixXd& X,
+                             const std::vector<int>& y, int classes, const std::vector<int>& features = {},
+                             bool normalise = true);
+
+/// B bootstrap samples of n pattern indices, drawn with replacement; the same for a seed.
+std::vector<std::vector<int>> bootstrapSamples(int n, int samples, uint64_t seed);
+
+struct BootstrapEstimate
+{
+  double e0 = 0.0;        ///< errors on the patterns left out of each sample, over all samples (section 5.2)
+  double apparent = 0.0;  ///< resubstitution error
+  double e632 = 0.0;      ///< 0.368 apparent + 0.632 E0 (Efron)
+};
+
+/// E0 and E632 over the given bootstrap samples (bootstrapSamples(n, 200, seed) by default).
+BootstrapEstimate bootstrap(const std::function<std::unique_ptr<Classifier>()>& make, const Eigen::MatrixXd& X,
+                            const std::vector<int>& y, int classes, const std::vector<std::vector<int>>& samples,
+                            const std::vector<int>& features = {}, bool normalise = true);
+
+/// The thesis's binomial interval for an error rate from n test patterns: the normal approximation.
+struct Interval
+{
+  double low = 0.0, high = 0.0;
+  bool approximation_valid = false;  ///< n e (1 - e) > 5, as the De Moivre-Laplace theorem needs
+};
+Interval binomialInterval(double error, int n, double z = 1.96);
 
 /// One step of a forward selection: the feature added, and the leave-one-out result with it.
 struct SelectionStep
