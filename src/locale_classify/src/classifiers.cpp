@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <random>
 #include <functional>
 #include <numeric>
@@ -98,6 +99,7 @@ void MinimumMahalanobis::fit(const Eigen::MatrixXd& X, const std::vector<int>& y
 {
   checkTraining(X, y, classes);
   present_.assign(classes, false);
+  log_determinants_.assign(classes, 0.0);
   const Eigen::Index d = X.cols();
   means_.assign(classes, Eigen::RowVectorXd::Zero(d));
   inverses_.assign(classes, Eigen::MatrixXd::Identity(d, d));
@@ -130,7 +132,9 @@ void MinimumMahalanobis::fit(const Eigen::MatrixXd& X, const std::vector<int>& y
         S += floor * Eigen::MatrixXd::Identity(d, d);
         break;
     }
-    inverses_[c] = S.ldlt().solve(Eigen::MatrixXd::Identity(d, d));
+    const Eigen::LDLT<Eigen::MatrixXd> ldlt(S);
+    inverses_[c] = ldlt.solve(Eigen::MatrixXd::Identity(d, d));
+    log_determinants_[c] = ldlt.vectorD().array().log().sum();
   }
 }
 
@@ -303,6 +307,67 @@ Interval binomialInterval(double error, int n, double z)
 {
   const double half = z * std::sqrt(error * (1.0 - error) / std::max(1, n));
   return Interval{ std::max(0.0, error - half), std::min(1.0, error + half), n * error * (1.0 - error) > 5.0 };
+}
+
+GaussianBayes::GaussianBayes(std::vector<double> priors, Covariance covariance, double shrinkage)
+  : model_(covariance, shrinkage)
+{
+  if (!priors.empty())
+    setPriors(std::move(priors));
+}
+
+void GaussianBayes::setPriors(std::vector<double> priors)
+{
+  double total = 0.0;
+  for (double p : priors)
+  {
+    if (!(p >= 0.0) || !std::isfinite(p))
+      throw std::invalid_argument("class priors must be finite and >= 0");
+    total += p;
+  }
+  if (!(total > 0.0))
+    throw std::invalid_argument("class priors must not all be 0");
+  for (double& p : priors)
+    p /= total;
+  priors_ = std::move(priors);
+}
+
+void GaussianBayes::fit(const Eigen::MatrixXd& X, const std::vector<int>& y, int classes)
+{
+  if (!priors_.empty() && static_cast<int>(priors_.size()) != classes)
+    throw std::invalid_argument(std::to_string(priors_.size()) + " priors for " + std::to_string(classes) + " classes");
+  model_.fit(X, y, classes);
+}
+
+std::vector<double> GaussianBayes::posteriors(const Eigen::RowVectorXd& x) const
+{
+  const int classes = model_.classes();
+  if (!priors_.empty() && static_cast<int>(priors_.size()) != classes)
+    throw std::invalid_argument(std::to_string(priors_.size()) + " priors for " + std::to_string(classes) + " classes");
+  std::vector<double> g(classes, -std::numeric_limits<double>::infinity());
+  double top = -std::numeric_limits<double>::infinity();
+  for (int c = 0; c < classes; ++c)
+  {
+    const double prior = priors_.empty() ? 1.0 / classes : priors_[c];
+    if (!model_.present(c) || prior <= 0.0)
+      continue;
+    g[c] = std::log(prior) - 0.5 * model_.logDeterminant(c) - 0.5 * model_.distance(x, c);
+    top = std::max(top, g[c]);
+  }
+  std::vector<double> p(classes, 0.0);
+  double sum = 0.0;
+  for (int c = 0; c < classes; ++c)
+    if (std::isfinite(g[c]))
+      sum += p[c] = std::exp(g[c] - top);  // log-sum-exp: no underflow far from every class
+  for (double& v : p)
+    v /= sum;
+  return p;
+}
+
+int GaussianBayes::predict(const Eigen::RowVectorXd& x) const
+{
+  const auto p = posteriors(x);
+  return static_cast<int>(std::max_element(p.begin(), p.end()) - p.begin());
 }
 
 }  // namespace locale_classify

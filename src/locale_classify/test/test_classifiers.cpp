@@ -138,3 +138,34 @@ TEST(ErrorEstimates, ResubstitutionBootstrapAndTheBinomialInterval)
   EXPECT_FALSE(binomialInterval(0.01, 100).approximation_valid) << "n e (1 - e) = 0.99";
   EXPECT_DOUBLE_EQ(binomialInterval(0.0, 100).low, 0.0);
 }
+
+TEST(GaussianBayes, PosteriorsFollowEquation52AndThePriors)
+{
+  // Two 1-D classes with the same variance 1 (samples -1, 0, 1 around 0 and around 4).
+  const Eigen::MatrixXd X = rows({ { -1 }, { 0 }, { 1 }, { 3 }, { 4 }, { 5 } });
+  const std::vector<int> y{ 0, 0, 0, 1, 1, 1 };
+  GaussianBayes bayes;
+  bayes.fit(X, y, 2);
+  const Eigen::RowVectorXd mid = Eigen::RowVectorXd::Constant(1, 2.0), near0 = Eigen::RowVectorXd::Constant(1, 1.5);
+  auto p = bayes.posteriors(mid);
+  EXPECT_NEAR(p[0], 0.5, 1e-12) << "half way, equal priors";
+  EXPECT_NEAR(p[0] + p[1], 1.0, 1e-12);
+  EXPECT_EQ(bayes.predict(near0), 0);
+  // Priors 1:9 for class 1: the posterior odds are the prior odds times the likelihood ratio.
+  bayes.setPriors({ 1.0, 9.0 });
+  p = bayes.posteriors(near0);
+  const double likelihood_ratio = std::exp(-0.5 * (1.5 * 1.5) + 0.5 * (2.5 * 2.5));  // N(1.5; 0, 1) / N(1.5; 4, 1)
+  EXPECT_NEAR(p[0] / p[1], likelihood_ratio / 9.0, 1e-9);
+  EXPECT_EQ(bayes.predict(near0), 1) << "the prior outweighs the likelihood";
+  bayes.setPriors({ 1.0, 0.0 });
+  EXPECT_DOUBLE_EQ(bayes.posteriors(Eigen::RowVectorXd::Constant(1, 4.0))[0], 1.0) << "a zero prior excludes a class";
+  EXPECT_THROW(bayes.setPriors({ -1.0, 2.0 }), std::invalid_argument);
+  GaussianBayes wrong({ 0.2, 0.3, 0.5 });
+  EXPECT_THROW(wrong.fit(X, y, 2), std::invalid_argument);
+  // Far from both classes, no underflow to NaN.
+  GaussianBayes far;
+  far.fit(X, y, 2);
+  const auto q = far.posteriors(Eigen::RowVectorXd::Constant(1, 1e6));
+  EXPECT_FALSE(std::isnan(q[0]));
+  EXPECT_NEAR(q[0] + q[1], 1.0, 1e-12);
+}

@@ -70,6 +70,10 @@ public:
   int predict(const Eigen::RowVectorXd& x) const override;
   /// The squared Mahalanobis distance of x to class c's mean.
   double distance(const Eigen::RowVectorXd& x, int c) const;
+  /// ln |Sigma_c| of class c's (regularised) covariance.
+  double logDeterminant(int c) const { return log_determinants_.at(c); }
+  bool present(int c) const { return present_.at(c); }
+  int classes() const { return static_cast<int>(present_.size()); }
 
 private:
   Covariance covariance_;
@@ -77,6 +81,29 @@ private:
   std::vector<Eigen::RowVectorXd> means_;
   std::vector<Eigen::MatrixXd> inverses_;
   std::vector<bool> present_;
+  std::vector<double> log_determinants_;
+};
+
+/**
+ * @brief The Gaussian Bayes classifier of equation 5.2: g_c(x) = ln P(c) - 1/2 ln |Sigma_c|
+ * - 1/2 (x - mu_c)' Sigma_c^-1 (x - mu_c), class priors as an input, posteriors as an output.
+ */
+class GaussianBayes : public Classifier
+{
+public:
+  /// Empty priors: uniform. @throws std::invalid_argument for a negative prior or all zero.
+  explicit GaussianBayes(std::vector<double> priors = {}, Covariance covariance = Covariance::kDiagonal,
+                         double shrinkage = 0.2);
+  void fit(const Eigen::MatrixXd& X, const std::vector<int>& y, int classes) override;
+  /// New priors for the same fitted model (the topological graph changes them as the robot moves).
+  void setPriors(std::vector<double> priors);
+  /// P(c | x) for every class (0 for a class without training patterns or a zero prior); they sum to 1.
+  std::vector<double> posteriors(const Eigen::RowVectorXd& x) const;
+  int predict(const Eigen::RowVectorXd& x) const override;
+
+private:
+  std::vector<double> priors_;
+  MinimumMahalanobis model_;
 };
 
 /// A leave-one-out estimate: each pattern classified by a classifier fitted on all the others.
