@@ -27,6 +27,7 @@ add_library(locale_core
   src/sensor_models.cpp
   src/reading_checks.cpp
   src/occupancy_values.cpp
+  src/atomic_file.cpp
   src/locale_map_io.cpp
   src/himm_metric_map.cpp
 )

@@ -1,18 +1,13 @@
 #include "locale_core/locale_map_io.h"
 
-#include <fcntl.h>
-#include <unistd.h>
-
-#include <atomic>
 #include <charconv>
 #include <cstdio>
 #include <filesystem>
-#include <fstream>
-#include <functional>
 #include <opencv2/imgcodecs.hpp>
 #include <stdexcept>
 #include <yaml-cpp/yaml.h>
 
+#include "locale_core/atomic_file.h"
 #include "locale_core/occupancy_values.h"
 
 namespace fs = std::filesystem;
@@ -29,51 +24,6 @@ std::string exact(double value)
   char buffer[32];
   const auto result = std::to_chars(buffer, buffer + sizeof(buffer), value);
   return std::string(buffer, result.ptr);
-}
-
-/// Flushes a written file to disk, so the rename that follows publishes complete data.
-void syncFile(const std::string& path)
-{
-  const int fd = ::open(path.c_str(), O_RDONLY);
-  if (fd < 0)
-    throw std::runtime_error("cannot reopen " + path + " to flush it");
-  ::fsync(fd);
-  ::close(fd);
-}
-
-/**
- * Writes `final_path` through `write(tmp_path)` and an atomic rename. The temporary name keeps the
- * final extension, since OpenCV picks the image format from it.
- */
-void writeAtomically(const fs::path& final_path, const std::function<bool(const std::string&)>& write)
-{
-  static std::atomic<unsigned> counter{ 0 };
-  const fs::path tmp = final_path.parent_path() / ("." + final_path.stem().string() + ".partial-" +
-                                                   std::to_string(::getpid()) + "-" + std::to_string(counter++) +
-                                                   final_path.extension().string());
-  try
-  {
-    if (!write(tmp.string()))
-      throw std::runtime_error("cannot write " + final_path.string());
-    syncFile(tmp.string());
-    fs::rename(tmp, final_path);
-  }
-  catch (const std::exception& e)
-  {
-    std::error_code ignored;
-    fs::remove(tmp, ignored);
-    throw std::runtime_error(std::string("saving ") + final_path.string() + " failed: " + e.what());
-  }
-}
-
-void writeTextAtomically(const fs::path& path, const std::string& text)
-{
-  writeAtomically(path, [&](const std::string& tmp) {
-    std::ofstream out(tmp, std::ios::binary | std::ios::trunc);
-    out << text;
-    out.flush();
-    return static_cast<bool>(out);
-  });
 }
 
 /// Grid -> image with row 0 at the top; `pixel` maps one certainty value.
@@ -203,7 +153,7 @@ std::vector<std::string> saveLocaleMaps(const std::string& directory, const std:
     const cv::Mat occupancy = toImage(g.grid, [](uint8_t cv) {
       return cv == kNeverSensed ? kUnknownPixel : static_cast<uint8_t>(occupancyFromCertainty(cv));
     });
-    writeAtomically(pgm, [&](const std::string& tmp) { return cv::imwrite(tmp, occupancy); });
+    writeFileAtomically(pgm, [&](const std::string& tmp) { return cv::imwrite(tmp, occupancy); });
     written.push_back(pgm.string());
 
     YAML::Emitter frame;
@@ -216,7 +166,7 @@ std::vector<std::string> saveLocaleMaps(const std::string& directory, const std:
     frame << YAML::Key << "free_thresh" << YAML::Value << exact(0.196);
     frame << YAML::Key << "mode" << YAML::Value << "raw" << YAML::EndMap;
     const fs::path frame_yaml = dir / (stem + ".yaml");
-    writeTextAtomically(frame_yaml, std::string(frame.c_str()) + "\n");
+    writeTextFileAtomically(frame_yaml, std::string(frame.c_str()) + "\n");
     written.push_back(frame_yaml.string());
 
     manifest << YAML::BeginMap << YAML::Key << "sensor" << YAML::Value << g.sensor;
@@ -226,11 +176,11 @@ std::vector<std::string> saveLocaleMaps(const std::string& directory, const std:
   manifest << YAML::EndSeq << YAML::EndMap;
 
   const fs::path tiff = dir / (name + ".tiff");
-  writeAtomically(tiff, [&](const std::string& tmp) { return cv::imwritemulti(tmp, frames); });
+  writeFileAtomically(tiff, [&](const std::string& tmp) { return cv::imwritemulti(tmp, frames); });
   written.push_back(tiff.string());
 
   const fs::path manifest_path = dir / (name + ".yaml");
-  writeTextAtomically(manifest_path, std::string(manifest.c_str()) + "\n");
+  writeTextFileAtomically(manifest_path, std::string(manifest.c_str()) + "\n");
   written.push_back(manifest_path.string());
   return written;
 }

@@ -1,12 +1,11 @@
 #include "locale_features/shape.h"
 
-#include <unistd.h>
-
 #include <cmath>
-#include <filesystem>
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
 #include <stdexcept>
+
+#include "locale_core/atomic_file.h"
 
 namespace locale_features
 {
@@ -43,13 +42,7 @@ void writeFigure41(const Preprocessed& p, const std::string& path, int scale)
   }
   cv::Mat figure;
   cv::hconcat(panels, figure);
-  const std::filesystem::path final_path(path);
-  const std::string tmp = (final_path.parent_path() / ("." + final_path.stem().string() + ".partial-" +
-                                                       std::to_string(::getpid()) + ".png"))
-                              .string();
-  if (!cv::imwrite(tmp, figure))
-    throw std::runtime_error("cannot write " + path);
-  std::filesystem::rename(tmp, final_path);
+  locale_core::writeFileAtomically(path, [&](const std::string& tmp) { return cv::imwrite(tmp, figure); });
 }
 
 std::array<double, 7> standardMoments(const locale_core::HimmGrid& grid)

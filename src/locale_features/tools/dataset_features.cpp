@@ -1,14 +1,12 @@
 // dataset_features: a dataset directory (build_dataset's index.csv and maps) to one CSV row of labels
 // and named features per map set.
-#include <unistd.h>
-
 #include <cstdio>
-#include <filesystem>
 #include <fstream>
 #include <sstream>
 #include <string>
 #include <vector>
 
+#include "locale_core/atomic_file.h"
 #include "locale_core/locale_map_io.h"
 #include "locale_features/features.h"
 
@@ -139,17 +137,15 @@ int main(int argc, char** argv)
     std::fprintf(stderr, "dataset_features: %s\n", e.what());
     return 1;
   }
-  const std::string tmp = out + ".partial-" + std::to_string(::getpid());
+  try
   {
-    std::ofstream file(tmp);
-    file << csv.str();
-    if (!file)
-    {
-      std::fprintf(stderr, "dataset_features: cannot write %s\n", out.c_str());
-      return 1;
-    }
+    locale_core::writeTextFileAtomically(out, csv.str());
   }
-  std::filesystem::rename(tmp, out);
+  catch (const std::exception& e)
+  {
+    std::fprintf(stderr, "dataset_features: %s\n", e.what());
+    return 1;
+  }
   std::printf("dataset_features: %d map sets, %zu features each, to %s\n", rows,
               locale_features::featureNames(options).size(), out.c_str());
   return 0;

@@ -1,19 +1,17 @@
 #include "locale_sim/dataset.h"
 
-#include <unistd.h>
-
 #include <algorithm>
 #include <atomic>
 #include <cmath>
 #include <deque>
 #include <limits>
 #include <cstdio>
-#include <filesystem>
-#include <fstream>
 #include <mutex>
 #include <sstream>
 #include <stdexcept>
 #include <thread>
+
+#include "locale_core/atomic_file.h"
 
 namespace locale_sim
 {
@@ -324,15 +322,7 @@ std::vector<RunRecord> buildDataset(const World& world, const RobotDescription& 
       csv << "," << c;
     csv << "\n";
   }
-  const std::string index = out_dir + "/index.csv";
-  const std::string tmp = index + ".partial-" + std::to_string(::getpid());
-  {
-    std::ofstream f(tmp);
-    f << csv.str();
-    if (!f)
-      throw std::runtime_error("cannot write " + index);
-  }
-  std::filesystem::rename(tmp, index);
+  locale_core::writeTextFileAtomically(out_dir + "/index.csv", csv.str());
   return records;
 }
 

@@ -1,11 +1,10 @@
-#include <unistd.h>
 #include <yaml-cpp/yaml.h>
 
 #include <cmath>
-#include <filesystem>
 #include <fstream>
 #include <sstream>
 
+#include "locale_core/atomic_file.h"
 #include "locale_sim/world_io.h"
 
 namespace locale_sim
@@ -233,15 +232,7 @@ void saveWorld(const World& world, const std::string& path)
   }
   out << YAML::EndSeq << YAML::EndMap;
 
-  const std::filesystem::path final_path(path);
-  const std::filesystem::path tmp = final_path.string() + ".partial-" + std::to_string(::getpid());
-  {
-    std::ofstream f(tmp);
-    f << out.c_str() << "\n";
-    if (!f)
-      throw std::runtime_error(path + ": cannot write the world file");
-  }
-  std::filesystem::rename(tmp, final_path);
+  locale_core::writeTextFileAtomically(path, std::string(out.c_str()) + "\n");
 }
 
 }  // namespace locale_sim
