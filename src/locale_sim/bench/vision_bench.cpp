@@ -15,6 +15,7 @@
 #include <random>
 
 #include "locale_core/bench_report.h"
+#include "locale_sim/dataset.h"
 #include "locale_sim/exploration.h"
 #include "locale_sim/world_io.h"
 #include "locale_vision/epi.h"
@@ -52,7 +53,7 @@ public:
     const Pose mount = robot_.cameras.cameras[image.index].mount;
     const auto row = locale_vision::averageScanlines(image.pixels.data(), image.width, image.height, image.width, 8);
     const double heading = history_.back().second.theta + mount.theta;
-    const bool side = std::abs(std::abs(mount.theta) - M_PI / 2) < M_PI / 6;
+    const bool side = looksSideways(mount);
     const auto points = side ? lmv_[image.index].addRow(time, row, -speed_ * std::sin(mount.theta), heading)
                              : fmv_[image.index].addRow(time, row, speed_ * std::cos(mount.theta), heading);
     for (const auto& p : points)

@@ -44,10 +44,9 @@ public:
     fmv.tracking = lmv;
     for (size_t k = 0; k < robot.cameras.cameras.size(); ++k)
     {
-      const bool side = std::abs(std::abs(robot.cameras.cameras[k].mount.theta) - M_PI / 2) < M_PI / 6;
       epis_.emplace_back(camera, lmv);
       fmvs_.emplace_back(camera, fmv);
-      use_fmv_.push_back(!side && forward_motion_vision);
+      use_fmv_.push_back(!looksSideways(robot.cameras.cameras[k].mount) && forward_motion_vision);
     }
   }
 
@@ -158,11 +157,16 @@ const std::vector<std::string>& datasetSensors()
   return sensors;
 }
 
+bool looksSideways(const Pose& mount)
+{
+  return std::abs(std::abs(mount.theta) - M_PI / 2) < M_PI / 6;
+}
+
 std::vector<int> sideCameras(const RobotDescription& robot)
 {
   std::vector<int> side;
   for (size_t k = 0; k < robot.cameras.cameras.size(); ++k)
-    if (std::abs(std::abs(robot.cameras.cameras[k].mount.theta) - M_PI / 2) < M_PI / 6)
+    if (looksSideways(robot.cameras.cameras[k].mount))
       side.push_back(static_cast<int>(k));
   return side;
 }

@@ -55,6 +55,30 @@ std::vector<EdgePoint> detectEdges(const std::vector<float>& row, float threshol
 
 namespace
 {
+/// Least squares y = a + b x; returns false if x does not vary. rms gets the residual's RMS.
+bool fitLine(const std::vector<double>& x, const std::vector<double>& y, double* a, double* b, double* rms)
+{
+  const size_t n = x.size();
+  double sx = 0, sy = 0, sxx = 0, sxy = 0;
+  for (size_t i = 0; i < n; ++i)
+  {
+    sx += x[i];
+    sy += y[i];
+    sxx += x[i] * x[i];
+    sxy += x[i] * y[i];
+  }
+  const double denom = n * sxx - sx * sx;
+  if (!(denom > 1e-12))
+    return false;
+  *b = (n * sxy - sx * sy) / denom;
+  *a = (sy - *b * sx) / n;
+  double e2 = 0;
+  for (size_t i = 0; i < n; ++i)
+    e2 += std::pow(y[i] - (*a + *b * x[i]), 2);
+  *rms = std::sqrt(e2 / n);
+  return true;
+}
+
 /**
  * Continues each trace that reached the previous row with this row's nearest edge of the same
  * polarity, near the trace's position predicted from its own velocity (`position` maps a column of
@@ -216,30 +240,20 @@ std::vector<LocatedPoint> LateralMotionEpi::fitWindow()
       continue;
     }
     // Least squares r = a + b s over the trace's rows (r derotated, s the lateral distance).
-    double ss = 0, sr = 0, sss = 0, ssr = 0;
+    std::vector<double> lateral(n), column(n);
     for (size_t i = 0; i < n; ++i)
     {
-      const double x = travelled_[trace.rows[i]], r = derotated(trace.columns[i], trace.rows[i]);
-      ss += x;
-      sr += r;
-      sss += x * x;
-      ssr += x * r;
+      lateral[i] = travelled_[trace.rows[i]];
+      column[i] = derotated(trace.columns[i], trace.rows[i]);
     }
-    const double denom = n * sss - ss * ss;
-    if (!(denom > 1e-12))
+    double a, b, rms;
+    if (!fitLine(lateral, column, &a, &b, &rms))
     {
       ++stats_.rejected_short;  // no lateral motion across the trace
       continue;
     }
-    const double b = (n * ssr - ss * sr) / denom, a = (sr - b * ss) / n;
-    double residual = 0.0;
-    for (size_t i = 0; i < n; ++i)
-    {
-      const double e = derotated(trace.columns[i], trace.rows[i]) - (a + b * travelled_[trace.rows[i]]);
-      residual += e * e;
-    }
     ++stats_.traces_fitted;
-    if (std::sqrt(residual / n) > options_.max_fit_rms)
+    if (rms > options_.max_fit_rms)
     {
       ++stats_.rejected_not_straight;
       continue;
@@ -279,29 +293,6 @@ namespace locale_vision
 {
 namespace
 {
-/// Least squares y = a + b x; returns false if x does not vary. rms gets the residual's RMS.
-bool fitLine(const std::vector<double>& x, const std::vector<double>& y, double* a, double* b, double* rms)
-{
-  const size_t n = x.size();
-  double sx = 0, sy = 0, sxx = 0, sxy = 0;
-  for (size_t i = 0; i < n; ++i)
-  {
-    sx += x[i];
-    sy += y[i];
-    sxx += x[i] * x[i];
-    sxy += x[i] * y[i];
-  }
-  const double denom = n * sxx - sx * sx;
-  if (!(denom > 1e-12))
-    return false;
-  *b = (n * sxy - sx * sy) / denom;
-  *a = (sy - *b * sx) / n;
-  double e2 = 0;
-  for (size_t i = 0; i < n; ++i)
-    e2 += std::pow(y[i] - (*a + *b * x[i]), 2);
-  *rms = std::sqrt(e2 / n);
-  return true;
-}
 /// Least squares y = a + b (x - x0) + c (x - x0)^2: the value a and slope b at x0.
 bool fitQuadratic(const std::vector<double>& x, const std::vector<double>& y, double x0, double* value, double* slope)
 {

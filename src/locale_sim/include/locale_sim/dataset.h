@@ -79,7 +79,10 @@ std::vector<RunRecord> buildDataset(const World& world, const RobotDescription& 
 SimulatorOptions runSimulatorOptions(const World& world, const RobotDescription& robot, const Locale& locale, int run,
                                      uint64_t dataset_seed);
 
-/// Cameras looking sideways (mounted within 30 degrees of +-90 degrees): the ones LMV can use.
+/// A camera mounted within 30 degrees of +-90 degrees looks sideways: LMV can use it, FMV cannot.
+bool looksSideways(const Pose& mount);
+
+/// The cameras that look sideways.
 std::vector<int> sideCameras(const RobotDescription& robot);
 
 /// The grid geometry a run of this locale type is built in.
