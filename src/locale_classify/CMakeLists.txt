@@ -14,7 +14,7 @@ if(NOT CMAKE_BUILD_TYPE)
 endif()
 add_compile_options(-Wall -Wextra)
 
-add_library(locale_classify src/classifiers.cpp)
+add_library(locale_classify src/classifiers.cpp src/evaluation.cpp)
 target_include_directories(locale_classify PUBLIC include ${EIGEN3_INCLUDE_DIR})
 
 install(TARGETS locale_classify

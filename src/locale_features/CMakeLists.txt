@@ -4,6 +4,7 @@ project(locale_features)
 # Free of roscpp, like locale_core.
 find_package(catkin REQUIRED COMPONENTS locale_core)
 find_package(OpenCV 4 REQUIRED COMPONENTS core imgproc imgcodecs)
+find_package(Threads REQUIRED)
 
 catkin_package(INCLUDE_DIRS include LIBRARIES locale_features CATKIN_DEPENDS locale_core)
 
@@ -14,9 +15,9 @@ if(NOT CMAKE_BUILD_TYPE)
 endif()
 add_compile_options(-Wall -Wextra)
 
-add_library(locale_features src/moments.cpp src/features.cpp src/shape.cpp)
+add_library(locale_features src/moments.cpp src/features.cpp src/shape.cpp src/map_matching.cpp)
 target_include_directories(locale_features PUBLIC include ${catkin_INCLUDE_DIRS} ${OpenCV_INCLUDE_DIRS})
-target_link_libraries(locale_features PUBLIC ${catkin_LIBRARIES} ${OpenCV_LIBS})
+target_link_libraries(locale_features PUBLIC ${catkin_LIBRARIES} ${OpenCV_LIBS} Threads::Threads)
 
 add_executable(dataset_features tools/dataset_features.cpp)
 target_link_libraries(dataset_features locale_features)
@@ -25,8 +26,11 @@ target_link_libraries(figure41 locale_features)
 
 # Python access: the same code as a module in the workspace's Python path (import locale_features_py).
 find_package(pybind11 CONFIG REQUIRED)
-pybind11_add_module(locale_features_py src/python_binding.cpp)
-target_link_libraries(locale_features_py PRIVATE locale_features)
+# The lab (locale_classify) is in the same module, so Python users import one thing.
+find_package(locale_classify REQUIRED)
+pybind11_add_module(locale_features_py src/python_binding.cpp src/python_lab.cpp)
+target_include_directories(locale_features_py PRIVATE ${locale_classify_INCLUDE_DIRS})
+target_link_libraries(locale_features_py PRIVATE locale_features ${locale_classify_LIBRARIES})
 set_target_properties(locale_features_py PROPERTIES
   LIBRARY_OUTPUT_DIRECTORY ${CATKIN_DEVEL_PREFIX}/${CATKIN_GLOBAL_PYTHON_DESTINATION})
 install(TARGETS locale_features_py LIBRARY DESTINATION ${CATKIN_GLOBAL_PYTHON_DESTINATION})
@@ -42,7 +46,8 @@ install(TARGETS locale_features dataset_features figure41 features_bench
 install(DIRECTORY include/${PROJECT_NAME}/ DESTINATION ${CATKIN_PACKAGE_INCLUDE_DESTINATION})
 
 if(CATKIN_ENABLE_TESTING)
-  catkin_add_gtest(locale_features_tests test/test_moments.cpp test/test_features.cpp test/test_shape.cpp)
+  catkin_add_gtest(locale_features_tests test/test_moments.cpp test/test_features.cpp test/test_shape.cpp
+    test/test_map_matching.cpp)
   target_link_libraries(locale_features_tests locale_features ${OpenCV_LIBS} ${GTEST_MAIN_LIBRARIES})
   # The binding's test, in the workspace's environment (it imports the built module).
   add_test(NAME locale_features_python

@@ -12,5 +12,9 @@
   <buildtool_depend>catkin</buildtool_depend>
   <depend>locale_core</depend>
   <depend>libopencv-dev</depend>
+  <!-- The Python binding also carries the classification lab. -->
+  <build_depend>locale_classify</build_depend>
+  <exec_depend>locale_classify</exec_depend>
+  <exec_depend>python3-sklearn</exec_depend>
   <test_depend>gtest</test_depend>
 </package>

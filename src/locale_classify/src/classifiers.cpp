@@ -3,15 +3,12 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
-#include <random>
-#include <functional>
 #include <numeric>
+#include <sstream>
 #include <stdexcept>
 #include <string>
 
 namespace locale_classify
-{
-namespace
 {
 void checkTraining(const Eigen::MatrixXd& X, const std::vector<int>& y, int classes)
 {
@@ -21,16 +18,6 @@ void checkTraining(const Eigen::MatrixXd& X, const std::vector<int>& y, int clas
     if (label < 0 || label >= classes)
       throw std::invalid_argument("label " + std::to_string(label) + " is outside 0.." + std::to_string(classes - 1));
 }
-Eigen::MatrixXd select(const Eigen::MatrixXd& X, const std::vector<int>& features)
-{
-  if (features.empty())
-    return X;
-  Eigen::MatrixXd out(X.rows(), features.size());
-  for (size_t j = 0; j < features.size(); ++j)
-    out.col(j) = X.col(features[j]);
-  return out;
-}
-}  // namespace
 
 void ZScore::fit(const Eigen::MatrixXd& X)
 {
@@ -53,7 +40,21 @@ Eigen::RowVectorXd ZScore::apply(const Eigen::RowVectorXd& x) const
   return ((x - mean_).array() / scale_.array()).matrix();
 }
 
-KNearestNeighbours::KNearestNeighbours(int k) : k_(k)
+int voteOfNeighbours(const std::vector<int>& labels_nearest_first, int classes, TieRule tie_rule)
+{
+  std::vector<int> votes(static_cast<size_t>(classes), 0);
+  for (int label : labels_nearest_first)
+    ++votes.at(static_cast<size_t>(label));
+  const int most = *std::max_element(votes.begin(), votes.end());
+  if (tie_rule == TieRule::kLowestClass)
+    return static_cast<int>(std::find(votes.begin(), votes.end(), most) - votes.begin());
+  for (int label : labels_nearest_first)  // the nearest neighbour whose class is among the tied ones
+    if (votes[label] == most)
+      return label;
+  return labels_nearest_first.front();
+}
+
+KNearestNeighbours::KNearestNeighbours(int k, TieRule tie_rule) : k_(k), tie_rule_(tie_rule)
 {
   if (k < 1)
     throw std::invalid_argument("k must be >= 1, got " + std::to_string(k));
@@ -78,14 +79,10 @@ int KNearestNeighbours::predict(const Eigen::RowVectorXd& x) const
   const int k = std::min<int>(k_, static_cast<int>(n));
   std::partial_sort(order.begin(), order.begin() + k, order.end(),
                     [&](int a, int b) { return d[a] < d[b] || (d[a] == d[b] && a < b); });
-  std::vector<int> votes(classes_, 0);
+  std::vector<int> labels(static_cast<size_t>(k));
   for (int i = 0; i < k; ++i)
-    ++votes[y_[order[i]]];
-  const int most = *std::max_element(votes.begin(), votes.end());
-  for (int i = 0; i < k; ++i)  // the nearest neighbour whose class is among the tied ones
-    if (votes[y_[order[i]]] == most)
-      return y_[order[i]];
-  return y_[order[0]];
+    labels[i] = y_[order[i]];
+  return voteOfNeighbours(labels, classes_, tie_rule_);
 }
 
 MinimumMahalanobis::MinimumMahalanobis(Covariance covariance, double shrinkage)
@@ -161,154 +158,6 @@ int MinimumMahalanobis::predict(const Eigen::RowVectorXd& x) const
   return best;
 }
 
-ErrorEstimate leaveOneOut(const std::function<std::unique_ptr<Classifier>()>& make, const Eigen::MatrixXd& X,
-                          const std::vector<int>& y, int classes, const std::vector<int>& features, bool normalise)
-{
-  checkTraining(X, y, classes);
-  const Eigen::MatrixXd Xs = select(X, features);
-  const Eigen::Index n = Xs.rows();
-  ErrorEstimate out;
-  out.confusion = Eigen::MatrixXi::Zero(classes, classes);
-  for (Eigen::Index held = 0; held < n; ++held)
-  {
-    Eigen::MatrixXd train(n - 1, Xs.cols());
-    std::vector<int> labels;
-    for (Eigen::Index i = 0, r = 0; i < n; ++i)
-      if (i != held)
-      {
-        train.row(r++) = Xs.row(i);
-        labels.push_back(y[i]);
-      }
-    Eigen::RowVectorXd test = Xs.row(held);
-    if (normalise)
-    {
-      ZScore z;
-      z.fit(train);  // the training part only
-      train = z.apply(train);
-      test = z.apply(test);
-    }
-    auto classifier = make();
-    classifier->fit(train, labels, classes);
-    const int predicted = classifier->predict(test);
-    ++out.confusion(y[held], predicted);
-    out.misclassified += predicted != y[held];
-  }
-  out.error = static_cast<double>(out.misclassified) / n;
-  return out;
-}
-
-std::vector<SelectionStep> forwardSelection(const std::function<std::unique_ptr<Classifier>()>& make,
-                                            const Eigen::MatrixXd& X, const std::vector<int>& y, int classes,
-                                            int max_features, bool normalise)
-{
-  std::vector<SelectionStep> steps;
-  std::vector<int> chosen;
-  std::vector<bool> used(static_cast<size_t>(X.cols()), false);
-  for (int size = 0; size < std::min<int>(max_features, static_cast<int>(X.cols())); ++size)
-  {
-    SelectionStep best;
-    for (int f = 0; f < X.cols(); ++f)
-    {
-      if (used[f])
-        continue;
-      std::vector<int> candidate = chosen;
-      candidate.push_back(f);
-      const ErrorEstimate e = leaveOneOut(make, X, y, classes, candidate, normalise);
-      if (best.feature < 0 || e.misclassified < best.misclassified)
-        best = SelectionStep{ f, e.misclassified, e.error };
-    }
-    chosen.push_back(best.feature);
-    used[best.feature] = true;
-    steps.push_back(best);
-  }
-  return steps;
-}
-
-
-ErrorEstimate resubstitution(const std::function<std::unique_ptr<Classifier>()>& make, const Eigen::MatrixXd& X,
-                             const std::vector<int>& y, int classes, const std::vector<int>& features, bool normalise)
-{
-  checkTraining(X, y, classes);
-  Eigen::MatrixXd Xs = select(X, features);
-  if (normalise)
-  {
-    ZScore z;
-    z.fit(Xs);
-    Xs = z.apply(Xs);
-  }
-  auto classifier = make();
-  classifier->fit(Xs, y, classes);
-  ErrorEstimate out;
-  out.confusion = Eigen::MatrixXi::Zero(classes, classes);
-  for (Eigen::Index i = 0; i < Xs.rows(); ++i)
-  {
-    const int predicted = classifier->predict(Xs.row(i));
-    ++out.confusion(y[i], predicted);
-    out.misclassified += predicted != y[i];
-  }
-  out.error = static_cast<double>(out.misclassified) / Xs.rows();
-  return out;
-}
-
-std::vector<std::vector<int>> bootstrapSamples(int n, int samples, uint64_t seed)
-{
-  std::mt19937_64 rng(seed);
-  std::uniform_int_distribution<int> pick(0, n - 1);
-  std::vector<std::vector<int>> out(static_cast<size_t>(samples), std::vector<int>(static_cast<size_t>(n)));
-  for (auto& sample : out)
-    for (int& i : sample)
-      i = pick(rng);
-  return out;
-}
-
-BootstrapEstimate bootstrap(const std::function<std::unique_ptr<Classifier>()>& make, const Eigen::MatrixXd& X,
-                            const std::vector<int>& y, int classes, const std::vector<std::vector<int>>& samples,
-                            const std::vector<int>& features, bool normalise)
-{
-  checkTraining(X, y, classes);
-  const Eigen::MatrixXd Xs = select(X, features);
-  const int n = static_cast<int>(Xs.rows());
-  long wrong = 0, left_out = 0;
-  for (const auto& sample : samples)
-  {
-    std::vector<bool> in(static_cast<size_t>(n), false);
-    Eigen::MatrixXd train(sample.size(), Xs.cols());
-    std::vector<int> labels;
-    for (size_t r = 0; r < sample.size(); ++r)
-    {
-      in[sample[r]] = true;
-      train.row(r) = Xs.row(sample[r]);
-      labels.push_back(y[sample[r]]);
-    }
-    ZScore z;
-    if (normalise)
-    {
-      z.fit(train);  // the bootstrap sample only
-      train = z.apply(train);
-    }
-    auto classifier = make();
-    classifier->fit(train, labels, classes);
-    for (int i = 0; i < n; ++i)
-      if (!in[i])
-      {
-        const Eigen::RowVectorXd x = normalise ? z.apply(Eigen::RowVectorXd(Xs.row(i))) : Eigen::RowVectorXd(Xs.row(i));
-        wrong += classifier->predict(x) != y[i];
-        ++left_out;
-      }
-  }
-  BootstrapEstimate out;
-  out.e0 = left_out > 0 ? static_cast<double>(wrong) / left_out : 0.0;
-  out.apparent = resubstitution(make, X, y, classes, features, normalise).error;
-  out.e632 = 0.368 * out.apparent + 0.632 * out.e0;
-  return out;
-}
-
-Interval binomialInterval(double error, int n, double z)
-{
-  const double half = z * std::sqrt(error * (1.0 - error) / std::max(1, n));
-  return Interval{ std::max(0.0, error - half), std::min(1.0, error + half), n * error * (1.0 - error) > 5.0 };
-}
-
 GaussianBayes::GaussianBayes(std::vector<double> priors, Covariance covariance, double shrinkage)
   : model_(covariance, shrinkage)
 {
@@ -368,6 +217,69 @@ int GaussianBayes::predict(const Eigen::RowVectorXd& x) const
 {
   const auto p = posteriors(x);
   return static_cast<int>(std::max_element(p.begin(), p.end()) - p.begin());
+}
+
+std::function<std::unique_ptr<Classifier>()> classifierFactory(const std::string& spec)
+{
+  std::vector<std::string> parts;
+  std::stringstream in(spec);
+  for (std::string part; std::getline(in, part, ':');)
+    parts.push_back(part);
+  const auto bad = [&spec](const std::string& why) {
+    return std::invalid_argument("classifier '" + spec + "': " + why +
+                                 " (knn:K[:lowest], mmd:diagonal|full|shrinkage[:A], bayes:...)");
+  };
+  if (parts.empty())
+    throw bad("empty");
+  if (parts[0] == "knn")
+  {
+    if (parts.size() < 2 || parts.size() > 3 || (parts.size() == 3 && parts[2] != "lowest"))
+      throw bad("k-NN needs a k and optionally 'lowest'");
+    int k = 0;
+    try
+    {
+      k = std::stoi(parts[1]);
+    }
+    catch (const std::exception&)
+    {
+      throw bad("k is not a number");
+    }
+    if (k < 1)
+      throw bad("k must be >= 1");
+    const TieRule rule = parts.size() == 3 ? TieRule::kLowestClass : TieRule::kNearest;
+    return [k, rule] { return std::make_unique<KNearestNeighbours>(k, rule); };
+  }
+  if (parts[0] != "mmd" && parts[0] != "bayes")
+    throw bad("unknown classifier");
+  const std::string kind = parts.size() > 1 ? parts[1] : "diagonal";
+  Covariance covariance;
+  if (kind == "diagonal")
+    covariance = Covariance::kDiagonal;
+  else if (kind == "full")
+    covariance = Covariance::kFull;
+  else if (kind == "shrinkage")
+    covariance = Covariance::kShrinkage;
+  else
+    throw bad("unknown covariance '" + kind + "'");
+  double shrinkage = 0.2;
+  if (parts.size() > 2)
+  {
+    try
+    {
+      shrinkage = std::stod(parts[2]);
+    }
+    catch (const std::exception&)
+    {
+      throw bad("the shrinkage is not a number");
+    }
+    if (!(shrinkage >= 0.0 && shrinkage <= 1.0))
+      throw bad("the shrinkage must be within 0..1");
+  }
+  if (parts.size() > 3)
+    throw bad("too many fields");
+  if (parts[0] == "mmd")
+    return [covariance, shrinkage] { return std::make_unique<MinimumMahalanobis>(covariance, shrinkage); };
+  return [covariance, shrinkage] { return std::make_unique<GaussianBayes>(std::vector<double>{}, covariance, shrinkage); };
 }
 
 }  // namespace locale_classify

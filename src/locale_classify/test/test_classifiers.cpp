@@ -1,6 +1,9 @@
 #include <gtest/gtest.h>
 
-#include "locale_classify/classifiers.h"
+#include <algorithm>
+#include <numeric>
+
+#include "locale_classify/evaluation.h"
 
 using namespace locale_classify;
 
@@ -85,16 +88,16 @@ TEST(LeaveOneOut, ErrorConfusionAndNormalisationInsideTheSplit)
                                    { 1.2, -900 } });
   const std::vector<int> y{ 0, 0, 0, 1, 1, 1 };
   auto knn = [] { return std::make_unique<KNearestNeighbours>(1); };
-  const ErrorEstimate only_feature0 = leaveOneOut(knn, X, y, 2, { 0 });
+  const ErrorEstimate only_feature0 = leaveOneOut(featureTrainer(knn, X, y, 2, { 0 }), y, 2);
   EXPECT_EQ(only_feature0.misclassified, 0);
   EXPECT_EQ(only_feature0.confusion(0, 0), 3);
   EXPECT_EQ(only_feature0.confusion(1, 1), 3);
-  const ErrorEstimate raw = leaveOneOut(knn, X, y, 2, {}, false);
+  const ErrorEstimate raw = leaveOneOut(featureTrainer(knn, X, y, 2, {}, false), y, 2);
   EXPECT_GT(raw.misclassified, 0) << "unnormalised, the noise feature dominates";
   EXPECT_DOUBLE_EQ(raw.error, raw.misclassified / 6.0);
   EXPECT_EQ(raw.confusion.sum(), 6);
   auto mmd = [] { return std::make_unique<MinimumMahalanobis>(); };
-  EXPECT_EQ(leaveOneOut(mmd, X, y, 2).misclassified, 0) << "per-class variances discount the noise feature";
+  EXPECT_EQ(leaveOneOut(featureTrainer(mmd, X, y, 2), y, 2).misclassified, 0) << "per-class variances discount the noise feature";
 }
 
 TEST(ForwardSelection, PicksTheInformativeFeatureFirst)
@@ -117,19 +120,19 @@ TEST(ErrorEstimates, ResubstitutionBootstrapAndTheBinomialInterval)
   const Eigen::MatrixXd X = rows({ { 0.0 }, { 0.4 }, { 0.8 }, { 1.2 }, { 0.9 }, { 1.3 }, { 1.7 }, { 2.1 } });
   const std::vector<int> y{ 0, 0, 0, 0, 1, 1, 1, 1 };
   auto knn = [] { return std::make_unique<KNearestNeighbours>(1); };
-  EXPECT_EQ(resubstitution(knn, X, y, 2).misclassified, 0) << "1-NN recognises its own training patterns";
+  EXPECT_EQ(resubstitution(featureTrainer(knn, X, y, 2), y, 2).misclassified, 0) << "1-NN recognises its own training patterns";
   const auto samples = bootstrapSamples(8, 200, 42);
   ASSERT_EQ(samples.size(), 200u);
   EXPECT_EQ(samples, bootstrapSamples(8, 200, 42)) << "the same for a seed";
   EXPECT_NE(samples, bootstrapSamples(8, 200, 43));
-  const BootstrapEstimate b = bootstrap(knn, X, y, 2, samples);
+  const BootstrapEstimate b = bootstrap(featureTrainer(knn, X, y, 2), y, 2, samples);
   EXPECT_GT(b.e0, 0.0);
   EXPECT_LT(b.e0, 1.0);
   EXPECT_DOUBLE_EQ(b.apparent, 0.0);
   EXPECT_DOUBLE_EQ(b.e632, 0.368 * b.apparent + 0.632 * b.e0);
   // A bootstrap sample may miss a whole class: MMD still predicts (never the absent class).
   auto mmd = [] { return std::make_unique<MinimumMahalanobis>(); };
-  const BootstrapEstimate m = bootstrap(mmd, X, y, 2, { { 0, 1, 2, 3, 0, 1, 2, 3 } });
+  const BootstrapEstimate m = bootstrap(featureTrainer(mmd, X, y, 2), y, 2, { { 0, 1, 2, 3, 0, 1, 2, 3 } });
   EXPECT_DOUBLE_EQ(m.e0, 1.0) << "only class 0 trained: every left-out class 1 pattern is wrong";
   const Interval i = binomialInterval(0.1, 100);
   EXPECT_NEAR(i.low, 0.1 - 1.96 * 0.03, 1e-12);
@@ -168,4 +171,106 @@ TEST(GaussianBayes, PosteriorsFollowEquation52AndThePriors)
   const auto q = far.posteriors(Eigen::RowVectorXd::Constant(1, 1e6));
   EXPECT_FALSE(std::isnan(q[0]));
   EXPECT_NEAR(q[0] + q[1], 1.0, 1e-12);
+}
+
+TEST(KNearestNeighbours, ScikitLearnTieRuleIsAnOption)
+{
+  // k = 3 at 5.2: neighbours 5 (class 2), 7 (class 1), 3 (class 0): a three-way tie.
+  const Eigen::MatrixXd X = rows({ { 3 }, { 7 }, { 5 } });
+  const std::vector<int> y{ 0, 1, 2 };
+  KNearestNeighbours nearest(3), lowest(3, TieRule::kLowestClass);
+  nearest.fit(X, y, 3);
+  lowest.fit(X, y, 3);
+  EXPECT_EQ(nearest.predict(Eigen::RowVectorXd::Constant(1, 5.2)), 2) << "ours: the nearest of the tied";
+  EXPECT_EQ(lowest.predict(Eigen::RowVectorXd::Constant(1, 5.2)), 0) << "scikit-learn's: the lowest class";
+}
+
+TEST(DistanceTrainer, EqualsFeatureKnnOnItsDistances)
+{
+  const Eigen::MatrixXd X = rows({ { 0.0, 1 }, { 0.4, 0 }, { 0.8, 2 }, { 1.2, 1 }, { 0.9, 0 }, { 1.3, 3 }, { 1.7, 1 },
+                                   { 2.1, 2 } });
+  const std::vector<int> y{ 0, 0, 0, 0, 1, 1, 1, 1 };
+  Eigen::MatrixXd D(8, 8);
+  for (int i = 0; i < 8; ++i)
+    for (int j = 0; j < 8; ++j)
+      D(i, j) = (X.row(i) - X.row(j)).norm();
+  for (int k : { 1, 3 })
+  {
+    auto knn = [k] { return std::make_unique<KNearestNeighbours>(k); };
+    const ErrorEstimate a = leaveOneOut(featureTrainer(knn, X, y, 2, {}, false), y, 2);
+    const ErrorEstimate b = leaveOneOut(distanceTrainer(D, y, 2, k), y, 2);
+    EXPECT_EQ(a.predicted, b.predicted) << "k = " << k;
+    const auto samples = bootstrapSamples(8, 50, 3);
+    EXPECT_DOUBLE_EQ(bootstrap(featureTrainer(knn, X, y, 2, {}, false), y, 2, samples).e0,
+                     bootstrap(distanceTrainer(D, y, 2, k), y, 2, samples).e0);
+  }
+  EXPECT_THROW(distanceTrainer(Eigen::MatrixXd::Zero(3, 3), y, 2), std::invalid_argument);
+}
+
+TEST(Holdout, StratifiedSplitIsSeededAndKeepsEveryClass)
+{
+  std::vector<int> y;
+  for (int c = 0; c < 3; ++c)
+    for (int r = 0; r < 10; ++r)
+      y.push_back(c);
+  const auto [training, testing] = stratifiedSplit(y, 3, 0.3, 7);
+  EXPECT_EQ(testing.size(), 9u);
+  EXPECT_EQ(training.size(), 21u);
+  EXPECT_EQ(stratifiedSplit(y, 3, 0.3, 7).second, testing);
+  for (int c = 0; c < 3; ++c)
+    EXPECT_EQ(std::count_if(testing.begin(), testing.end(), [&](int i) { return y[i] == c; }), 3);
+  Eigen::MatrixXd X(30, 1);
+  for (int i = 0; i < 30; ++i)
+    X(i, 0) = 10.0 * y[i] + (i % 10) * 0.1;
+  const ErrorEstimate e = holdout(featureTrainer([] { return std::make_unique<KNearestNeighbours>(1); }, X, y, 3), y, 3,
+                                  training, testing);
+  EXPECT_EQ(e.tested, 9);
+  EXPECT_EQ(e.misclassified, 0);
+  EXPECT_THROW(stratifiedSplit(y, 3, 1.0, 1), std::invalid_argument);
+}
+
+TEST(Selection, IndividuallyBestAndExhaustiveSearch)
+{
+  // Feature 2 alone separates; features 0 and 1 together separate (XOR-like), but neither alone does.
+  const Eigen::MatrixXd X = rows({ { 0, 0, 0.0 }, { 1, 1, 0.1 }, { 0, 0, 0.2 }, { 1, 1, 0.3 }, { 0, 1, 5.0 },
+                                   { 1, 0, 5.1 }, { 0, 1, 5.2 }, { 1, 0, 5.3 } });
+  const std::vector<int> y{ 0, 0, 0, 0, 1, 1, 1, 1 };
+  auto knn = [] { return std::make_unique<KNearestNeighbours>(1); };
+  const auto ranked = individuallyBest(knn, X, y, 2, 3);
+  ASSERT_EQ(ranked.size(), 3u);
+  EXPECT_EQ(ranked[0].feature, 2);
+  EXPECT_EQ(ranked[0].misclassified, 0);
+  const SubsetResult pair = exhaustiveSelection(knn, X, y, 2, 2);
+  EXPECT_EQ(pair.subsets_tried, 3);
+  EXPECT_EQ(pair.misclassified, 0);
+  EXPECT_EQ(pair.features, (std::vector<int>{ 0, 1 })) << "ties: the lexicographically first subset";
+  EXPECT_THROW(exhaustiveSelection(knn, X, y, 2, 2, true, 2), std::invalid_argument) << "3 subsets > limit 2";
+  EXPECT_THROW(exhaustiveSelection(knn, X, y, 2, 4), std::invalid_argument);
+}
+
+TEST(Rejection, HeldOutLocalesAreRejectedAndKnownOnesAccepted)
+{
+  // Three tight, well-separated classes on a line.
+  std::vector<int> y;
+  std::vector<double> x;
+  for (int c = 0; c < 3; ++c)
+    for (int r = 0; r < 10; ++r)
+    {
+      y.push_back(c);
+      x.push_back(100.0 * c + r * 0.1);
+    }
+  Eigen::MatrixXd D(30, 30);
+  for (int i = 0; i < 30; ++i)
+    for (int j = 0; j < 30; ++j)
+      D(i, j) = std::abs(x[i] - x[j]);
+  std::vector<int> all(30);
+  std::iota(all.begin(), all.end(), 0);
+  EXPECT_NEAR(rejectionThreshold(D, y, all, 1.0), 0.1, 1e-9) << "the largest nearest same-class distance";
+  const OpenSetEstimate o = heldOutLocales(D, y, 3, 1.0, 0.3, 1);
+  EXPECT_EQ(o.unknown_tested, 30);
+  EXPECT_EQ(o.known_tested, 18);
+  EXPECT_DOUBLE_EQ(o.false_accept, 0.0);
+  EXPECT_LT(o.false_reject, 0.5);
+  EXPECT_DOUBLE_EQ(o.known_error, 0.0);
+  EXPECT_THROW(rejectionThreshold(D, y, all, 1.5), std::invalid_argument);
 }

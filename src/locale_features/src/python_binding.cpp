@@ -9,26 +9,13 @@
 #include "locale_core/locale_map_io.h"
 #include "locale_features/features.h"
 #include "locale_features/shape.h"
+#include "python_grids.h"
 
 namespace py = pybind11;
 using namespace locale_features;
 
 namespace
 {
-locale_core::HimmGrid toGrid(const py::array_t<uint8_t, py::array::c_style | py::array::forcecast>& array)
-{
-  if (array.ndim() != 2)
-    throw std::invalid_argument("a grid must be a 2-D array of certainty values, got " + std::to_string(array.ndim()) +
-                                " dimensions");
-  locale_core::GridGeometry g;
-  g.height = static_cast<int>(array.shape(0));
-  g.width = static_cast<int>(array.shape(1));
-  locale_core::HimmGrid grid(g);
-  const uint8_t* data = array.data();
-  grid.assign(std::vector<uint8_t>(data, data + array.size()));  // refuses values above 15
-  return grid;
-}
-
 py::array_t<uint8_t> toArray(const locale_core::HimmGrid& grid)
 {
   py::array_t<uint8_t> out({ grid.height(), grid.width() });
@@ -45,6 +32,8 @@ Centroid centroidOf(const std::string& name)
   throw std::invalid_argument("centroid must be 'sensed' or 'weighted', got '" + name + "'");
 }
 }  // namespace
+
+void defineLab(py::module_& m);  // python_lab.cpp
 
 PYBIND11_MODULE(locale_features_py, m)
 {
@@ -82,9 +71,7 @@ PYBIND11_MODULE(locale_features_py, m)
       [](const std::map<std::string, py::array_t<uint8_t, py::array::c_style | py::array::forcecast>>& maps,
          const std::vector<std::string>& sensors, bool log_scale, bool keep_phi7_sign, bool standard_moments,
          int fourier_descriptors) {
-        std::map<std::string, locale_core::HimmGrid> grids;
-        for (const auto& [name, array] : maps)
-          grids.emplace(name, toGrid(array));
+        const auto grids = toGrids(maps);
         FeatureOptions options;
         if (!sensors.empty())
           options.sensors = sensors;
@@ -108,4 +95,6 @@ PYBIND11_MODULE(locale_features_py, m)
         return out;
       },
       py::arg("directory"), py::arg("name"), "A saved locale map set as {sensor: grid}.");
+
+  defineLab(m);
 }

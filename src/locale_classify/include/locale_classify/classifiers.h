@@ -1,6 +1,6 @@
 /**
  * @file classifiers.h
- * @brief Locale classifiers of the thesis's chapter 5 and their leave-one-out error (ROS-free).
+ * @brief Locale classifiers of the thesis's chapter 5 (ROS-free); their error estimates: evaluation.h.
  *
  * Patterns are the rows of an Eigen matrix; labels are class indices 0..classes-1.
  */
@@ -10,10 +10,14 @@
 #include <cstdint>
 #include <functional>
 #include <memory>
+#include <string>
 #include <vector>
 
 namespace locale_classify
 {
+/// @throws std::invalid_argument unless X has one row per label, at least one, and labels are 0..classes-1.
+void checkTraining(const Eigen::MatrixXd& X, const std::vector<int>& y, int classes);
+
 /// z-score normalisation, fitted on training patterns only and applied to any.
 class ZScore
 {
@@ -35,19 +39,31 @@ public:
   virtual int predict(const Eigen::RowVectorXd& x) const = 0;
 };
 
+/// What k-NN does when two or more classes have the most votes.
+enum class TieRule
+{
+  kNearest,      ///< the tied class of the nearest neighbour (ours, the default)
+  kLowestClass,  ///< the lowest class index among the tied (scikit-learn's KNeighborsClassifier)
+};
+
+/// The k-NN vote over neighbours' labels sorted nearest first (at most k of them).
+int voteOfNeighbours(const std::vector<int>& labels_nearest_first, int classes, TieRule tie_rule);
+
 /**
  * @brief k nearest neighbours (Euclidean). The class with most of the k votes wins; on a tie between
- * classes, the tied class of the nearest neighbour. Equal distances keep the training order.
+ * classes, the tie rule decides (by default the tied class of the nearest neighbour). Equal distances
+ * keep the training order.
  */
 class KNearestNeighbours : public Classifier
 {
 public:
-  explicit KNearestNeighbours(int k = 3);
+  explicit KNearestNeighbours(int k = 3, TieRule tie_rule = TieRule::kNearest);
   void fit(const Eigen::MatrixXd& X, const std::vector<int>& y, int classes) override;
   int predict(const Eigen::RowVectorXd& x) const override;
 
 private:
   int k_;
+  TieRule tie_rule_;
   Eigen::MatrixXd X_;
   std::vector<int> y_;
   int classes_ = 0;
@@ -106,64 +122,12 @@ private:
   MinimumMahalanobis model_;
 };
 
-/// A leave-one-out estimate: each pattern classified by a classifier fitted on all the others.
-struct ErrorEstimate
-{
-  double error = 0.0;
-  int misclassified = 0;
-  Eigen::MatrixXi confusion;  ///< rows: true class, columns: predicted class
-};
-
 /**
- * @brief Leave-one-out error of a classifier on the columns `features` of X (all if empty); with
- * `normalise`, the z-score is fitted on the training part of each split only.
+ * @brief A classifier from a short spec, so that tools and the Python binding name them one way:
+ * `knn:K[:lowest]` (k-NN, optionally scikit-learn's tie rule), `mmd:diagonal|full|shrinkage[:A]` and
+ * `bayes:diagonal|full|shrinkage[:A]` (uniform priors), A the shrinkage (default 0.2).
+ * @throws std::invalid_argument naming the spec when it is not one of these.
  */
-ErrorEstimate leaveOneOut(const std::function<std::unique_ptr<Classifier>()>& make, const Eigen::MatrixXd& X,
-                          const std::vector<int>& y, int classes, const std::vector<int>& features = {},
-                          bool normalise = true);
-
-/// The apparent (resubstitution) error: trained and tested on all patterns.
-ErrorEstimate resubstitution(const std::function<std::unique_ptr<Classifier>()>& make, const Eigen::MatrixXd& X,
-                             const std::vector<int>& y, int classes, const std::vector<int>& features = {},
-                             bool normalise = true);
-
-/// B bootstrap samples of n pattern indices, drawn with replacement; the same for a seed.
-std::vector<std::vector<int>> bootstrapSamples(int n, int samples, uint64_t seed);
-
-struct BootstrapEstimate
-{
-  double e0 = 0.0;        ///< errors on the patterns left out of each sample, over all samples (section 5.2)
-  double apparent = 0.0;  ///< resubstitution error
-  double e632 = 0.0;      ///< 0.368 apparent + 0.632 E0 (Efron)
-};
-
-/// E0 and E632 over the given bootstrap samples (bootstrapSamples(n, 200, seed) by default).
-BootstrapEstimate bootstrap(const std::function<std::unique_ptr<Classifier>()>& make, const Eigen::MatrixXd& X,
-                            const std::vector<int>& y, int classes, const std::vector<std::vector<int>>& samples,
-                            const std::vector<int>& features = {}, bool normalise = true);
-
-/// The thesis's binomial interval for an error rate from n test patterns: the normal approximation.
-struct Interval
-{
-  double low = 0.0, high = 0.0;
-  bool approximation_valid = false;  ///< n e (1 - e) > 5, as the De Moivre-Laplace theorem needs
-};
-Interval binomialInterval(double error, int n, double z = 1.96);
-
-/// One step of a forward selection: the feature added, and the leave-one-out result with it.
-struct SelectionStep
-{
-  int feature = -1;
-  int misclassified = 0;  ///< tau of Tables 5.1 and 5.4
-  double error = 0.0;
-};
-
-/**
- * @brief Sequential forward selection (Whitney): starting empty, add each time the feature whose
- * addition gives the lowest leave-one-out error (ties: the lowest feature index), up to `max_features`.
- */
-std::vector<SelectionStep> forwardSelection(const std::function<std::unique_ptr<Classifier>()>& make,
-                                            const Eigen::MatrixXd& X, const std::vector<int>& y, int classes,
-                                            int max_features, bool normalise = true);
+std::function<std::unique_ptr<Classifier>()> classifierFactory(const std::string& spec);
 
 }  // namespace locale_classify

@@ -1,0 +1,64 @@
+/**
+ * @file map_matching.h
+ * @brief Aligned comparison of two locale map sets: a rotation- and shift-tolerant similarity.
+ *
+ * Maps of one locale are drawn in the locale's frame, but that frame is only as good as odometry: the
+ * simulated robot's is up to 0.5 m and 15 degrees off. Moments are blind to where things are; an aligned
+ * correlation is not. The sonar map finds the alignment (the rotation and shift with the highest
+ * normalised cross-correlation); the other sensors' maps are then correlated at that same alignment.
+ */
+#pragma once
+
+#include <functional>
+#include <map>
+#include <opencv2/core.hpp>
+#include <string>
+#include <vector>
+
+#include "locale_core/himm_grid.h"
+
+namespace locale_features
+{
+struct MatchOptions
+{
+  std::string align_sensor = "sonar";                  ///< the map whose correlation picks the alignment
+  std::vector<std::string> sensors{ "sonar", "vision" };  ///< maps compared, each a similarity in 0..1
+  /// Per sensor (same order), the CV at or above which a cell counts; 0: the sensor's default (sonar and
+  /// infrared 8, vision 1: a vision map's cells are evidence of an edge at any certainty).
+  std::vector<int> thresholds{};
+  double max_rotation_deg = 20.0;  ///< searched both ways
+  double rotation_step_deg = 2.0;
+  int max_shift_cells = 10;        ///< searched both ways in x and y (0.2 m cells: 2 m)
+  double blur_sigma_cells = 1.5;   ///< Gaussian blur before correlating: tolerance of small misplacement
+};
+
+/// One map set, blurred and rotated once for every searched angle.
+struct PreparedMaps
+{
+  std::vector<cv::Mat> padded;                ///< per sensor: blurred, bordered by max_shift_cells of zeros
+  std::vector<std::vector<cv::Mat>> rotated;  ///< per sensor, per angle: rotated and cropped by the shift margin
+};
+
+/// @throws std::invalid_argument for bad options, grids of different sizes, or a missing alignment map.
+PreparedMaps prepareMaps(const std::map<std::string, locale_core::HimmGrid>& maps, const MatchOptions& options);
+
+struct MatchResult
+{
+  std::vector<double> similarity;  ///< per sensor of MatchOptions::sensors, normalised correlation 0..1
+  double rotation_deg = 0.0;  ///< rotation of `b` about the grid centre (counter-clockwise in x-y) that fits `a`
+  int shift_x = 0, shift_y = 0;    ///< then its shift in cells (x = column, y = row)
+};
+
+/// The alignment of b onto a and the similarities there. A sensor whose map is empty in either set: 0.
+MatchResult matchMaps(const PreparedMaps& a, const PreparedMaps& b, const MatchOptions& options);
+
+/**
+ * @brief Distances between all map sets: d(i, j) = sum over sensors of weight * (1 - similarity),
+ * symmetric with a zero diagonal (b is matched onto a for i < j). Both threads of the machine are used;
+ * `progress(done, total)` is called from the calling thread.
+ */
+cv::Mat matchDistanceMatrix(const std::vector<PreparedMaps>& sets, const MatchOptions& options,
+                            const std::vector<double>& weights = {},
+                            const std::function<void(int, int)>& progress = nullptr);
+
+}  // namespace locale_features

@@ -1,0 +1,197 @@
+#include "locale_features/map_matching.h"
+
+#include <algorithm>
+#include <atomic>
+#include <cmath>
+#include <opencv2/imgproc.hpp>
+#include <stdexcept>
+#include <thread>
+
+namespace locale_features
+{
+namespace
+{
+int defaultThreshold(const std::string& sensor)
+{
+  return sensor == "vision" ? 1 : 8;
+}
+
+int margin(const MatchOptions& o)
+{
+  return o.max_shift_cells / 2;  // the image is padded and the template cropped by it: shifts up to twice it
+}
+
+std::vector<double> angles(const MatchOptions& o)
+{
+  std::vector<double> out;
+  const int steps = static_cast<int>(std::floor(o.max_rotation_deg / o.rotation_step_deg + 1e-9));
+  for (int k = -steps; k <= steps; ++k)
+    out.push_back(k * o.rotation_step_deg);
+  return out;
+}
+
+void checkOptions(const MatchOptions& o)
+{
+  if (o.sensors.empty())
+    throw std::invalid_argument("map matching needs at least one sensor");
+  if (std::find(o.sensors.begin(), o.sensors.end(), o.align_sensor) == o.sensors.end())
+    throw std::invalid_argument("the alignment sensor '" + o.align_sensor + "' must be one of the compared sensors");
+  if (!o.thresholds.empty() && o.thresholds.size() != o.sensors.size())
+    throw std::invalid_argument("map matching: " + std::to_string(o.thresholds.size()) + " thresholds for " +
+                                std::to_string(o.sensors.size()) + " sensors");
+  if (!(o.max_rotation_deg >= 0.0) || !(o.rotation_step_deg > 0.0) || o.max_shift_cells < 2 ||
+      !(o.blur_sigma_cells > 0.0))
+    throw std::invalid_argument("map matching: max_rotation_deg >= 0, rotation_step_deg > 0, max_shift_cells >= 2 "
+                                "and blur_sigma_cells > 0 are required");
+}
+
+double normalisedCorrelation(const cv::Mat& a, const cv::Mat& b)
+{
+  const double ab = a.dot(b), aa = a.dot(a), bb = b.dot(b);
+  return aa > 0.0 && bb > 0.0 ? ab / std::sqrt(aa * bb) : 0.0;
+}
+
+size_t alignIndex(const MatchOptions& o)
+{
+  return static_cast<size_t>(std::find(o.sensors.begin(), o.sensors.end(), o.align_sensor) - o.sensors.begin());
+}
+}  // namespace
+
+PreparedMaps prepareMaps(const std::map<std::string, locale_core::HimmGrid>& maps, const MatchOptions& options)
+{
+  checkOptions(options);
+  const auto align = maps.find(options.align_sensor);
+  if (align == maps.end())
+    throw std::invalid_argument("map matching: the map set has no '" + options.align_sensor + "' map to align by");
+  const int width = align->second.width(), height = align->second.height();
+  const int m = margin(options);
+  if (width <= 2 * m + 2 || height <= 2 * m + 2)
+    throw std::invalid_argument("map matching: a " + std::to_string(width) + " x " + std::to_string(height) +
+                                " grid is too small for shifts of " + std::to_string(options.max_shift_cells) +
+                                " cells");
+  PreparedMaps out;
+  const cv::Point2f centre((width - 1) / 2.0f, (height - 1) / 2.0f);
+  const cv::Rect crop(m, m, width - 2 * m, height - 2 * m);
+  const std::vector<double> rotations = angles(options);
+  for (size_t s = 0; s < options.sensors.size(); ++s)
+  {
+    const std::string& sensor = options.sensors[s];
+    const int threshold = options.thresholds.empty() ? defaultThreshold(sensor) : options.thresholds[s];
+    cv::Mat image = cv::Mat::zeros(height, width, CV_32F);
+    const auto it = maps.find(sensor);
+    if (it != maps.end())  // a missing map compares as empty: similarity 0
+    {
+      const locale_core::HimmGrid& grid = it->second;
+      if (grid.width() != width || grid.height() != height)
+        throw std::invalid_argument("map matching: the '" + sensor + "' grid is " + std::to_string(grid.width()) +
+                                    " x " + std::to_string(grid.height()) + ", the alignment map " +
+                                    std::to_string(width) + " x " + std::to_string(height));
+      for (int y = 0; y < height; ++y)
+        for (int x = 0; x < width; ++x)
+        {
+          const int cv = grid.cells()[static_cast<size_t>(y) * width + x];
+          if (cv >= threshold && cv > 0)
+            image.at<float>(y, x) = cv / 15.0f;  // certainty-weighted: a wall seen often counts more
+        }
+    }
+    cv::GaussianBlur(image, image, cv::Size(0, 0), options.blur_sigma_cells);
+    cv::Mat padded;
+    cv::copyMakeBorder(image, padded, m, m, m, m, cv::BORDER_CONSTANT, 0);
+    out.padded.push_back(padded);
+    std::vector<cv::Mat> rotated;
+    for (double angle : rotations)
+    {
+      cv::Mat r;
+      cv::warpAffine(image, r, cv::getRotationMatrix2D(centre, angle, 1.0), image.size(), cv::INTER_LINEAR,
+                     cv::BORDER_CONSTANT, 0);
+      rotated.push_back(r(crop).clone());
+    }
+    out.rotated.push_back(std::move(rotated));
+  }
+  return out;
+}
+
+MatchResult matchMaps(const PreparedMaps& a, const PreparedMaps& b, const MatchOptions& options)
+{
+  const size_t sensors = options.sensors.size();
+  if (a.padded.size() != sensors || b.rotated.size() != sensors)
+    throw std::invalid_argument("map matching: map sets prepared with other options");
+  const size_t s_align = alignIndex(options);
+  const std::vector<double> rotations = angles(options);
+  double best = -1.0;
+  size_t best_angle = 0;
+  cv::Point best_at;
+  cv::Mat response;
+  for (size_t k = 0; k < rotations.size(); ++k)
+  {
+    const cv::Mat& templ = b.rotated[s_align].at(k);
+    if (cv::countNonZero(templ) == 0)
+      continue;  // nothing of b left in view at this angle
+    cv::matchTemplate(a.padded[s_align], templ, response, cv::TM_CCORR_NORMED);
+    double high = 0.0;
+    cv::Point at;
+    cv::minMaxLoc(response, nullptr, &high, nullptr, &at);
+    if (std::isfinite(high) && high > best)
+    {
+      best = high;
+      best_angle = k;
+      best_at = at;
+    }
+  }
+  MatchResult out;
+  out.similarity.assign(sensors, 0.0);
+  if (best < 0.0)
+    return out;
+  const int m = margin(options);
+  out.rotation_deg = -rotations[best_angle];  // OpenCV's angle turns the image frame, whose rows run down
+  out.shift_x = best_at.x - 2 * m;
+  out.shift_y = best_at.y - 2 * m;
+  for (size_t s = 0; s < sensors; ++s)
+  {
+    const cv::Mat& templ = b.rotated[s].at(best_angle);
+    const cv::Mat window = a.padded[s](cv::Rect(best_at.x, best_at.y, templ.cols, templ.rows));
+    out.similarity[s] = s == s_align ? best : normalisedCorrelation(window, templ);
+    out.similarity[s] = std::clamp(out.similarity[s], 0.0, 1.0);
+  }
+  return out;
+}
+
+cv::Mat matchDistanceMatrix(const std::vector<PreparedMaps>& sets, const MatchOptions& options,
+                            const std::vector<double>& weights, const std::function<void(int, int)>& progress)
+{
+  const size_t sensors = options.sensors.size();
+  if (!weights.empty() && weights.size() != sensors)
+    throw std::invalid_argument("map matching: " + std::to_string(weights.size()) + " weights for " +
+                                std::to_string(sensors) + " sensors");
+  const int n = static_cast<int>(sets.size());
+  cv::Mat distance = cv::Mat::zeros(n, n, CV_64F);
+  std::atomic<int> next_row{ 0 }, done_rows{ 0 };
+  auto work = [&](bool report) {
+    for (int i = next_row++; i < n; i = next_row++)
+    {
+      for (int j = i + 1; j < n; ++j)
+      {
+        const MatchResult r = matchMaps(sets[i], sets[j], options);
+        double d = 0.0;
+        for (size_t s = 0; s < sensors; ++s)
+          d += (weights.empty() ? 1.0 : weights[s]) * (1.0 - r.similarity[s]);
+        distance.at<double>(i, j) = distance.at<double>(j, i) = d;  // each thread writes its own rows' cells
+      }
+      ++done_rows;
+      if (report && progress)
+        progress(done_rows, n);
+    }
+  };
+  const unsigned helpers = std::max(1u, std::thread::hardware_concurrency()) - 1;
+  std::vector<std::thread> threads;
+  for (unsigned t = 0; t < helpers; ++t)
+    threads.emplace_back(work, false);
+  work(true);
+  for (auto& t : threads)
+    t.join();
+  if (progress)
+    progress(n, n);
+  return distance;
+}
+
+}  // namespace locale_features

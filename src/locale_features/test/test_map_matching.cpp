@@ -1,0 +1,89 @@
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "locale_features/map_matching.h"
+
+using namespace locale_features;
+
+namespace
+{
+/// A w x h room outline (certainty 12) centred at (cx, cy), rotated by `deg` about the grid centre, and a
+/// vision map with one edge post on its back wall at `post` (fraction of the width).
+std::map<std::string, locale_core::HimmGrid> room(double w, double h, double cx, double cy, double deg,
+                                                  double post = 0.3)
+{
+  locale_core::HimmGrid sonar, vision;
+  const double a = deg * M_PI / 180.0, c = std::cos(a), s = std::sin(a);
+  auto put = [&](locale_core::HimmGrid& g, double u, double v, uint8_t value) {
+    const double x = cx + u, y = cy + v;  // room-relative point, then rotated about the grid centre
+    const double rx = 49.5 + c * (x - 49.5) - s * (y - 49.5), ry = 49.5 + s * (x - 49.5) + c * (y - 49.5);
+    const locale_core::CellIndex cell{ static_cast<int>(std::lround(rx)), static_cast<int>(std::lround(ry)) };
+    if (g.contains(cell))
+      g.set(cell, value);
+  };
+  for (double t = -0.5; t <= 0.5; t += 0.005)
+  {
+    put(sonar, t * w, -h / 2, 12);
+    put(sonar, t * w, h / 2, 12);
+    put(sonar, -w / 2, t * h, 12);
+    put(sonar, w / 2, t * h, 12);
+  }
+  for (double t = 0.0; t <= 1.0; t += 0.05)
+    put(vision, (post - 0.5) * w, h / 2 - t, 6);
+  return { { "sonar", sonar }, { "vision", vision } };
+}
+}  // namespace
+
+TEST(MapMatching, FindsTheRotationAndShiftOfTheSameRoom)
+{
+  const MatchOptions options;
+  const PreparedMaps a = prepareMaps(room(40, 25, 49.5, 49.5, 0.0), options);
+  const PreparedMaps b = prepareMaps(room(40, 25, 53.5, 47.5, 10.0), options);  // moved and turned
+  const MatchResult r = matchMaps(a, b, options);
+  EXPECT_NEAR(r.rotation_deg, -10.0, 2.0) << "b turned back onto a";
+  EXPECT_GT(r.similarity[0], 0.8);
+  EXPECT_GT(r.similarity[1], 0.5) << "the vision post lines up once the sonar map does";
+  const MatchResult self = matchMaps(a, a, options);
+  EXPECT_NEAR(self.similarity[0], 1.0, 1e-6);
+  EXPECT_EQ(self.rotation_deg, 0.0);
+  EXPECT_EQ(self.shift_x, 0);
+  EXPECT_EQ(self.shift_y, 0);
+}
+
+TEST(MapMatching, OtherRoomsAndOtherPostersAreFartherAway)
+{
+  const MatchOptions options;
+  const std::vector<PreparedMaps> sets{ prepareMaps(room(40, 25, 49.5, 49.5, 0.0), options),
+                                        prepareMaps(room(40, 25, 50.5, 49.5, 4.0), options),
+                                        prepareMaps(room(40, 25, 49.5, 49.5, 0.0, 0.8), options),
+                                        prepareMaps(room(22, 30, 49.5, 49.5, 0.0), options) };
+  int reports = 0;
+  const cv::Mat D = matchDistanceMatrix(sets, options, {}, [&](int, int) { ++reports; });
+  EXPECT_GT(reports, 0);
+  for (int i = 0; i < 4; ++i)
+  {
+    EXPECT_EQ(D.at<double>(i, i), 0.0);
+    for (int j = 0; j < 4; ++j)
+      EXPECT_EQ(D.at<double>(i, j), D.at<double>(j, i));
+  }
+  EXPECT_LT(D.at<double>(0, 1), D.at<double>(0, 2)) << "same room, same poster: nearest";
+  EXPECT_LT(D.at<double>(0, 2), D.at<double>(0, 3)) << "a twin room with another poster beats another room";
+}
+
+TEST(MapMatching, BadInputIsRefusedByName)
+{
+  MatchOptions options;
+  std::map<std::string, locale_core::HimmGrid> no_sonar{ { "vision", locale_core::HimmGrid() } };
+  EXPECT_THROW(prepareMaps(no_sonar, options), std::invalid_argument);
+  options.align_sensor = "lidar";
+  EXPECT_THROW(prepareMaps(room(40, 25, 49.5, 49.5, 0.0), options), std::invalid_argument);
+  MatchOptions step;
+  step.rotation_step_deg = 0.0;
+  EXPECT_THROW(prepareMaps(room(40, 25, 49.5, 49.5, 0.0), step), std::invalid_argument);
+  // An empty map set matches nothing: similarity 0, not NaN.
+  const MatchOptions plain;
+  const PreparedMaps empty = prepareMaps({ { "sonar", locale_core::HimmGrid() } }, plain);
+  const MatchResult r = matchMaps(prepareMaps(room(40, 25, 49.5, 49.5, 0.0), plain), empty, plain);
+  EXPECT_EQ(r.similarity[0], 0.0);
+}
