@@ -226,6 +226,79 @@ BootstrapEstimate bootstrap(const Trainer& train, const std::vector<int>& y, int
   return out;
 }
 
+namespace
+{
+/// Leave-one-out errors among the distinct patterns of `training` (each held out with all its copies).
+int innerLeaveOneOutErrors(const Trainer& train, const std::vector<int>& y, const std::vector<int>& training)
+{
+  std::vector<int> distinct = training;
+  std::sort(distinct.begin(), distinct.end());
+  distinct.erase(std::unique(distinct.begin(), distinct.end()), distinct.end());
+  int errors = 0;
+  std::vector<int> rest;
+  for (int held : distinct)
+  {
+    rest.clear();
+    for (int t : training)
+      if (t != held)
+        rest.push_back(t);
+    if (!rest.empty())
+      errors += train(rest)(held) != y[held];
+  }
+  return errors;
+}
+
+int chooseCandidate(const std::vector<Trainer>& candidates, const std::vector<int>& y,
+                    const std::vector<int>& training)
+{
+  int best = 0, best_errors = -1;
+  for (size_t c = 0; c < candidates.size(); ++c)
+  {
+    const int e = innerLeaveOneOutErrors(candidates[c], y, training);
+    if (best_errors < 0 || e < best_errors)
+    {
+      best = static_cast<int>(c);
+      best_errors = e;
+    }
+  }
+  return best;
+}
+}  // namespace
+
+SelectionBootstrapEstimate bootstrapWithSelection(const std::vector<Trainer>& candidates, const std::vector<int>& y,
+                                                  int classes, const std::vector<std::vector<int>>& samples)
+{
+  checkLabels(y, classes);
+  if (candidates.empty())
+    throw std::invalid_argument("bootstrap with selection: no candidates");
+  const int n = static_cast<int>(y.size());
+  SelectionBootstrapEstimate out;
+  long wrong = 0, left_out = 0;
+  std::vector<char> in(static_cast<size_t>(n));
+  for (const auto& sample : samples)
+  {
+    const int chosen = chooseCandidate(candidates, y, sample);
+    out.chosen_per_sample.push_back(chosen);
+    std::fill(in.begin(), in.end(), 0);
+    for (int i : sample)
+      in.at(i) = 1;
+    const Predictor predict = candidates[chosen](sample);
+    for (int i = 0; i < n; ++i)
+      if (!in[i])
+      {
+        wrong += predict(i) != y[i];
+        ++left_out;
+      }
+  }
+  const std::vector<int> all = allPatterns(y.size());
+  out.chosen_on_all = chooseCandidate(candidates, y, all);
+  out.estimate.e0 = left_out > 0 ? static_cast<double>(wrong) / left_out : 0.0;
+  out.estimate.e0_tested = left_out;
+  out.estimate.apparent = resubstitution(candidates[out.chosen_on_all], y, classes).error;
+  out.estimate.e632 = 0.368 * out.estimate.apparent + 0.632 * out.estimate.e0;
+  return out;
+}
+
 Interval binomialInterval(double error, int n, double z)
 {
   const double half = z * std::sqrt(error * (1.0 - error) / std::max(1, n));

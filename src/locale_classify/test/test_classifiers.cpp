@@ -274,3 +274,21 @@ TEST(Rejection, HeldOutLocalesAreRejectedAndKnownOnesAccepted)
   EXPECT_DOUBLE_EQ(o.known_error, 0.0);
   EXPECT_THROW(rejectionThreshold(D, y, all, 1.5), std::invalid_argument);
 }
+
+TEST(Selection, BootstrapOfTheChoiceNeverSeesItsTestPatterns)
+{
+  // Candidate 0 is 1-NN on a useless feature, candidate 1 on the informative one: the procedure picks 1.
+  const Eigen::MatrixXd X = rows({ { 3, 0.0 }, { -1, 0.1 }, { 4, 0.2 }, { 0, 0.3 }, { 2, 1.0 }, { -2, 1.1 },
+                                   { 1, 1.2 }, { 5, 1.3 } });
+  const std::vector<int> y{ 0, 0, 0, 0, 1, 1, 1, 1 };
+  auto knn = [] { return std::make_unique<KNearestNeighbours>(1); };
+  const std::vector<Trainer> candidates{ featureTrainer(knn, X, y, 2, { 0 }), featureTrainer(knn, X, y, 2, { 1 }) };
+  const auto samples = bootstrapSamples(8, 100, 5);
+  const SelectionBootstrapEstimate s = bootstrapWithSelection(candidates, y, 2, samples);
+  EXPECT_EQ(s.chosen_on_all, 1);
+  EXPECT_EQ(s.chosen_per_sample.size(), 100u);
+  const BootstrapEstimate good = bootstrap(candidates[1], y, 2, samples);
+  EXPECT_GE(s.estimate.e0, good.e0) << "choosing can only cost, never gain, against the better candidate";
+  EXPECT_LT(s.estimate.e0, bootstrap(candidates[0], y, 2, samples).e0);
+  EXPECT_THROW(bootstrapWithSelection({}, y, 2, samples), std::invalid_argument);
+}

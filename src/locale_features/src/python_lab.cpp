@@ -123,6 +123,20 @@ void defineLab(py::module_& m)
       },
       py::arg("trainer"), py::arg("y"), py::arg("classes"), py::arg("samples"));
   m.def(
+      "bootstrap_with_selection",
+      [](const std::vector<PyTrainer>& candidates, const std::vector<int>& y, int classes,
+         const std::vector<std::vector<int>>& samples) {
+        std::vector<Trainer> trainers;
+        for (const auto& c : candidates)
+          trainers.push_back(c.train);
+        const SelectionBootstrapEstimate s = bootstrapWithSelection(trainers, y, classes, samples);
+        return py::dict(py::arg("e0") = s.estimate.e0, py::arg("apparent") = s.estimate.apparent,
+                        py::arg("e632") = s.estimate.e632, py::arg("e0_tested") = s.estimate.e0_tested,
+                        py::arg("chosen_per_sample") = s.chosen_per_sample, py::arg("chosen_on_all") = s.chosen_on_all);
+      },
+      py::arg("candidates"), py::arg("y"), py::arg("classes"), py::arg("samples"),
+      "E0/E632 of choosing the candidate by leave-one-out inside each bootstrap sample, then testing it.");
+  m.def(
       "binomial_interval",
       [](double error, int n, double z) {
         const Interval i = binomialInterval(error, n, z);

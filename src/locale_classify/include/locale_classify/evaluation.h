@@ -75,6 +75,22 @@ struct BootstrapEstimate
 BootstrapEstimate bootstrap(const Trainer& train, const std::vector<int>& y, int classes,
                             const std::vector<std::vector<int>>& samples);
 
+/// The bootstrap of a whole procedure: "choose among candidates, then classify".
+struct SelectionBootstrapEstimate
+{
+  BootstrapEstimate estimate;         ///< of the procedure, not of any one candidate
+  std::vector<int> chosen_per_sample; ///< per bootstrap sample, the candidate it chose
+  int chosen_on_all = -1;             ///< the candidate chosen on all patterns (the apparent error's)
+};
+
+/**
+ * @brief E0 and E632 of choosing, inside each bootstrap sample only, the candidate with the fewest
+ * leave-one-out errors among the sample's distinct patterns (ties: the first), then testing it on the
+ * patterns the sample left out. The choice never sees the patterns it is tested on.
+ */
+SelectionBootstrapEstimate bootstrapWithSelection(const std::vector<Trainer>& candidates, const std::vector<int>& y,
+                                                  int classes, const std::vector<std::vector<int>>& samples);
+
 /// The thesis's binomial interval for an error rate from n test patterns: the normal approximation.
 struct Interval
 {

@@ -1,0 +1,1 @@
+"""The locale classification lab: dataset loading, pipelines, report."""

@@ -1,0 +1,76 @@
+"""A dataset of locale map sets: the index.csv that build_dataset writes, and the maps it names.
+
+Index columns used: locale_id, locale_name, locale_type (room or door), run, map_name (the map set's
+path under the dataset directory, without extension). Other columns are kept but not needed.
+"""
+
+import csv
+import os
+import sys
+
+import locale_features_py as lf
+
+REQUIRED_COLUMNS = ("locale_id", "locale_name", "locale_type", "run", "map_name")
+
+
+class DatasetError(RuntimeError):
+    pass
+
+
+class MapSet:
+    """One visit's maps of one locale: {sensor: uint8 grid}."""
+
+    def __init__(self, row, maps):
+        self.locale_id = row["locale_id"]
+        self.locale_name = row["locale_name"]
+        self.locale_type = row["locale_type"]
+        self.run = int(row["run"])
+        self.map_name = row["map_name"]
+        self.maps = maps
+
+
+def load_dataset(directory, warn=lambda message: print(message, file=sys.stderr)):
+    """All readable map sets of a dataset. A map set whose files are missing or corrupt is reported by
+    name and skipped; a missing or malformed index raises DatasetError naming it."""
+    index = os.path.join(directory, "index.csv")
+    if not os.path.isfile(index):
+        raise DatasetError("no dataset index at %s (a build_dataset directory has one)" % index)
+    with open(index, newline="") as f:
+        reader = csv.DictReader(f)
+        missing = [c for c in REQUIRED_COLUMNS if c not in (reader.fieldnames or [])]
+        if missing:
+            raise DatasetError("%s lacks the column(s) %s" % (index, ", ".join(missing)))
+        rows = list(reader)
+    sets, skipped = [], 0
+    for line, row in enumerate(rows, start=2):
+        if row["locale_type"] not in ("room", "door"):
+            warn("%s line %d: locale_type '%s' is neither room nor door: skipped" % (index, line, row["locale_type"]))
+            skipped += 1
+            continue
+        folder, name = os.path.split(row["map_name"])
+        try:
+            maps = lf.load_locale_maps(os.path.join(directory, folder), name)
+            int(row["run"])
+        except (RuntimeError, ValueError) as error:
+            warn("%s line %d: map set '%s' unreadable (%s): skipped" % (index, line, row["map_name"], error))
+            skipped += 1
+            continue
+        sets.append(MapSet(row, maps))
+    if not sets:
+        raise DatasetError("%s names no readable map set" % index)
+    return sets, skipped
+
+
+def door_room_pairs(world_file):
+    """{door locale id: room locale id} from a world file's rooms (each lists its doors), using the
+    simulator's dataset ids: room_<room id>, door_<door id>. Empty when there is no world file."""
+    if not world_file:
+        return {}
+    import yaml
+
+    try:
+        with open(world_file) as f:
+            world = yaml.safe_load(f)
+        return {"door_" + d: "room_" + room["id"] for room in world.get("rooms", []) for d in room.get("doors", [])}
+    except (OSError, yaml.YAMLError, KeyError, TypeError, AttributeError) as error:
+        raise DatasetError("world file %s: cannot read its rooms and doors (%s)" % (world_file, error))
