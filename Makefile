@@ -10,7 +10,7 @@ CMAKE_ARGS := -DCMAKE_BUILD_TYPE=Release -DPYTHON_EXECUTABLE=/usr/bin/python3
 # devel/setup.bash is not `set -u` safe; source it in a plain shell.
 IN_WS     := cd $(WS) && source devel/setup.bash &&
 
-.PHONY: all deps build tests test demo dataset features bench clean
+.PHONY: all deps build tests test demo demo-mapping dataset features report bench clean
 
 all: build
 
@@ -33,12 +33,18 @@ tests: build
 test: tests
 	@$(IN_WS) cd build && ctest --output-on-failure --timeout 600
 
+# The whole experiment on the default world: the thesis dataset, then the lab's report and headline table.
 demo: build
+	@$(MAKE) --no-print-directory dataset
+	@$(MAKE) --no-print-directory report
+
+# The simulated ROME maps one room live through the ROS nodes (roslaunch), maps saved under out/.
+demo-mapping: build
 	@mkdir -p $(OUT) && rm -f $(OUT)/demo_summary.txt
-	@echo "demo: the simulated ROME maps EB 330 of the default world (full log: out/demo.log) ..."
+	@echo "demo-mapping: the simulated ROME maps EB 330 of the default world (full log: out/demo.log) ..."
 	@$(IN_WS) roslaunch $(CURDIR)/launch/demo_mapping.launch out_dir:=$(OUT) > $(OUT)/demo.log 2>&1 || true
 	@if [ -f $(OUT)/demo_summary.txt ] && [ -f $(OUT)/demo_room_eb330.yaml ]; then cat $(OUT)/demo_summary.txt; \
-	 else tail -n 30 $(OUT)/demo.log; echo "demo: no maps were saved under $(OUT)"; exit 1; fi
+	 else tail -n 30 $(OUT)/demo.log; echo "demo-mapping: no maps were saved under $(OUT)"; exit 1; fi
 
 # The thesis dataset: 10 rooms x 10 maps and 10 doors x 10 maps of the default world, plus out/dataset/index.csv.
 # Built next to the old one and swapped in at the end, so an interrupted build loses nothing.
@@ -56,6 +62,15 @@ dataset: build
 # The Table 4.1 features of every map set of out/dataset, one CSV row each, labels first.
 features: dataset
 	@$(WS)/devel/lib/locale_features/dataset_features --dataset $(OUT)/dataset --out $(OUT)/features.csv
+
+# The classification lab on a dataset directory with index.csv (default: the one `make dataset` builds):
+# out/report.md, out/results.json, out/fig_*.png. The world pairs each door with its room.
+DATASET   ?= $(OUT)/dataset
+BOOTSTRAP ?= 200
+report: build
+	@if [ ! -f $(DATASET)/index.csv ]; then echo "report: no dataset at $(DATASET) (make dataset, or DATASET=dir)"; exit 2; fi
+	@$(IN_WS) $(WS)/devel/lib/locale_lab/locale_lab --dataset $(DATASET) --out $(OUT) --world $(WORLD) \
+	  --bootstrap $(BOOTSTRAP) --seed $(SEED)
 
 bench: build
 	@mkdir -p $(OUT)

@@ -1,5 +1,5 @@
 <launch>
-  <!-- make demo: the simulated ROME explores a room of the default world, the HIMM mapper maps it,
+  <!-- make demo-mapping: the simulated ROME explores a room of the default world, the HIMM mapper maps it,
        and mapping_summary saves the maps and prints a summary. -->
   <arg name="out_dir" default="$(dirname)/../out"/>
   <arg name="locale" default="room_eb330"/>

@@ -25,6 +25,7 @@ PACKAGES=(
   libgtest-dev googletest
   # Python side (from apt: a pip numpy 2 breaks Debian's cv_bridge)
   python3-numpy python3-yaml python3-pil python3-opencv python3-dev pybind11-dev
+  python3-sklearn python3-matplotlib python3-scipy
   # headless rviz checks
   xvfb xauth x11-apps imagemagick libgl1-mesa-dri xterm
 )

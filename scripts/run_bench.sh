@@ -21,6 +21,7 @@ here=$(cd "$(dirname "$0")/.." && pwd)
   tee -a "$lines"
 "$(libexec locale_features features_bench)" | tee -a "$lines"
 /usr/bin/python3 "$here/scripts/bench_sim_node.py" | tee -a "$lines"
+/usr/bin/python3 "$(libexec locale_lab lab_bench.py)" | tee -a "$lines"
 
 {
   echo "["

@@ -99,7 +99,8 @@ void MinimumMahalanobis::fit(const Eigen::MatrixXd& X, const std::vector<int>& y
   log_determinants_.assign(classes, 0.0);
   const Eigen::Index d = X.cols();
   means_.assign(classes, Eigen::RowVectorXd::Zero(d));
-  inverses_.assign(classes, Eigen::MatrixXd::Identity(d, d));
+  inverses_.assign(classes, Eigen::MatrixXd());
+  inverse_diagonals_.assign(classes, Eigen::RowVectorXd::Ones(d));
   for (int c = 0; c < classes; ++c)
   {
     std::vector<Eigen::Index> rows;
@@ -114,21 +115,21 @@ void MinimumMahalanobis::fit(const Eigen::MatrixXd& X, const std::vector<int>& y
       Xc.row(r) = X.row(rows[r]);
     means_[c] = Xc.colwise().mean();
     const Eigen::MatrixXd centred = Xc.rowwise() - means_[c];
-    Eigen::MatrixXd S = centred.transpose() * centred / std::max<double>(1.0, static_cast<double>(rows.size()) - 1.0);
-    const double floor = 1e-9 * std::max(1.0, S.diagonal().maxCoeff());  // a constant feature stays invertible
-    switch (covariance_)
-    {
-      case Covariance::kDiagonal:
-        S = Eigen::MatrixXd(S.diagonal().array().max(floor).matrix().asDiagonal());
-        break;
-      case Covariance::kFull:
-        S += floor * Eigen::MatrixXd::Identity(d, d);
-        break;
-      case Covariance::kShrinkage:
-        S = (1.0 - shrinkage_) * S + shrinkage_ * (S.trace() / d) * Eigen::MatrixXd::Identity(d, d);
-        S += floor * Eigen::MatrixXd::Identity(d, d);
-        break;
+    const double dof = std::max<double>(1.0, static_cast<double>(rows.size()) - 1.0);
+    if (covariance_ == Covariance::kDiagonal)
+    {  // the variances alone; inverse and determinant of a diagonal are elementwise
+      Eigen::RowVectorXd variance = centred.array().square().colwise().sum() / dof;
+      const double floor = 1e-9 * std::max(1.0, variance.maxCoeff());  // a constant feature stays invertible
+      variance = variance.array().max(floor);
+      inverse_diagonals_[c] = variance.cwiseInverse();
+      log_determinants_[c] = variance.array().log().sum();
+      continue;
     }
+    Eigen::MatrixXd S = centred.transpose() * centred / dof;
+    const double floor = 1e-9 * std::max(1.0, S.diagonal().maxCoeff());
+    if (covariance_ == Covariance::kShrinkage)
+      S = (1.0 - shrinkage_) * S + shrinkage_ * (S.trace() / d) * Eigen::MatrixXd::Identity(d, d);
+    S += floor * Eigen::MatrixXd::Identity(d, d);  // full: a class with few patterns stays invertible
     const Eigen::LDLT<Eigen::MatrixXd> ldlt(S);
     inverses_[c] = ldlt.solve(Eigen::MatrixXd::Identity(d, d));
     log_determinants_[c] = ldlt.vectorD().array().log().sum();
@@ -138,6 +139,8 @@ void MinimumMahalanobis::fit(const Eigen::MatrixXd& X, const std::vector<int>& y
 double MinimumMahalanobis::distance(const Eigen::RowVectorXd& x, int c) const
 {
   const Eigen::RowVectorXd e = x - means_.at(c);
+  if (covariance_ == Covariance::kDiagonal)
+    return (e.array().square() * inverse_diagonals_[c].array()).sum();
   return e * inverses_[c] * e.transpose();
 }
 

@@ -95,7 +95,8 @@ private:
   Covariance covariance_;
   double shrinkage_;
   std::vector<Eigen::RowVectorXd> means_;
-  std::vector<Eigen::MatrixXd> inverses_;
+  std::vector<Eigen::MatrixXd> inverses_;             // full and shrinkage
+  std::vector<Eigen::RowVectorXd> inverse_diagonals_;  // diagonal
   std::vector<bool> present_;
   std::vector<double> log_determinants_;
 };

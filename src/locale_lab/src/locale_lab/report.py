@@ -8,8 +8,8 @@ import tempfile
 import numpy as np
 
 # The thesis's own numbers (Table 5.6; sections 5.3 and 5.4), printed beside ours.
-THESIS = {"room": {"pipeline": "MMD, 5 features", "e632": 0.0626}, "door": {"pipeline": "3-NN, 5 features",
-                                                                          "e632": 0.0250}}
+THESIS = {"room": {"name": "thesis_mmd", "pipeline": "MMD, 5 features", "e632": 0.0626},
+          "door": {"name": "thesis_3nn", "pipeline": "3-NN, 5 features", "e632": 0.0250}}
 TYPE_TITLES = {"room": "room locales", "door": "door locales"}
 
 
@@ -114,7 +114,7 @@ def headline(results):
             if len(features) > 40:
                 features = features[:37] + "..."
             mark = " <- best" if name == r["best"] else ""
-            thesis = ("%.2f %% (%s)" % (100 * THESIS[t]["e632"], THESIS[t]["pipeline"])) if name.startswith("thesis") \
+            thesis = ("%.2f %% (%s)" % (100 * THESIS[t]["e632"], THESIS[t]["pipeline"])) if name == THESIS[t]["name"] \
                 else ""
             lines.append("%-5s %-24s %-40s %8.2f%% %8.2f%%  %-18s %s%s" % (
                 t, name, features, 100 * p["loo_error"], 100 * p["e632_error"], interval(p["e632_ci"]), thesis, mark))

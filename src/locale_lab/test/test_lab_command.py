@@ -1,0 +1,94 @@
+"""The lab command end to end: a small dataset the simulator builds (3 runs per locale), the report
+and results.json in their documented shape, and bad input (a corrupt map file, a missing index)."""
+
+import json
+import os
+import shutil
+import subprocess
+import tempfile
+import unittest
+
+import roslib.packages
+
+HERE = os.path.dirname(os.path.abspath(__file__))
+ROOT = os.path.abspath(os.path.join(HERE, "..", "..", ".."))
+WORLD = os.path.join(ROOT, "maps", "eb_floor3.world.yaml")
+ROBOT = os.path.join(ROOT, "src", "locale_sim", "config", "rome.yaml")
+PIPELINE_KEYS = {"classifier", "features", "loo_error", "e0_error", "e632_error", "e632_ci", "confusion"}
+
+
+def lab(*args):
+    tool = os.path.join(HERE, "..", "scripts", "locale_lab")
+    return subprocess.run(["/usr/bin/python3", tool] + list(args), capture_output=True, text=True, timeout=600)
+
+
+class LabCommand(unittest.TestCase):
+    @classmethod
+    def setUpClass(cls):
+        cls.tmp = tempfile.mkdtemp(prefix="locale_lab_test_")
+        cls.dataset = os.path.join(cls.tmp, "dataset")
+        build = roslib.packages.find_node("locale_sim", "build_dataset")[0]
+        subprocess.run([build, "--world", WORLD, "--robot", ROBOT, "--runs", "3", "--seed", "5", "--jobs", "2",
+                        "--out", cls.dataset], check=True, capture_output=True, timeout=600)
+
+    @classmethod
+    def tearDownClass(cls):
+        shutil.rmtree(cls.tmp, ignore_errors=True)
+
+    def test_report_and_results_in_the_documented_shape(self):
+        out = os.path.join(self.tmp, "out")
+        run = lab("--dataset", self.dataset, "--out", out, "--world", WORLD, "--bootstrap", "20")
+        self.assertEqual(run.returncode, 0, run.stderr)
+        self.assertIn("thesis_mmd", run.stdout)
+        self.assertIn("E632", run.stdout.splitlines()[0], "the headline table comes first")
+        with open(os.path.join(out, "results.json")) as f:
+            results = json.load(f)
+        for t in ("room", "door"):
+            r = results[t]
+            self.assertIn(r["best"], r["pipelines"])
+            for name in ("thesis_mmd", "thesis_3nn", "aligned_1nn", "visit_fused_1nn"):
+                self.assertTrue(PIPELINE_KEYS <= set(r["pipelines"][name]), name)
+                p = r["pipelines"][name]
+                self.assertEqual(len(p["confusion"]), 10)
+                self.assertEqual(sum(map(sum, p["confusion"])), 30, "every pattern once in the LOO confusion")
+                self.assertLessEqual(p["e632_ci"][0], p["e632_error"])
+                self.assertLessEqual(p["e632_error"], p["e632_ci"][1])
+            self.assertEqual(len(r["pipelines"]["thesis_mmd"]["features"]), 5)
+            self.assertEqual(len(r["pipelines"]["thesis_3nn"]["selection"]), 16 if t == "room" else 24)
+        self.assertEqual(sum(results["agreement"][k] for k in ("both_right", "one_wrong", "both_wrong")), 30)
+        with open(os.path.join(out, "report.md")) as f:
+            report = f.read()
+        for table in ("Table 5.1", "Table 5.2", "Table 5.4", "Table 5.5", "Table 5.6", "Unknown locales",
+                      "Figure 4.3", "Figure 5.2"):
+            self.assertIn(table, report)
+        for figure in ("fig_star_rooms.png", "fig_star_doors.png", "fig_scatter_rooms.png", "fig_scatter_doors.png"):
+            with open(os.path.join(out, figure), "rb") as f:
+                self.assertEqual(f.read(8), b"\x89PNG\r\n\x1a\n", figure)
+
+    def test_a_corrupt_map_file_is_named_and_skipped(self):
+        broken = os.path.join(self.tmp, "broken")
+        shutil.copytree(self.dataset, broken)
+        victim = os.path.join(broken, "room_eb312", "room_eb312_run01.tiff")
+        with open(victim, "wb") as f:
+            f.write(b"not a tiff")
+        out = os.path.join(self.tmp, "out_broken")
+        run = lab("--dataset", broken, "--out", out, "--bootstrap", "5")
+        self.assertEqual(run.returncode, 0, run.stderr)
+        self.assertIn("room_eb312/room_eb312_run01", run.stderr)
+        self.assertIn("skipped", run.stderr)
+        with open(os.path.join(out, "results.json")) as f:
+            results = json.load(f)
+        self.assertEqual(results["room"]["patterns"], 29)
+        self.assertNotIn("visit_fused_1nn", results["room"]["pipelines"], "no world given: no visit pairing")
+
+    def test_a_missing_index_and_a_bad_option_are_refused(self):
+        run = lab("--dataset", os.path.join(self.tmp, "nowhere"), "--out", os.path.join(self.tmp, "o"))
+        self.assertEqual(run.returncode, 2)
+        self.assertIn("index.csv", run.stderr)
+        run = lab("--dataset", self.dataset, "--bootstrap", "0")
+        self.assertNotEqual(run.returncode, 0)
+        self.assertIn("--bootstrap", run.stderr)
+
+
+if __name__ == "__main__":
+    unittest.main()
