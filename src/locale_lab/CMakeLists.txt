@@ -9,7 +9,7 @@ catkin_install_python(PROGRAMS scripts/locale_lab scripts/lab_bench.py
   DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
 
 if(CATKIN_ENABLE_TESTING)
-  # Cross-checks against scikit-learn and NumPy, in the workspace's environment (they import the binding).
-  add_test(NAME locale_lab_cross_checks
+  # The cross-checks against scikit-learn and NumPy and the lab command, in the workspace's environment.
+  add_test(NAME locale_lab_python
            COMMAND ${CATKIN_ENV} /usr/bin/python3 -m unittest discover -v -s ${CMAKE_CURRENT_SOURCE_DIR}/test -p "test_*.py")
 endif()

@@ -24,14 +24,6 @@ struct PyTrainer
   Trainer train;
 };
 
-std::vector<int> labels(const std::vector<int>& y, int classes)
-{
-  for (int label : y)
-    if (label < 0 || label >= classes)
-      throw std::invalid_argument("label " + std::to_string(label) + " is outside 0.." + std::to_string(classes - 1));
-  return y;
-}
-
 TieRule tieRuleOf(const std::string& name)
 {
   if (name == "nearest")
@@ -83,7 +75,7 @@ void defineLab(py::module_& m)
       "feature_trainer",
       [](const Eigen::MatrixXd& X, const std::vector<int>& y, int classes, const std::string& classifier,
          const std::vector<int>& features, bool normalise) {
-        return PyTrainer{ featureTrainer(classifierFactory(classifier), X, labels(y, classes), classes, features,
+        return PyTrainer{ featureTrainer(classifierFactory(classifier), X, y, classes, features,
                                          normalise) };
       },
       py::arg("X"), py::arg("y"), py::arg("classes"), py::arg("classifier"), py::arg("features") = std::vector<int>{},
@@ -93,7 +85,7 @@ void defineLab(py::module_& m)
   m.def(
       "distance_trainer",
       [](const Eigen::MatrixXd& D, const std::vector<int>& y, int classes, int k, const std::string& tie_rule) {
-        return PyTrainer{ distanceTrainer(D, labels(y, classes), classes, k, tieRuleOf(tie_rule)) };
+        return PyTrainer{ distanceTrainer(D, y, classes, k, tieRuleOf(tie_rule)) };
       },
       py::arg("D"), py::arg("y"), py::arg("classes"), py::arg("k") = 1, py::arg("tie_rule") = "nearest",
       "k-NN on a precomputed distance matrix.");
@@ -149,7 +141,7 @@ void defineLab(py::module_& m)
       "forward_selection",
       [](const Eigen::MatrixXd& X, const std::vector<int>& y, int classes, const std::string& classifier,
          int max_features, bool normalise, const std::function<void(int, int)>& progress) {
-        return toList(forwardSelection(classifierFactory(classifier), X, labels(y, classes), classes, max_features,
+        return toList(forwardSelection(classifierFactory(classifier), X, y, classes, max_features,
                                        normalise, progress));
       },
       py::arg("X"), py::arg("y"), py::arg("classes"), py::arg("classifier"), py::arg("max_features"),
@@ -159,7 +151,7 @@ void defineLab(py::module_& m)
       "individually_best",
       [](const Eigen::MatrixXd& X, const std::vector<int>& y, int classes, const std::string& classifier,
          int max_features, bool normalise) {
-        return toList(individuallyBest(classifierFactory(classifier), X, labels(y, classes), classes, max_features,
+        return toList(individuallyBest(classifierFactory(classifier), X, y, classes, max_features,
                                        normalise));
       },
       py::arg("X"), py::arg("y"), py::arg("classes"), py::arg("classifier"), py::arg("max_features"),
@@ -168,7 +160,7 @@ void defineLab(py::module_& m)
       "exhaustive_selection",
       [](const Eigen::MatrixXd& X, const std::vector<int>& y, int classes, const std::string& classifier, int size,
          bool normalise, long max_subsets) {
-        const SubsetResult r = exhaustiveSelection(classifierFactory(classifier), X, labels(y, classes), classes,
+        const SubsetResult r = exhaustiveSelection(classifierFactory(classifier), X, y, classes,
                                                    size, normalise, max_subsets);
         return py::dict(py::arg("features") = r.features, py::arg("misclassified") = r.misclassified,
                         py::arg("error") = r.error, py::arg("subsets_tried") = r.subsets_tried);
@@ -187,7 +179,7 @@ void defineLab(py::module_& m)
                                  : throw std::invalid_argument("covariance must be diagonal, full or shrinkage, got '" +
                                                                covariance + "'");
         GaussianBayes bayes(priors, c, shrinkage);
-        bayes.fit(X, labels(y, classes), classes);
+        bayes.fit(X, y, classes);
         Eigen::MatrixXd out(queries.rows(), classes);
         for (Eigen::Index i = 0; i < queries.rows(); ++i)
         {
@@ -207,7 +199,7 @@ void defineLab(py::module_& m)
       "held_out_locales",
       [](const Eigen::MatrixXd& D, const std::vector<int>& y, int classes, double quantile, double fraction,
          uint64_t seed, int k) {
-        const OpenSetEstimate o = heldOutLocales(D, labels(y, classes), classes, quantile, fraction, seed, k);
+        const OpenSetEstimate o = heldOutLocales(D, y, classes, quantile, fraction, seed, k);
         return py::dict(py::arg("false_accept") = o.false_accept, py::arg("false_reject") = o.false_reject,
                         py::arg("known_error") = o.known_error, py::arg("unknown_tested") = o.unknown_tested,
                         py::arg("known_tested") = o.known_tested, py::arg("mean_threshold") = o.mean_threshold);

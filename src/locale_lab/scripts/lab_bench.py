@@ -9,7 +9,6 @@ Prints one JSON line per classifier: seconds for ours and for scikit-learn, and 
 """
 
 import argparse
-import csv
 import json
 import os
 import sys
@@ -23,6 +22,7 @@ from sklearn.pipeline import make_pipeline
 from sklearn.preprocessing import StandardScaler
 
 import locale_features_py as lf
+from locale_lab.dataset import read_feature_table
 
 HERE = os.path.dirname(os.path.abspath(__file__))
 DEFAULT_TABLE = os.path.join(HERE, "..", "test", "data", "features_eb_floor3.csv")
@@ -42,14 +42,6 @@ class MinimumMahalanobisDiagonal(BaseEstimator, ClassifierMixin):
     def predict(self, X):
         d = (((X[:, None, :] - self.means_[None]) ** 2) / self.var_[None]).sum(axis=2)
         return self.classes_[np.argmin(d, axis=1)]
-
-
-def load(path, locale_type):
-    with open(path, newline="") as f:
-        rows = [r for r in csv.DictReader(f) if r["locale_type"] == locale_type]
-    names = [c for c in rows[0] if c not in ("locale_id", "locale_name", "locale_type", "run", "empty_sensors")]
-    ids = sorted({r["locale_id"] for r in rows})
-    return np.array([[float(r[c]) for c in names] for r in rows]), np.array([ids.index(r["locale_id"]) for r in rows])
 
 
 def ours(X, y, classes, spec, samples, keep):
@@ -87,7 +79,7 @@ def main():
     p.add_argument("--type", default="door", choices=("door", "room"))
     p.add_argument("--bootstrap", type=int, default=200)
     args = p.parse_args()
-    X, y = load(args.features, args.type)
+    X, y, _, _ = read_feature_table(args.features, args.type)
     classes = int(y.max()) + 1
     samples = lf.bootstrap_samples(len(y), args.bootstrap, 1)
     arrays = [np.asarray(s) for s in samples]

@@ -2,7 +2,6 @@
 k-NN with leave-one-out, a plain NumPy minimum Mahalanobis distance, and NumPy E0/E632 on the same
 bootstrap indices. The table is the simulated building's Table 4.1 features (test/data, 200 map sets)."""
 
-import csv
 import os
 import unittest
 
@@ -14,17 +13,13 @@ from sklearn.pipeline import make_pipeline
 from sklearn.preprocessing import StandardScaler
 
 import locale_features_py as lf
+from locale_lab.dataset import read_feature_table
 
 TABLE = os.path.join(os.path.dirname(__file__), "data", "features_eb_floor3.csv")
 
 
 def load_table(locale_type):
-    with open(TABLE, newline="") as f:
-        rows = [r for r in csv.DictReader(f) if r["locale_type"] == locale_type]
-    names = [c for c in rows[0] if c not in ("locale_id", "locale_name", "locale_type", "run", "empty_sensors")]
-    ids = sorted({r["locale_id"] for r in rows})
-    X = np.array([[float(r[c]) for c in names] for r in rows])
-    y = np.array([ids.index(r["locale_id"]) for r in rows])
+    X, y, _, ids = read_feature_table(TABLE, locale_type)
     return X, y, len(ids)
 
 

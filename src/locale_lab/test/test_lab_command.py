@@ -10,7 +10,7 @@ import unittest
 
 import roslib.packages
 
-HERE = os.path.dirname(os.path.abspath(__file__))
+HERE = os.path.dirname(os.path.realpath(__file__))  # catkin_ws/src links here: resolve it
 ROOT = os.path.abspath(os.path.join(HERE, "..", "..", ".."))
 WORLD = os.path.join(ROOT, "maps", "eb_floor3.world.yaml")
 ROBOT = os.path.join(ROOT, "src", "locale_sim", "config", "rome.yaml")

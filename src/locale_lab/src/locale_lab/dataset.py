@@ -61,6 +61,21 @@ def load_dataset(directory, warn=lambda message: print(message, file=sys.stderr)
     return sets, skipped
 
 
+def read_feature_table(path, locale_type):
+    """A dataset_features CSV's rows of one locale type: (X, y, feature names, class ids); labels 0..n-1
+    in sorted locale-id order."""
+    import numpy as np
+
+    with open(path, newline="") as f:
+        rows = [r for r in csv.DictReader(f) if r["locale_type"] == locale_type]
+    if not rows:
+        raise DatasetError("%s has no %s rows" % (path, locale_type))
+    names = [c for c in rows[0] if c not in ("locale_id", "locale_name", "locale_type", "run", "empty_sensors")]
+    ids = sorted({r["locale_id"] for r in rows})
+    X = np.array([[float(r[c]) for c in names] for r in rows])
+    return X, np.array([ids.index(r["locale_id"]) for r in rows]), names, ids
+
+
 def door_room_pairs(world_file):
     """{door locale id: room locale id} from a world file's rooms (each lists its doors), using the
     simulator's dataset ids: room_<room id>, door_<door id>. Empty when there is no world file."""
