@@ -1,0 +1,66 @@
+/**
+ * @file belief_filter.h
+ * @brief A discrete Bayes filter over the locales of a database (thesis section 6.3). ROS-free.
+ *
+ * The belief is a probability per locale (database order). Motion predicts it: the robot's displacement
+ * in the building frame since the last recognition moves each locale's mass to the locales near where
+ * that displacement leads, so going along the corridor makes the locales ahead more likely than those
+ * behind. Adjacent locales (a door and its room, neighbouring doors) then share some mass, and a small
+ * uniform floor keeps every locale possible, so a surprising recognition (a kidnapped robot) recovers.
+ * A recognition is a likelihood per locale: posterior = prior x likelihood, normalised.
+ */
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "locale_topology/locale_database.h"
+
+namespace locale_topology
+{
+struct MotionModel
+{
+  double sigma_m = 2.0;            ///< spread of where a displacement leads (odometry drift, locale size)
+  double sigma_per_metre = 0.1;    ///< added spread per metre travelled
+  double adjacency_share = 0.15;   ///< fraction of each locale's mass shared with its neighbours
+  double uniform_floor = 0.02;     ///< fraction of the mass spread over all locales (kidnap recovery)
+  /// A door and the room entered through it share one position: the room's is its frame origin
+  /// moved this far along its y axis (into the room), so that entering the room is a displacement.
+  double room_depth_m = 2.0;
+};
+
+class BeliefFilter
+{
+public:
+  /// @throws std::invalid_argument for an empty database or a bad model (negative or non-finite values).
+  BeliefFilter(const LocaleDatabase& db, const MotionModel& model = MotionModel());
+
+  /// Every locale equally likely.
+  void reset();
+  /// A given belief (normalised). @throws std::invalid_argument for a wrong size, negative values or all 0.
+  void setBelief(std::vector<double> belief);
+
+  /// The robot moved by (dx, dy) in the building frame since the last recognition.
+  void predict(double dx, double dy);
+
+  /**
+   * @brief A recognition: per-locale likelihoods (database order, >= 0). Returns the posterior. If every
+   * locale the prior allows has likelihood 0 (the robot cannot be where the belief says), the posterior is
+   * the normalised likelihood alone. @throws std::invalid_argument for a wrong size, negative or NaN values,
+   * or all 0.
+   */
+  const std::vector<double>& update(const std::vector<double>& likelihood);
+
+  const std::vector<double>& belief() const { return belief_; }
+  int mostLikely() const;
+  /// Where the filter places each locale (x, y) in the building frame.
+  const std::vector<std::pair<double, double>>& positions() const { return positions_; }
+
+private:
+  MotionModel model_;
+  std::vector<double> belief_;
+  std::vector<std::pair<double, double>> positions_;
+  std::vector<std::vector<int>> neighbours_;
+};
+
+}  // namespace locale_topology

@@ -1,0 +1,139 @@
+#include "locale_topology/belief_filter.h"
+
+#include <algorithm>
+#include <cmath>
+#include <numeric>
+#include <stdexcept>
+
+namespace locale_topology
+{
+namespace
+{
+void normalise(std::vector<double>& p, const char* what)
+{
+  double sum = 0.0;
+  for (double v : p)
+  {
+    if (!(v >= 0.0) || !std::isfinite(v))
+      throw std::invalid_argument(std::string(what) + " must be finite and >= 0");
+    sum += v;
+  }
+  if (!(sum > 0.0))
+    throw std::invalid_argument(std::string(what) + " must not all be 0");
+  for (double& v : p)
+    v /= sum;
+}
+
+bool finiteNonNegative(double v)
+{
+  return std::isfinite(v) && v >= 0.0;
+}
+}  // namespace
+
+BeliefFilter::BeliefFilter(const LocaleDatabase& db, const MotionModel& model) : model_(model)
+{
+  if (db.locales().empty())
+    throw std::invalid_argument("a belief filter needs at least one locale");
+  if (!(model.sigma_m > 0.0) || !finiteNonNegative(model.sigma_per_metre) || !finiteNonNegative(model.room_depth_m) ||
+      !(model.adjacency_share >= 0.0 && model.adjacency_share < 1.0) ||
+      !(model.uniform_floor >= 0.0 && model.uniform_floor < 1.0))
+    throw std::invalid_argument("motion model: sigma_m > 0, sigma_per_metre and room_depth_m >= 0, "
+                                "adjacency_share and uniform_floor within [0, 1) are required");
+  for (const Locale& l : db.locales())
+  {
+    double x = l.frame.x, y = l.frame.y;
+    if (l.type == LocaleType::kRoom)
+    {  // the frame's y axis points into the room
+      x += -std::sin(l.frame.yaw) * model.room_depth_m;
+      y += std::cos(l.frame.yaw) * model.room_depth_m;
+    }
+    positions_.emplace_back(x, y);
+    std::vector<int> n;
+    for (const std::string& id : db.neighbours(l.id))
+      n.push_back(db.indexOf(id));
+    neighbours_.push_back(n);
+  }
+  reset();
+}
+
+void BeliefFilter::reset()
+{
+  belief_.assign(positions_.size(), 1.0 / positions_.size());
+}
+
+void BeliefFilter::setBelief(std::vector<double> belief)
+{
+  if (belief.size() != positions_.size())
+    throw std::invalid_argument("a belief of " + std::to_string(belief.size()) + " values for " +
+                                std::to_string(positions_.size()) + " locales");
+  normalise(belief, "belief values");
+  belief_ = std::move(belief);
+}
+
+void BeliefFilter::predict(double dx, double dy)
+{
+  if (!std::isfinite(dx) || !std::isfinite(dy))
+    throw std::invalid_argument("a displacement must be finite");
+  const size_t n = positions_.size();
+  const double sigma = model_.sigma_m + model_.sigma_per_metre * std::hypot(dx, dy);
+  std::vector<double> moved(n, 0.0);
+  for (size_t i = 0; i < n; ++i)
+  {
+    if (belief_[i] <= 0.0)
+      continue;
+    const double tx = positions_[i].first + dx, ty = positions_[i].second + dy;
+    std::vector<double> w(n);
+    double total = 0.0;
+    for (size_t j = 0; j < n; ++j)
+    {
+      const double ex = positions_[j].first - tx, ey = positions_[j].second - ty;
+      total += w[j] = std::exp(-(ex * ex + ey * ey) / (2.0 * sigma * sigma));
+    }
+    if (!(total > 0.0))  // the displacement leads far from every locale: stay spread
+    {
+      std::fill(w.begin(), w.end(), 1.0);
+      total = static_cast<double>(n);
+    }
+    for (size_t j = 0; j < n; ++j)
+      moved[j] += belief_[i] * w[j] / total;
+  }
+  std::vector<double> shared = moved;
+  for (size_t i = 0; i < n; ++i)
+  {
+    if (neighbours_[i].empty())
+      continue;
+    const double give = model_.adjacency_share * moved[i];
+    shared[i] -= give;
+    for (int j : neighbours_[i])
+      shared[j] += give / neighbours_[i].size();
+  }
+  for (double& v : shared)
+    v = (1.0 - model_.uniform_floor) * v + model_.uniform_floor / n;
+  normalise(shared, "belief values");
+  belief_ = std::move(shared);
+}
+
+const std::vector<double>& BeliefFilter::update(const std::vector<double>& likelihood)
+{
+  if (likelihood.size() != positions_.size())
+    throw std::invalid_argument("a likelihood of " + std::to_string(likelihood.size()) + " values for " +
+                                std::to_string(positions_.size()) + " locales");
+  std::vector<double> l = likelihood;
+  normalise(l, "likelihoods");  // checks them; the scale does not matter
+  std::vector<double> posterior(l.size());
+  double sum = 0.0;
+  for (size_t i = 0; i < l.size(); ++i)
+    sum += posterior[i] = belief_[i] * l[i];
+  if (!(sum > 0.0))
+    posterior = l;  // the belief ruled out everything the observation allows: trust the observation
+  normalise(posterior, "posterior values");
+  belief_ = std::move(posterior);
+  return belief_;
+}
+
+int BeliefFilter::mostLikely() const
+{
+  return static_cast<int>(std::max_element(belief_.begin(), belief_.end()) - belief_.begin());
+}
+
+}  // namespace locale_topology

@@ -1,0 +1,111 @@
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <numeric>
+
+#include "corridor.h"
+#include "locale_topology/belief_filter.h"
+
+using namespace locale_topology;
+
+namespace
+{
+std::vector<double> certainAt(const LocaleDatabase& db, const std::string& id)
+{
+  std::vector<double> b(db.locales().size(), 0.0);
+  b[db.indexOf(id)] = 1.0;
+  return b;
+}
+double sum(const std::vector<double>& v)
+{
+  return std::accumulate(v.begin(), v.end(), 0.0);
+}
+}  // namespace
+
+TEST(BeliefFilter, MovingAlongTheCorridorFavoursTheLocalesAhead)
+{
+  const LocaleDatabase db = corridorDatabase();
+  BeliefFilter f(db);
+  f.setBelief(certainAt(db, "door_1"));
+  f.predict(5.0, 0.0);  // 5 m east
+  const auto& b = f.belief();
+  const double ahead = b[db.indexOf("door_2")], here = b[db.indexOf("door_1")], behind = b[db.indexOf("door_0")];
+  EXPECT_GT(ahead, here);
+  EXPECT_GT(here, behind);
+  EXPECT_GT(ahead, 3.0 * behind) << "ahead much more likely than behind";
+  EXPECT_NEAR(sum(b), 1.0, 1e-12);
+  for (double v : b)
+    EXPECT_GT(v, 0.0) << "the uniform floor keeps every locale possible";
+}
+
+TEST(BeliefFilter, AdjacentLocalesShareMass)
+{
+  const LocaleDatabase db = corridorDatabase();
+  MotionModel sharp;  // motion alone keeps the mass at the door
+  sharp.sigma_m = 0.3;
+  MotionModel none = sharp;
+  none.adjacency_share = 0.0;
+  BeliefFilter with(db, sharp), without(db, none);
+  with.setBelief(certainAt(db, "door_2"));
+  without.setBelief(certainAt(db, "door_2"));
+  with.predict(0.0, 0.0);
+  without.predict(0.0, 0.0);
+  const int room = db.indexOf("room_2"), far_room = db.indexOf("room_0");
+  EXPECT_GT(with.belief()[room], without.belief()[room]) << "the door's room gains from the door";
+  EXPECT_GT(with.belief()[room], 5.0 * with.belief()[far_room]);
+  EXPECT_GT(with.belief()[db.indexOf("door_3")], without.belief()[db.indexOf("door_3")]) << "so does the next door";
+}
+
+TEST(BeliefFilter, RecognitionsSharpenTheBeliefAndAKidnappedRobotRecovers)
+{
+  const LocaleDatabase db = corridorDatabase();
+  BeliefFilter f(db);
+  auto likelihood = [&](const std::string& id) {  // a confident but not perfect classifier
+    std::vector<double> l(db.locales().size(), 0.02);
+    l[db.indexOf(id)] = 0.9;
+    return l;
+  };
+  f.update(likelihood("door_1"));
+  const double first = f.belief()[db.indexOf("door_1")];
+  f.predict(0.0, 0.0);
+  f.update(likelihood("door_1"));
+  EXPECT_GT(f.belief()[db.indexOf("door_1")], first) << "a second agreeing recognition sharpens";
+  EXPECT_EQ(f.mostLikely(), db.indexOf("door_1"));
+
+  // Kidnapped to door_3 while the filter expects door_1 (no motion seen): within two recognitions.
+  int recognitions = 0;
+  while (f.mostLikely() != db.indexOf("door_3") && recognitions < 5)
+  {
+    f.predict(0.0, 0.0);
+    f.update(likelihood("door_3"));
+    ++recognitions;
+  }
+  EXPECT_LE(recognitions, 2);
+
+  // A belief that rules out everything the observation allows: the observation wins.
+  MotionModel strict;
+  strict.uniform_floor = 0.0;
+  BeliefFilter g(db, strict);
+  g.setBelief(certainAt(db, "door_0"));
+  std::vector<double> only_room3(db.locales().size(), 0.0);
+  only_room3[db.indexOf("room_3")] = 1.0;
+  g.update(only_room3);
+  EXPECT_EQ(g.mostLikely(), db.indexOf("room_3"));
+}
+
+TEST(BeliefFilter, BadInputIsRefused)
+{
+  const LocaleDatabase db = corridorDatabase();
+  BeliefFilter f(db);
+  EXPECT_THROW(f.update({ 1.0, 2.0 }), std::invalid_argument);
+  EXPECT_THROW(f.update(std::vector<double>(8, 0.0)), std::invalid_argument);
+  std::vector<double> nan(8, 1.0);
+  nan[3] = std::nan("");
+  EXPECT_THROW(f.update(nan), std::invalid_argument);
+  EXPECT_THROW(f.predict(std::nan(""), 0.0), std::invalid_argument);
+  MotionModel bad;
+  bad.sigma_m = 0.0;
+  EXPECT_THROW(BeliefFilter(db, bad), std::invalid_argument);
+  const LocaleDatabase empty;
+  EXPECT_THROW(BeliefFilter{ empty }, std::invalid_argument);
+}
