@@ -132,7 +132,11 @@ void LocaleDatabase::relate(const std::string& from, const std::string& to, Rela
   const double dx = locales_[b].frame.x - locales_[a].frame.x, dy = locales_[b].frame.y - locales_[a].frame.y;
   r.distance = std::hypot(dx, dy);
   if (kind == RelationKind::kCorridor)
-    r.direction = compassDirection(dx, dy);
+  {  // along the corridor: the displacement projected on the wall, which the door frame's x axis follows
+    const double ax = std::cos(la.frame.yaw), ay = std::sin(la.frame.yaw);
+    const double along = dx * ax + dy * ay;
+    r.direction = compassDirection(along * ax, along * ay);
+  }
   relations_.erase(std::remove_if(relations_.begin(), relations_.end(),
                                   [&](const Relation& o) {
                                     return (o.from == from && o.to == to) || (o.from == to && o.to == from);
@@ -327,7 +331,7 @@ std::string databaseToYaml(const LocaleDatabase& db)
     if (!l.entered_through.empty())
       out << YAML::Key << "entered_through" << YAML::Value << l.entered_through;
     out << YAML::Key << "rejection_distance" << YAML::Value << l.rejection_distance;
-    out << YAML::Key << "patterns" << YAML::Value << YAML::BeginSeq;
+    out << YAML::Key << "patterns" << YAML::Value << (l.patterns.empty() ? YAML::Flow : YAML::Block) << YAML::BeginSeq;
     for (const std::string& p : l.patterns)
       out << p;
     out << YAML::EndSeq << YAML::EndMap;

@@ -56,7 +56,9 @@ struct Relation
 {
   std::string from, to;
   RelationKind kind = RelationKind::kCorridor;
-  std::string direction;  ///< corridor: east, north, west or south (from the frames); else empty
+  /// corridor: where `to` lies along the corridor from `from` (east, north, west or south): the
+  /// displacement between the frames projected on `from`'s x axis, which runs along the wall; else empty
+  std::string direction;
   double distance = 0.0;  ///< m between the frames' origins
 };
 

@@ -1,0 +1,143 @@
+// Builds a locale database from a simulator world (and, optionally, the dataset that trained it): the
+// thesis's weekend experiment in one step. Locales and frames come from the world; the corridor
+// relations from the exploration tour, which passes the doors in order along the corridor; patterns
+// from the dataset's index.csv.
+#include <algorithm>
+#include <filesystem>
+#include <fstream>
+#include <iostream>
+#include <map>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include "locale_sim/world_io.h"
+#include "locale_topology/locale_database.h"
+
+namespace fs = std::filesystem;
+
+namespace
+{
+int usage()
+{
+  std::cerr << "usage: build_locale_database --world WORLD.yaml --out DATABASE.yaml [--dataset DIR]\n";
+  return 2;
+}
+
+std::vector<std::string> splitCsvLine(const std::string& line)
+{
+  std::vector<std::string> out;
+  std::string cell;
+  bool quoted = false;
+  for (char c : line)
+  {
+    if (c == '"')
+      quoted = !quoted;
+    else if (c == ',' && !quoted)
+    {
+      out.push_back(cell);
+      cell.clear();
+    }
+    else
+      cell += c;
+  }
+  out.push_back(cell);
+  return out;
+}
+
+/// locale id -> its map sets, relative to the database's directory.
+std::map<std::string, std::vector<std::string>> datasetPatterns(const fs::path& dataset, const fs::path& out_dir)
+{
+  std::ifstream in(dataset / "index.csv");
+  if (!in)
+    throw std::runtime_error("no dataset index at " + (dataset / "index.csv").string());
+  std::string line;
+  std::getline(in, line);
+  const auto header = splitCsvLine(line);
+  const auto column = [&](const std::string& name) {
+    const auto it = std::find(header.begin(), header.end(), name);
+    if (it == header.end())
+      throw std::runtime_error((dataset / "index.csv").string() + " lacks the column " + name);
+    return static_cast<size_t>(it - header.begin());
+  };
+  const size_t id_col = column("locale_id"), map_col = column("map_name");
+  std::map<std::string, std::vector<std::string>> out;
+  for (int number = 2; std::getline(in, line); ++number)
+  {
+    const auto cells = splitCsvLine(line);
+    if (cells.size() <= std::max(id_col, map_col))
+    {
+      std::cerr << "build_locale_database: index.csv line " << number << " is short: skipped\n";
+      continue;
+    }
+    out[cells[id_col]].push_back(fs::relative(fs::absolute(dataset / cells[map_col]), out_dir).string());
+  }
+  return out;
+}
+}  // namespace
+
+int main(int argc, char** argv)
+{
+  std::string world_path, out_path, dataset;
+  for (int i = 1; i < argc; ++i)
+  {
+    const std::string a = argv[i];
+    if (i + 1 >= argc)
+      return usage();
+    if (a == "--world")
+      world_path = argv[++i];
+    else if (a == "--out")
+      out_path = argv[++i];
+    else if (a == "--dataset")
+      dataset = argv[++i];
+    else
+      return usage();
+  }
+  if (world_path.empty() || out_path.empty())
+    return usage();
+  try
+  {
+    const locale_sim::World world = locale_sim::loadWorld(world_path);
+    const fs::path out_dir = fs::absolute(fs::path(out_path)).parent_path();
+    const auto patterns = dataset.empty() ? std::map<std::string, std::vector<std::string>>()
+                                          : datasetPatterns(fs::path(dataset), out_dir);
+    locale_topology::LocaleDatabase db;
+    db.name = world.name;
+    std::vector<const locale_sim::Locale*> doors;
+    for (const auto& l : world.locales())
+      if (l.type == locale_sim::LocaleType::kDoor)
+        doors.push_back(&l);
+    std::sort(doors.begin(), doors.end(), [](auto* a, auto* b) { return a->frame.x < b->frame.x; });
+    auto add = [&](const locale_sim::Locale& l, const std::string& entered_through) {
+      locale_topology::Locale t;
+      t.id = l.id;
+      t.name = l.name;
+      t.type = l.type == locale_sim::LocaleType::kDoor ? locale_topology::LocaleType::kDoor
+                                                       : locale_topology::LocaleType::kRoom;
+      t.frame = locale_topology::Pose2D{ l.frame.x, l.frame.y, l.frame.theta };
+      t.entered_through = entered_through;
+      const auto it = patterns.find(l.id);
+      if (it != patterns.end())
+        t.patterns = it->second;
+      db.addLocale(t);
+    };
+    for (size_t k = 0; k < doors.size(); ++k)  // the tour along the corridor, west to east
+    {
+      add(*doors[k], "");
+      if (k > 0)
+        db.relate(doors[k - 1]->id, doors[k]->id, locale_topology::RelationKind::kCorridor);
+    }
+    for (const auto& l : world.locales())
+      if (l.type == locale_sim::LocaleType::kRoom)
+        add(l, "door_" + l.doorway);
+    locale_topology::saveDatabase(db, out_path);
+    std::cout << "build_locale_database: " << db.locales().size() << " locales, " << db.relations().size()
+              << " relations -> " << out_path << "\n";
+  }
+  catch (const std::exception& e)
+  {
+    std::cerr << "build_locale_database: " << e.what() << "\n";
+    return 1;
+  }
+  return 0;
+}
