@@ -17,6 +17,7 @@
   <test_depend>locale_sim</test_depend>
   <test_depend>locale_sim_ros</test_depend>
   <test_depend>locale_manager</test_depend>
+  <test_depend>locale_localization</test_depend>
   <test_depend>tf2_ros</test_depend>
   <test_depend>python3-yaml</test_depend>
   <test_depend>python3-pil</test_depend>

@@ -1,0 +1,37 @@
+cmake_minimum_required(VERSION 3.16)
+project(locale_localization)
+
+set(CATKIN_DEPS roscpp tf2 tf2_ros geometry_msgs nav_msgs sensor_msgs std_srvs visualization_msgs locale_msgs
+    locale_core locale_features locale_topology locale_manager)
+find_package(catkin REQUIRED COMPONENTS ${CATKIN_DEPS})
+find_package(OpenCV 4 REQUIRED COMPONENTS core imgproc)
+
+catkin_package(INCLUDE_DIRS include LIBRARIES locale_recogniser CATKIN_DEPENDS ${CATKIN_DEPS})
+
+set(CMAKE_CXX_STANDARD 17)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+if(NOT CMAKE_BUILD_TYPE)
+  set(CMAKE_BUILD_TYPE Release)
+endif()
+add_compile_options(-Wall -Wextra)
+
+# The recogniser is ROS-free: it links the cores only.
+add_library(locale_recogniser src/recogniser.cpp)
+target_include_directories(locale_recogniser PUBLIC include ${catkin_INCLUDE_DIRS})
+target_link_libraries(locale_recogniser PUBLIC ${locale_features_LIBRARIES} ${locale_topology_LIBRARIES}
+                      ${locale_core_LIBRARIES} ${OpenCV_LIBS})
+
+add_executable(locale_localizer src/locale_localizer_node.cpp)
+target_link_libraries(locale_localizer locale_recogniser ${catkin_LIBRARIES} ${OpenCV_LIBS})
+add_dependencies(locale_localizer ${catkin_EXPORTED_TARGETS})
+
+install(TARGETS locale_recogniser locale_localizer
+  ARCHIVE DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
+  LIBRARY DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
+  RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
+install(DIRECTORY include/${PROJECT_NAME}/ DESTINATION ${CATKIN_PACKAGE_INCLUDE_DESTINATION})
+
+if(CATKIN_ENABLE_TESTING)
+  catkin_add_gtest(locale_localization_tests test/test_recogniser.cpp)
+  target_link_libraries(locale_localization_tests locale_recogniser ${GTEST_MAIN_LIBRARIES})
+endif()

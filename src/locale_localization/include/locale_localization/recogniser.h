@@ -1,0 +1,65 @@
+/**
+ * @file recogniser.h
+ * @brief Locale recognition from a map set (ROS-free): the lab's best pipeline, aligned map matching with
+ * a nearest-neighbour rule, turned into per-locale likelihoods for the belief filter, with rejection of
+ * locales never seen in training.
+ */
+#pragma once
+
+#include <map>
+#include <string>
+#include <vector>
+
+#include "locale_core/himm_grid.h"
+#include "locale_features/map_matching.h"
+#include "locale_topology/locale_database.h"
+
+namespace locale_localization
+{
+struct RecogniserOptions
+{
+  locale_features::MatchOptions match;  ///< sonar aligns, vision compared (the lab's aligned_1nn)
+  /// Likelihood exp(-(d - d_nearest) / temperature) of a locale whose nearest pattern is at match distance d.
+  double temperature = 0.05;
+  /// Likelihood of a locale of the other type than the hint (a door map is rarely a room).
+  double other_type_likelihood = 1e-3;
+  /// Rejection: when a locale has no learned rejection distance, this quantile of the training patterns'
+  /// distances to their nearest same-locale pattern is the threshold (the lab's rule).
+  double rejection_quantile = 0.95;
+};
+
+struct Recognition
+{
+  std::vector<double> distance;    ///< per locale (database order): to its nearest pattern; +inf without patterns
+  std::vector<double> likelihood;  ///< per locale; uniform when unknown
+  int nearest = -1;                ///< the locale of the nearest pattern
+  bool unknown = false;            ///< the nearest pattern is farther than the rejection distance
+  double threshold = 0.0;          ///< the rejection distance used
+};
+
+class LocaleRecogniser
+{
+public:
+  /**
+   * @brief Loads and prepares every locale's training map sets (paths relative to `base_directory`).
+   * @throws std::runtime_error naming a map set that cannot be read; std::invalid_argument for bad options.
+   */
+  LocaleRecogniser(const locale_topology::LocaleDatabase& db, const std::string& base_directory,
+                   const RecogniserOptions& options = RecogniserOptions());
+
+  /// @param type_hint "door", "room", or "" (no hint). @throws std::invalid_argument for another hint.
+  Recognition recognise(const std::map<std::string, locale_core::HimmGrid>& maps, const std::string& type_hint) const;
+
+  int patterns() const { return static_cast<int>(patterns_.size()); }
+  /// The threshold of a locale without a learned rejection distance (0 with fewer than two patterns of a locale).
+  double defaultThreshold() const { return default_threshold_; }
+
+private:
+  locale_topology::LocaleDatabase db_;
+  RecogniserOptions options_;
+  std::vector<locale_features::PreparedMaps> patterns_;
+  std::vector<int> pattern_locale_;
+  double default_threshold_ = 0.0;
+};
+
+}  // namespace locale_localization

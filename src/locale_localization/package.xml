@@ -1,0 +1,29 @@
+<?xml version="1.0"?>
+<package format="2">
+  <name>locale_localization</name>
+  <version>0.1.0</version>
+  <description>
+    Coarse-level localization: the Bayes-weighted locale classifier. A ROS-free recogniser (the lab's best
+    pipeline, aligned map matching, with unknown-locale rejection) and the locale_localizer node, which
+    weights its recognitions by the topological prior and publishes the belief over all locales and the
+    recognised locale's frame under odom.
+  </description>
+  <maintainer email="dev@locale-robotics.example">Locale Robotics developers</maintainer>
+  <license>BSD-3-Clause</license>
+
+  <buildtool_depend>catkin</buildtool_depend>
+  <depend>roscpp</depend>
+  <depend>tf2</depend>
+  <depend>tf2_ros</depend>
+  <depend>geometry_msgs</depend>
+  <depend>nav_msgs</depend>
+  <depend>sensor_msgs</depend>
+  <depend>std_srvs</depend>
+  <depend>visualization_msgs</depend>
+  <depend>locale_msgs</depend>
+  <depend>locale_core</depend>
+  <depend>locale_features</depend>
+  <depend>locale_topology</depend>
+  <depend>locale_manager</depend>
+  <test_depend>gtest</test_depend>
+</package>

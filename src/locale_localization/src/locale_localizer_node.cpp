@@ -1,0 +1,306 @@
+// The Bayes-weighted locale classifier: recognitions (locale_localization::LocaleRecogniser) weighted by
+// the topological prior (locale_topology::BeliefFilter). Converts messages and calls the core; publishes
+// the belief and the recognised locale's frame under odom. It never publishes map -> odom (REP-105).
+#include <geometry_msgs/TransformStamped.h>
+#include <nav_msgs/OccupancyGrid.h>
+#include <ros/ros.h>
+#include <sensor_msgs/Image.h>
+#include <std_srvs/Trigger.h>
+#include <tf2/LinearMath/Quaternion.h>
+#include <tf2/LinearMath/Transform.h>
+#include <tf2_ros/static_transform_broadcaster.h>
+#include <tf2_ros/transform_listener.h>
+
+#include <cmath>
+#include <memory>
+#include <opencv2/imgproc.hpp>
+
+#include "locale_core/locale_map_io.h"
+#include "locale_core/occupancy_values.h"
+#include "locale_localization/recogniser.h"
+#include "locale_manager/conversions.h"
+#include "locale_msgs/LocaleBelief.h"
+#include "locale_msgs/RecogniseLocale.h"
+#include "locale_topology/belief_filter.h"
+
+namespace
+{
+std::string directoryOf(const std::string& path)
+{
+  const size_t slash = path.find_last_of('/');
+  return slash == std::string::npos ? "." : path.substr(0, slash);
+}
+
+/// A mapper grid back to certainty values (the exact inverse of the mapper's CV -> occupancy map).
+locale_core::HimmGrid toGrid(const nav_msgs::OccupancyGrid& msg)
+{
+  locale_core::GridGeometry g;
+  g.width = static_cast<int>(msg.info.width);
+  g.height = static_cast<int>(msg.info.height);
+  g.resolution = msg.info.resolution;
+  g.origin_x = msg.info.origin.position.x;
+  g.origin_y = msg.info.origin.position.y;
+  locale_core::HimmGrid grid(g);
+  if (msg.data.size() != static_cast<size_t>(g.width) * g.height)
+    throw std::invalid_argument("an occupancy grid of " + std::to_string(msg.data.size()) + " cells for " +
+                                std::to_string(g.width) + " x " + std::to_string(g.height));
+  std::vector<uint8_t> cells(msg.data.size());
+  for (size_t i = 0; i < cells.size(); ++i)
+    cells[i] = locale_core::certaintyFromOccupancy(msg.data[i]);
+  grid.assign(cells);
+  return grid;
+}
+
+class LocaleLocalizer
+{
+public:
+  explicit LocaleLocalizer(ros::NodeHandle& nh, ros::NodeHandle& pnh) : tf_listener_(tf_buffer_)
+  {
+    if (!pnh.getParam("database", database_path_) || database_path_.empty())
+      throw std::invalid_argument("parameter ~database (the locale database file) is required");
+    pnh.param<std::string>("frame_id", frame_id_, "map");
+    pnh.param<std::string>("odom_frame", odom_frame_, "odom");
+    pnh.param<std::string>("base_frame", base_frame_, "base_link");
+    pnh.param<std::string>("locale_frame", locale_frame_, "locale");
+    pnh.param<std::string>("mapper", mapper_, "himm_mapper");
+    pnh.param("sensors", sensors_, std::vector<std::string>{ "sonar", "vision" });
+    locale_localization::RecogniserOptions options;
+    pnh.param("temperature", options.temperature, options.temperature);
+    pnh.param("rejection_quantile", options.rejection_quantile, options.rejection_quantile);
+    locale_topology::MotionModel motion;
+    pnh.param("sigma_m", motion.sigma_m, motion.sigma_m);
+    pnh.param("adjacency_share", motion.adjacency_share, motion.adjacency_share);
+    pnh.param("uniform_floor", motion.uniform_floor, motion.uniform_floor);
+    options.match.sensors = sensors_;
+    if (sensors_.empty())
+      throw std::invalid_argument("parameter ~sensors must name at least one map (the first aligns)");
+    options.match.align_sensor = sensors_.front();
+
+    db_ = locale_topology::loadDatabase(database_path_);  // a bad file stops the node at start, by name
+    ROS_INFO("locale_localizer: loading the training map sets of %zu locales ...", db_.locales().size());
+    recogniser_ = std::make_unique<locale_localization::LocaleRecogniser>(db_, directoryOf(database_path_), options);
+    filter_ = std::make_unique<locale_topology::BeliefFilter>(db_, motion);
+    ROS_INFO("locale_localizer: %d training map sets, rejection distance %.3f", recogniser_->patterns(),
+             recogniser_->defaultThreshold());
+
+    for (const std::string& sensor : sensors_)
+    {
+      const std::string topic = mapper_ + "/" + sensor + "/grid";
+      grid_subs_.push_back(nh.subscribe<nav_msgs::OccupancyGrid>(
+          topic, 1, [this, sensor, topic](const nav_msgs::OccupancyGrid::ConstPtr& msg) {
+            try
+            {
+              live_[sensor] = toGrid(*msg);
+            }
+            catch (const std::exception& e)
+            {
+              ROS_WARN_THROTTLE(5.0, "locale_localizer: %s: %s; ignored", topic.c_str(), e.what());
+            }
+          }));
+    }
+    belief_pub_ = pnh.advertise<locale_msgs::LocaleBelief>("belief", 1, true);
+    markers_pub_ = pnh.advertise<visualization_msgs::MarkerArray>("belief_markers", 1, true);
+    image_pub_ = pnh.advertise<sensor_msgs::Image>("belief_image", 1, true);
+    services_.push_back(pnh.advertiseService("recognise", &LocaleLocalizer::recognise, this));
+    services_.push_back(pnh.advertiseService("reset_belief", &LocaleLocalizer::resetBelief, this));
+    publish("reset", false);
+  }
+
+private:
+  bool robotPose(double* x, double* y, std::string* problem)
+  {
+    try
+    {
+      const auto t = tf_buffer_.lookupTransform(frame_id_, base_frame_, ros::Time(0), ros::Duration(0.5));
+      *x = t.transform.translation.x;
+      *y = t.transform.translation.y;
+      return true;
+    }
+    catch (const tf2::TransformException& e)
+    {
+      *problem = "no transform " + frame_id_ + " -> " + base_frame_ + " (" + e.what() + "): no motion prediction";
+      return false;
+    }
+  }
+
+  bool recognise(locale_msgs::RecogniseLocale::Request& req, locale_msgs::RecogniseLocale::Response& res)
+  {
+    std::map<std::string, locale_core::HimmGrid> maps;
+    try
+    {
+      if (!req.map_set.empty())
+      {
+        for (auto& g : locale_core::loadLocaleMaps(directoryOf(req.map_set), req.map_set.substr(
+                                                                                 req.map_set.find_last_of('/') + 1)))
+          maps.emplace(g.sensor, std::move(g.grid));
+      }
+      else
+      {
+        for (const std::string& sensor : sensors_)
+          if (live_.count(sensor))
+            maps.emplace(sensor, live_.at(sensor));
+        if (!maps.count(sensors_.front()))
+          throw std::runtime_error("no " + sensors_.front() + " grid received on " + mapper_ + "/" +
+                                   sensors_.front() + "/grid yet");
+      }
+      std::string problem;
+      double x = 0.0, y = 0.0;
+      if (robotPose(&x, &y, &problem))
+      {
+        if (have_last_pose_)
+          filter_->predict(x - last_x_, y - last_y_);
+        last_x_ = x;
+        last_y_ = y;
+        have_last_pose_ = true;
+      }
+      else
+        ROS_WARN("locale_localizer: %s", problem.c_str());
+      const auto r = recogniser_->recognise(maps, req.type_hint);
+      filter_->update(r.likelihood);
+      res.success = true;
+      res.message = problem;
+      res.nearest = r.nearest >= 0 ? db_.locales()[r.nearest].id : "";
+      res.nearest_distance = r.nearest >= 0 ? r.distance[r.nearest] : 0.0;
+      res.belief = publish("recognition", r.unknown);
+    }
+    catch (const std::exception& e)
+    {
+      res.success = false;
+      res.message = e.what();
+      ROS_WARN("locale_localizer: recognition failed: %s", e.what());
+    }
+    return true;
+  }
+
+  bool resetBelief(std_srvs::Trigger::Request&, std_srvs::Trigger::Response& res)
+  {
+    filter_->reset();
+    have_last_pose_ = false;
+    publish("reset", false);
+    res.success = true;
+    res.message = "every locale equally likely";
+    return true;
+  }
+
+  locale_msgs::LocaleBelief publish(const std::string& source, bool unknown)
+  {
+    locale_msgs::LocaleBelief b;
+    b.header.stamp = ros::Time::now();
+    b.header.frame_id = frame_id_;
+    b.source = source;
+    b.unknown = unknown;
+    for (const auto& l : db_.locales())
+      b.locale_ids.push_back(l.id);
+    b.probabilities = filter_->belief();
+    const int best = filter_->mostLikely();
+    b.most_likely = unknown ? "unknown" : db_.locales()[best].id;
+    b.most_likely_probability = filter_->belief()[best];
+    belief_pub_.publish(b);
+    markers_pub_.publish(locale_manager::toMarkers(db_, frame_id_, filter_->belief()));
+    image_pub_.publish(barChart(b));
+    if (source == "recognition" && !unknown)
+      broadcastLocaleFrame(db_.locales()[best]);
+    return b;
+  }
+
+  /// The recognised locale's frame under odom: odom <- frame_id (tf) composed with frame_id <- locale.
+  void broadcastLocaleFrame(const locale_topology::Locale& l)
+  {
+    tf2::Transform building_to_locale(tf2::Quaternion(tf2::Vector3(0, 0, 1), l.frame.yaw),
+                                      tf2::Vector3(l.frame.x, l.frame.y, 0.0));
+    tf2::Transform odom_to_building = tf2::Transform::getIdentity();
+    if (frame_id_ != odom_frame_)
+    {
+      try
+      {
+        const auto t = tf_buffer_.lookupTransform(odom_frame_, frame_id_, ros::Time(0), ros::Duration(0.5));
+        odom_to_building.setOrigin(tf2::Vector3(t.transform.translation.x, t.transform.translation.y,
+                                                t.transform.translation.z));
+        odom_to_building.setRotation(tf2::Quaternion(t.transform.rotation.x, t.transform.rotation.y,
+                                                     t.transform.rotation.z, t.transform.rotation.w));
+      }
+      catch (const tf2::TransformException& e)
+      {
+        ROS_WARN("locale_localizer: no transform %s -> %s (%s): the locale frame is not broadcast",
+                 odom_frame_.c_str(), frame_id_.c_str(), e.what());
+        return;
+      }
+    }
+    const tf2::Transform odom_to_locale = odom_to_building * building_to_locale;
+    geometry_msgs::TransformStamped t;
+    t.header.stamp = ros::Time::now();
+    t.header.frame_id = odom_frame_;
+    t.child_frame_id = locale_frame_;
+    t.transform.translation.x = odom_to_locale.getOrigin().x();
+    t.transform.translation.y = odom_to_locale.getOrigin().y();
+    t.transform.translation.z = odom_to_locale.getOrigin().z();
+    const tf2::Quaternion q = odom_to_locale.getRotation();
+    t.transform.rotation.x = q.x();
+    t.transform.rotation.y = q.y();
+    t.transform.rotation.z = q.z();
+    t.transform.rotation.w = q.w();
+    static_broadcaster_.sendTransform(t);
+  }
+
+  /// The belief as a bar chart: one bar per locale, doors blue, rooms green, the most likely brighter.
+  sensor_msgs::Image barChart(const locale_msgs::LocaleBelief& b) const
+  {
+    const int n = static_cast<int>(b.probabilities.size()), bar = 28, height = 220, base = 190;
+    cv::Mat img(height, std::max(1, n) * bar + 20, CV_8UC3, cv::Scalar(30, 30, 30));
+    for (int i = 0; i < n; ++i)
+    {
+      const bool door = db_.locales()[i].type == locale_topology::LocaleType::kDoor;
+      const int top = base - static_cast<int>(std::lround(170.0 * b.probabilities[i]));
+      const cv::Scalar colour = door ? cv::Scalar(230, 120, 40) : cv::Scalar(60, 200, 60);  // BGR
+      cv::rectangle(img, cv::Point(10 + i * bar + 3, top), cv::Point(10 + (i + 1) * bar - 3, base), colour, cv::FILLED);
+      std::string label = db_.locales()[i].id;
+      label = label.substr(label.find('_') + 1);
+      cv::putText(img, label.substr(0, 5), cv::Point(10 + i * bar + 1, base + 14), cv::FONT_HERSHEY_PLAIN, 0.7,
+                  cv::Scalar(220, 220, 220));
+    }
+    cv::putText(img, "belief: " + b.most_likely, cv::Point(12, 16), cv::FONT_HERSHEY_PLAIN, 1.0,
+                cv::Scalar(255, 255, 255));
+    sensor_msgs::Image msg;
+    msg.header = b.header;
+    msg.height = img.rows;
+    msg.width = img.cols;
+    msg.encoding = "bgr8";
+    msg.step = static_cast<uint32_t>(img.step);
+    msg.data.assign(img.data, img.data + img.total() * img.elemSize());
+    return msg;
+  }
+
+  std::string database_path_, frame_id_, odom_frame_, base_frame_, locale_frame_, mapper_;
+  std::vector<std::string> sensors_;
+  locale_topology::LocaleDatabase db_;
+  std::unique_ptr<locale_localization::LocaleRecogniser> recogniser_;
+  std::unique_ptr<locale_topology::BeliefFilter> filter_;
+  std::map<std::string, locale_core::HimmGrid> live_;
+  bool have_last_pose_ = false;
+  double last_x_ = 0.0, last_y_ = 0.0;
+  tf2_ros::Buffer tf_buffer_;
+  tf2_ros::TransformListener tf_listener_;
+  tf2_ros::StaticTransformBroadcaster static_broadcaster_;
+  std::vector<ros::Subscriber> grid_subs_;
+  ros::Publisher belief_pub_, markers_pub_, image_pub_;
+  std::vector<ros::ServiceServer> services_;
+};
+}  // namespace
+
+int main(int argc, char** argv)
+{
+  ros::init(argc, argv, "locale_localizer");
+  ros::NodeHandle nh, pnh("~");
+  std::unique_ptr<LocaleLocalizer> node;
+  try
+  {
+    node = std::make_unique<LocaleLocalizer>(nh, pnh);
+  }
+  catch (const std::exception& e)
+  {
+    ROS_FATAL("locale_localizer: %s", e.what());
+    return 1;
+  }
+  ros::spin();
+  return 0;
+}

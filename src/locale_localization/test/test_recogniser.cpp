@@ -1,0 +1,118 @@
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <filesystem>
+#include <unistd.h>
+
+#include "locale_core/locale_map_io.h"
+#include "locale_localization/recogniser.h"
+
+using namespace locale_localization;
+namespace fs = std::filesystem;
+
+namespace
+{
+/// A w x h rectangle of walls (certainty 12) with its lower-left corner at (x0, y0) cells, and one vision
+/// edge post on its top wall at `post` cells from the left.
+std::map<std::string, locale_core::HimmGrid> box(int x0, int y0, int w, int h, int post)
+{
+  locale_core::HimmGrid sonar, vision;
+  for (int x = x0; x <= x0 + w; ++x)
+  {
+    sonar.set({ x, y0 }, 12);
+    sonar.set({ x, y0 + h }, 12);
+  }
+  for (int y = y0; y <= y0 + h; ++y)
+  {
+    sonar.set({ x0, y }, 12);
+    sonar.set({ x0 + w, y }, 12);
+  }
+  for (int y = y0 + h - 4; y <= y0 + h; ++y)
+    vision.set({ x0 + post, y }, 6);
+  return { { "sonar", sonar }, { "vision", vision } };
+}
+
+struct Fixture
+{
+  std::string dir = "/tmp/locale_recogniser_test_" + std::to_string(::getpid());
+  locale_topology::LocaleDatabase db;
+
+  Fixture()
+  {
+    fs::create_directories(dir);
+    using locale_topology::Locale;
+    using locale_topology::LocaleType;
+    struct Spec
+    {
+      const char* id;
+      LocaleType type;
+      int w, h, post;
+    };
+    for (const Spec& s : { Spec{ "door_a", LocaleType::kDoor, 40, 25, 8 }, Spec{ "door_b", LocaleType::kDoor, 22, 30, 15 },
+                           Spec{ "room_a", LocaleType::kRoom, 30, 30, 5 } })
+    {
+      Locale l;
+      l.id = s.id;
+      l.type = s.type;
+      for (int run = 0; run < 3; ++run)  // three visits, each a little off
+      {
+        const std::string name = std::string(s.id) + "_run" + std::to_string(run);
+        std::vector<locale_core::SensorGrid> grids;
+        for (auto& [sensor, grid] : box(30 + run, 35 - run, s.w, s.h, s.post))
+          grids.push_back({ sensor, grid });
+        locale_core::saveLocaleMaps(dir, name, grids);
+        l.patterns.push_back(name);
+      }
+      db.addLocale(l);
+    }
+  }
+  ~Fixture() { fs::remove_all(dir); }
+};
+}  // namespace
+
+TEST(LocaleRecogniser, RecognisesAKnownLocaleAndRejectsAnUnknownOne)
+{
+  const Fixture f;
+  const LocaleRecogniser recogniser(f.db, f.dir);
+  EXPECT_EQ(recogniser.patterns(), 9);
+  EXPECT_GT(recogniser.defaultThreshold(), 0.0);
+
+  const Recognition a = recogniser.recognise(box(33, 31, 40, 25, 8), "");  // a fourth visit of door_a
+  EXPECT_EQ(a.nearest, f.db.indexOf("door_a"));
+  EXPECT_FALSE(a.unknown);
+  EXPECT_DOUBLE_EQ(a.likelihood[a.nearest], 1.0);
+  EXPECT_LT(a.likelihood[f.db.indexOf("door_b")], 0.5);
+
+  // Only doors compete with the hint "door"; the room gets the small other-type likelihood.
+  const Recognition as_door = recogniser.recognise(box(33, 31, 40, 25, 8), "door");
+  EXPECT_EQ(as_door.nearest, f.db.indexOf("door_a"));
+  EXPECT_LT(as_door.likelihood[f.db.indexOf("room_a")], 0.01);
+  // With the hint "room", only the room competes, and door_a's map is far from it: unknown.
+  const Recognition as_room = recogniser.recognise(box(33, 31, 40, 25, 8), "room");
+  EXPECT_EQ(as_room.nearest, f.db.indexOf("room_a"));
+  EXPECT_TRUE(as_room.unknown);
+
+  // A shape never seen: unknown, and no information in the likelihood.
+  const Recognition unknown = recogniser.recognise(box(20, 45, 60, 12, 50), "");
+  EXPECT_TRUE(unknown.unknown);
+  for (double l : unknown.likelihood)
+    EXPECT_DOUBLE_EQ(l, 1.0);
+
+  EXPECT_THROW(recogniser.recognise(box(33, 31, 40, 25, 8), "hall"), std::invalid_argument);
+}
+
+TEST(LocaleRecogniser, AMissingPatternIsNamed)
+{
+  Fixture f;
+  f.db.retrainLocale("door_b", { "door_b_run0", "no_such_run" }, 0.0);
+  try
+  {
+    LocaleRecogniser recogniser(f.db, f.dir);
+    FAIL();
+  }
+  catch (const std::runtime_error& e)
+  {
+    EXPECT_NE(std::string(e.what()).find("door_b"), std::string::npos);
+    EXPECT_NE(std::string(e.what()).find("no_such_run"), std::string::npos);
+  }
+}

@@ -1,0 +1,163 @@
+#!/usr/bin/python3
+"""rostest: the locale localizer trained on 3 simulated runs per locale (build_dataset, seed 5) recognises
+runs it never saw (seed 9); the belief follows the robot's motion along the corridor, the recognised
+locale's frame appears under odom, a map set of nowhere is unknown, a kidnapped robot is found again
+within two recognitions, and bad requests are refused by name."""
+
+import os
+import shutil
+import subprocess
+import tempfile
+import threading
+import time
+import unittest
+
+import roslib.packages
+import rospy
+import rostest
+import tf2_ros
+import yaml
+from geometry_msgs.msg import TransformStamped
+from locale_msgs.msg import LocaleBelief
+from locale_msgs.srv import RecogniseLocale
+from std_srvs.srv import Trigger
+
+NODE = "/locale_localizer"
+
+
+def tool(package, name):
+    return roslib.packages.find_node(package, name)[0]
+
+
+def static(parent, child, x, y, yaw=0.0):
+    import math
+    t = TransformStamped()
+    t.header.stamp = rospy.Time.now()
+    t.header.frame_id, t.child_frame_id = parent, child
+    t.transform.translation.x, t.transform.translation.y = x, y
+    t.transform.rotation.z, t.transform.rotation.w = math.sin(yaw / 2), math.cos(yaw / 2)
+    return t
+
+
+class LocalizerRecognition(unittest.TestCase):
+    @classmethod
+    def setUpClass(cls):
+        rospy.init_node("localizer_recognition_check")
+        cls.tmp = tempfile.mkdtemp(prefix="localizer_test_")
+        world, robot = rospy.get_param("~world"), rospy.get_param("~robot")
+        train, test = os.path.join(cls.tmp, "train"), os.path.join(cls.tmp, "test")
+        for out, runs, seed in ((train, 3, 5), (test, 1, 9)):
+            subprocess.run([tool("locale_sim", "build_dataset"), "--world", world, "--robot", robot, "--runs",
+                            str(runs), "--seed", str(seed), "--jobs", "2", "--out", out], check=True,
+                           capture_output=True, timeout=300)
+        cls.database = os.path.join(cls.tmp, "db.yaml")
+        subprocess.run([tool("locale_manager", "build_locale_database"), "--world", world, "--dataset", train,
+                        "--out", cls.database], check=True, capture_output=True, timeout=60)
+        with open(cls.database) as f:
+            cls.locales = {l["id"]: l for l in yaml.safe_load(f)["locales"]}
+        cls.test_sets = os.path.join(test, "%s/%s_run00")
+        # The robot: world -> odom (the odometry's origin, 1 m east of the world's) -> base_link.
+        cls.tf = tf2_ros.StaticTransformBroadcaster()
+        cls.odom = static("world", "odom", 1.0, 0.0)
+        cls.place(1.85, 1.2)
+        rospy.set_param(NODE + "/database", cls.database)
+        rospy.set_param(NODE + "/frame_id", "world")
+        cls.node = subprocess.Popen([tool("locale_localization", "locale_localizer"), "__name:=locale_localizer"],
+                                    stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True)
+        rospy.wait_for_service(NODE + "/recognise", timeout=120.0)
+        cls.recognise = rospy.ServiceProxy(NODE + "/recognise", RecogniseLocale)
+        cls.reset = rospy.ServiceProxy(NODE + "/reset_belief", Trigger)
+        cls.buffer = tf2_ros.Buffer()
+        cls.listener = tf2_ros.TransformListener(cls.buffer)
+        cls.beliefs = []
+        cls.lock = threading.Lock()
+        rospy.Subscriber(NODE + "/belief", LocaleBelief, cls.on_belief)
+
+    @classmethod
+    def tearDownClass(cls):
+        cls.node.terminate()
+        cls.node.communicate(timeout=10)
+        shutil.rmtree(cls.tmp, ignore_errors=True)
+
+    @classmethod
+    def on_belief(cls, msg):
+        with cls.lock:
+            cls.beliefs.append(msg)
+
+    @classmethod
+    def place(cls, x, y):
+        """The robot at (x, y) of the world: odom -> base_link, since world -> odom is 1 m east."""
+        cls.tf.sendTransform([cls.odom, static("odom", "base_link", x - 1.0, y)])
+        time.sleep(0.3)
+
+    def at_door(self, door_id):
+        frame = self.locales[door_id]["frame"]
+        self.place(frame[0], frame[1] - 1.2 if frame[2] == 0 else frame[1] + 1.2)
+
+    def ask(self, locale_id, hint):
+        return self.recognise(type_hint=hint, map_set=self.test_sets % (locale_id, locale_id))
+
+    def test_1_tour_along_the_corridor(self):
+        self.assertTrue(self.reset().success)
+        doors = [l for l in self.locales if l.startswith("door_")]  # the database's order: west to east
+        nearest_right = belief_right = 0
+        for door in doors:
+            self.at_door(door)
+            r = self.ask(door, "door")
+            self.assertTrue(r.success, r.message)
+            self.assertAlmostEqual(sum(r.belief.probabilities), 1.0, places=6)
+            nearest_right += r.nearest == door
+            belief_right += r.belief.most_likely == door
+        rospy.loginfo("tour: nearest pattern right %d/10, belief right %d/10", nearest_right, belief_right)
+        self.assertGreaterEqual(nearest_right, 8)
+        self.assertGreaterEqual(belief_right, 9, "the motion prior helps, it never hurts much")
+        # The last one recognised is EB 360's door: its frame is under odom, 1 m west of the world's.
+        t = self.buffer.lookup_transform("odom", "locale", rospy.Time(0), rospy.Duration(5.0))
+        frame = self.locales["door_d360"]["frame"]
+        self.assertAlmostEqual(t.transform.translation.x, frame[0] - 1.0, places=3)
+        self.assertAlmostEqual(t.transform.translation.y, frame[1], places=3)
+        with self.lock:
+            self.assertTrue(any(b.source == "recognition" for b in self.beliefs))
+
+    def test_2_room_after_its_door(self):
+        self.assertTrue(self.reset().success)
+        self.at_door("door_d335")
+        self.assertTrue(self.ask("door_d335", "door").success)
+        frame = self.locales["door_d335"]["frame"]
+        self.place(frame[0], frame[1] - 2.0)  # into EB 335, south of the corridor
+        r = self.ask("room_eb335", "room")
+        self.assertTrue(r.success, r.message)
+        self.assertEqual(r.belief.most_likely, "room_eb335", "the door's evidence settles the twin rooms")
+
+    def test_3_unknown_and_kidnapped(self):
+        self.assertTrue(self.reset().success)
+        # A map set of nowhere: the door maps of EB 312 asked as a room: no room is like it.
+        self.at_door("door_d312")
+        r = self.ask("door_d312", "room")
+        self.assertTrue(r.success, r.message)
+        self.assertTrue(r.belief.unknown)
+        self.assertEqual(r.belief.most_likely, "unknown")
+        # Sure of EB 312's door, then carried to EB 350's without the odometry noticing.
+        for _ in range(2):
+            self.assertEqual(self.ask("door_d312", "door").belief.most_likely, "door_d312")
+        for k in range(1, 4):
+            r = self.ask("door_d350", "door")
+            if r.belief.most_likely == "door_d350":
+                break
+        self.assertEqual(r.belief.most_likely, "door_d350")
+        self.assertLessEqual(k, 2, "recovered within two recognitions")
+
+    def test_4_bad_requests(self):
+        r = self.recognise(type_hint="door", map_set=os.path.join(self.tmp, "nowhere/none_run00"))
+        self.assertFalse(r.success)
+        self.assertIn("none_run00", r.message)
+        r = self.recognise(type_hint="hall", map_set=self.test_sets % ("door_d312", "door_d312"))
+        self.assertFalse(r.success)
+        self.assertIn("hall", r.message)
+        r = self.recognise(type_hint="door", map_set="")
+        self.assertFalse(r.success, "no live grids: no mapper is running")
+        self.assertIn("grid", r.message)
+
+
+if __name__ == "__main__":
+    rostest.rosrun("locale_integration_tests", "localizer_recognition", LocalizerRecognition)
