@@ -10,7 +10,7 @@ CMAKE_ARGS := -DCMAKE_BUILD_TYPE=Release -DPYTHON_EXECUTABLE=/usr/bin/python3
 # devel/setup.bash is not `set -u` safe; source it in a plain shell.
 IN_WS     := cd $(WS) && source devel/setup.bash &&
 
-.PHONY: all deps build tests test demo demo-mapping dataset features report bench clean
+.PHONY: all deps build tests test demo demo-mapping dataset features locales report bench clean
 
 all: build
 
@@ -62,6 +62,11 @@ dataset: build
 # The Table 4.1 features of every map set of out/dataset, one CSV row each, labels first.
 features: dataset
 	@$(WS)/devel/lib/locale_features/dataset_features --dataset $(OUT)/dataset --out $(OUT)/features.csv
+
+# The default world's locale database trained on the dataset (for launch/localization_sim.launch).
+locales: dataset
+	@$(WS)/devel/lib/locale_manager/build_locale_database --world $(WORLD) --dataset $(OUT)/dataset \
+	  --out $(OUT)/eb_floor3.locales.yaml
 
 # The classification lab on a dataset directory with index.csv (default: the one `make dataset` builds):
 # out/report.md, out/results.json, out/fig_*.png. The world pairs each door with its room.

@@ -1,0 +1,25 @@
+<launch>
+  <!-- Coarse-level localization on a real robot: the same nodes as localization_sim.launch without the
+       simulator. The robot's driver publishes odom -> base_link, the sensor frames and sensor_msgs/Range
+       topics; remap them here (or in the mapper's config) to the mapper's names. The building frame is
+       whatever frame the database's locale frames were recorded in (default map: another localizer, or a
+       static transform, must provide map -> odom; this stack never publishes it). -->
+  <arg name="database"/>
+  <arg name="building_frame" default="map"/>
+  <arg name="out_dir" default="$(dirname)/../out"/>
+  <arg name="mapper_config" default="$(find locale_mapping)/config/rome_sensors.yaml"/>
+  <arg name="rviz" default="false"/>
+  <!-- The frame the grids are fixed in while a locale is mapped (see locale_mapping's README). -->
+  <arg name="locale_frame" default="odom"/>
+
+  <include file="$(find locale_mapping)/launch/himm_mapper.launch">
+    <arg name="save_directory" value="$(arg out_dir)"/>
+    <arg name="config" value="$(arg mapper_config)"/>
+    <arg name="locale_frame" value="$(arg locale_frame)"/>
+  </include>
+  <include file="$(dirname)/localization_nodes.launch">
+    <arg name="database" value="$(arg database)"/>
+    <arg name="building_frame" value="$(arg building_frame)"/>
+  </include>
+  <node if="$(arg rviz)" pkg="rviz" type="rviz" name="rviz" args="-d $(dirname)/../rviz/localization.rviz"/>
+</launch>
