@@ -77,7 +77,7 @@ report: build
 	@$(IN_WS) $(WS)/devel/lib/locale_lab/locale_lab --dataset $(DATASET) --out $(OUT) --world $(WORLD) \
 	  --bootstrap $(BOOTSTRAP) --seed $(SEED)
 
-bench: build
+bench: locales
 	@mkdir -p $(OUT)
 	@$(IN_WS) bash $(CURDIR)/scripts/run_bench.sh $(OUT)/bench.json
 

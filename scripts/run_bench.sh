@@ -22,6 +22,9 @@ here=$(cd "$(dirname "$0")/.." && pwd)
 "$(libexec locale_features features_bench)" | tee -a "$lines"
 /usr/bin/python3 "$here/scripts/bench_sim_node.py" | tee -a "$lines"
 /usr/bin/python3 "$(libexec locale_lab lab_bench.py)" | tee -a "$lines"
+# Needs the trained database of `make locales` (the Makefile's bench target builds it first).
+"$(libexec locale_localization route_bench)" --database "$here/out/eb_floor3.locales.yaml" --routes 50 |
+  tee -a "$lines"
 
 {
   echo "["

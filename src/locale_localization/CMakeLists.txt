@@ -25,7 +25,11 @@ add_executable(locale_localizer src/locale_localizer_node.cpp)
 target_link_libraries(locale_localizer locale_recogniser ${catkin_LIBRARIES} ${OpenCV_LIBS})
 add_dependencies(locale_localizer ${catkin_EXPORTED_TARGETS})
 
-install(TARGETS locale_recogniser locale_localizer
+# Benchmark (make bench), not a test: recognition along routes with and without the topological priors.
+add_executable(route_bench bench/route_bench.cpp)
+target_link_libraries(route_bench locale_recogniser)
+
+install(TARGETS locale_recogniser locale_localizer route_bench
   ARCHIVE DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
   LIBRARY DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
   RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})

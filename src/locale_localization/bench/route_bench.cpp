@@ -1,0 +1,146 @@
+// Locale recognition along delivery routes, with the topological priors and without them (make bench).
+// A route: a random start door, a random target room; the robot passes the doors between them along the
+// corridor, then enters the room. Each locale on the way is recognised from one of its map sets the
+// recogniser never trained on; odometry between them is the true displacement plus noise. With priors:
+// the belief filter's most likely locale after predict + update; without: the nearest pattern alone.
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <iostream>
+#include <map>
+#include <random>
+#include <string>
+#include <vector>
+
+#include "locale_core/locale_map_io.h"
+#include "locale_localization/recogniser.h"
+#include "locale_topology/belief_filter.h"
+
+namespace
+{
+int usage()
+{
+  std::cerr << "usage: route_bench --database DB.yaml [--routes 50] [--train-runs 7] [--seed 1]\n"
+               "  DB.yaml: a trained database (make locales); map sets of runs >= train-runs are held out\n";
+  return 2;
+}
+
+int runOf(const std::string& pattern)
+{
+  const size_t at = pattern.rfind("_run");
+  return at == std::string::npos ? -1 : std::atoi(pattern.c_str() + at + 4);
+}
+
+std::string directoryOf(const std::string& path)
+{
+  const size_t slash = path.find_last_of('/');
+  return slash == std::string::npos ? "." : path.substr(0, slash);
+}
+}  // namespace
+
+int main(int argc, char** argv)
+{
+  std::string database;
+  int routes = 50, train_runs = 7;
+  unsigned seed = 1;
+  for (int i = 1; i + 1 < argc; i += 2)
+  {
+    const std::string a = argv[i];
+    if (a == "--database")
+      database = argv[i + 1];
+    else if (a == "--routes")
+      routes = std::atoi(argv[i + 1]);
+    else if (a == "--train-runs")
+      train_runs = std::atoi(argv[i + 1]);
+    else if (a == "--seed")
+      seed = static_cast<unsigned>(std::atoi(argv[i + 1]));
+    else
+      return usage();
+  }
+  if (database.empty() || routes < 1 || train_runs < 1)
+    return usage();
+  try
+  {
+    const locale_topology::LocaleDatabase full = locale_topology::loadDatabase(database);
+    locale_topology::LocaleDatabase trained = full;
+    std::vector<std::vector<std::string>> held_out(full.locales().size());
+    for (size_t c = 0; c < full.locales().size(); ++c)
+    {
+      std::vector<std::string> keep;
+      for (const std::string& p : full.locales()[c].patterns)
+        (runOf(p) < train_runs ? keep : held_out[c]).push_back(p);
+      if (held_out[c].empty())
+        throw std::runtime_error("locale '" + full.locales()[c].id + "' has no map set of run >= " +
+                                 std::to_string(train_runs) + " to test on");
+      trained.retrainLocale(full.locales()[c].id, keep, 0.0);
+    }
+    const std::string base = directoryOf(database);
+    const locale_localization::LocaleRecogniser recogniser(trained, base);
+    locale_topology::BeliefFilter filter(trained);
+    const auto& positions = filter.positions();
+
+    std::vector<int> doors, rooms;  // database order: doors along the corridor, as build_locale_database adds them
+    for (size_t c = 0; c < trained.locales().size(); ++c)
+      (trained.locales()[c].type == locale_topology::LocaleType::kDoor ? doors : rooms).push_back(static_cast<int>(c));
+    std::mt19937 rng(seed);
+    std::normal_distribution<double> noise(0.0, 1.0);
+    int with_right = 0, without_right = 0, recognitions = 0, unknown = 0;
+    double seconds = 0.0;
+    for (int route = 0; route < routes; ++route)
+    {
+      const int start = std::uniform_int_distribution<int>(0, static_cast<int>(doors.size()) - 1)(rng);
+      const int target_room = rooms[std::uniform_int_distribution<int>(0, static_cast<int>(rooms.size()) - 1)(rng)];
+      const std::string& target_door = trained.locales()[target_room].entered_through;
+      const int goal = static_cast<int>(std::find_if(doors.begin(), doors.end(), [&](int d) {
+                                          return trained.locales()[d].id == target_door;
+                                        }) - doors.begin());
+      std::vector<int> path;
+      for (int k = start; k != goal; k += goal > start ? 1 : -1)
+        path.push_back(doors[k]);
+      path.push_back(doors[goal]);
+      path.push_back(target_room);
+      filter.reset();  // a start somewhere in the corridor, not known
+      for (size_t step = 0; step < path.size(); ++step)
+      {
+        const int truth = path[step];
+        if (step > 0)
+        {
+          const double dx = positions[truth].first - positions[path[step - 1]].first;
+          const double dy = positions[truth].second - positions[path[step - 1]].second;
+          const double sigma = 0.3 + 0.05 * std::hypot(dx, dy);  // odometry drift per leg
+          filter.predict(dx + sigma * noise(rng), dy + sigma * noise(rng));
+        }
+        const auto& tests = held_out[truth];
+        const std::string pattern = tests[std::uniform_int_distribution<int>(0, static_cast<int>(tests.size()) - 1)(rng)];
+        std::map<std::string, locale_core::HimmGrid> maps;
+        const std::string path_name = base + "/" + pattern;
+        for (auto& g : locale_core::loadLocaleMaps(directoryOf(path_name), path_name.substr(path_name.rfind('/') + 1)))
+          maps.emplace(g.sensor, std::move(g.grid));
+        const auto t0 = std::chrono::steady_clock::now();
+        const auto r = recogniser.recognise(maps, locale_topology::toString(trained.locales()[truth].type));
+        seconds += std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+        filter.update(r.likelihood);
+        ++recognitions;
+        unknown += r.unknown;
+        without_right += !r.unknown && r.nearest == truth;
+        with_right += filter.mostLikely() == truth;
+      }
+    }
+    std::cout << "{\"bench\": \"route_recognition\", \"ours\": " << static_cast<double>(with_right) / recognitions
+              << ", \"peer\": " << static_cast<double>(without_right) / recognitions
+              << ", \"unit\": \"fraction of recognitions right\", \"ratio\": "
+              << (without_right > 0 ? static_cast<double>(with_right) / without_right : 0.0)
+              << ", \"peer_name\": \"the same recognitions without the topological priors (nearest pattern alone)\""
+              << ", \"accuracy_with_priors\": " << static_cast<double>(with_right) / recognitions
+              << ", \"accuracy_without_priors\": " << static_cast<double>(without_right) / recognitions
+              << ", \"routes\": " << routes << ", \"recognitions\": " << recognitions << ", \"unknown\": " << unknown
+              << ", \"train_runs\": " << train_runs << ", \"ms_per_recognition\": " << 1000.0 * seconds / recognitions
+              << "}" << std::endl;
+  }
+  catch (const std::exception& e)
+  {
+    std::cerr << "route_bench: " << e.what() << "\n";
+    return 1;
+  }
+  return 0;
+}
