@@ -28,6 +28,7 @@ add_library(locale_core
   src/reading_checks.cpp
   src/occupancy_values.cpp
   src/atomic_file.cpp
+  src/csv_line.cpp
   src/locale_map_io.cpp
   src/himm_metric_map.cpp
 )

@@ -7,33 +7,9 @@
 #include <vector>
 
 #include "locale_core/atomic_file.h"
+#include "locale_core/csv_line.h"
 #include "locale_core/locale_map_io.h"
 #include "locale_features/features.h"
-
-namespace
-{
-/// Splits one CSV line (fields with commas come quoted, without embedded quotes).
-std::vector<std::string> splitCsv(const std::string& line)
-{
-  std::vector<std::string> fields;
-  std::string field;
-  bool quoted = false;
-  for (char c : line)
-  {
-    if (c == '"')
-      quoted = !quoted;
-    else if (c == ',' && !quoted)
-    {
-      fields.push_back(field);
-      field.clear();
-    }
-    else
-      field += c;
-  }
-  fields.push_back(field);
-  return fields;
-}
-}  // namespace
 
 int main(int argc, char** argv)
 {
@@ -83,7 +59,7 @@ int main(int argc, char** argv)
     std::fprintf(stderr, "dataset_features: %s: missing or empty\n", index_path.c_str());
     return 1;
   }
-  const auto header = splitCsv(header_line);
+  const auto header = locale_core::splitCsvLine(header_line);
   auto column = [&](const std::string& name) {
     for (size_t k = 0; k < header.size(); ++k)
       if (header[k] == name)
@@ -110,7 +86,7 @@ int main(int argc, char** argv)
     {
       if (line.empty())
         continue;
-      const auto f = splitCsv(line);
+      const auto f = locale_core::splitCsvLine(line);
       const std::string map = f.at(c_map);  // <locale id>/<map name>
       const auto slash = map.find('/');
       const auto grids = locale_core::loadLocaleMaps(dataset + "/" + map.substr(0, slash), map.substr(slash + 1));

@@ -11,6 +11,7 @@
 #include <string>
 #include <vector>
 
+#include "locale_core/csv_line.h"
 #include "locale_sim/world_io.h"
 #include "locale_topology/locale_database.h"
 
@@ -24,27 +25,6 @@ int usage()
   return 2;
 }
 
-std::vector<std::string> splitCsvLine(const std::string& line)
-{
-  std::vector<std::string> out;
-  std::string cell;
-  bool quoted = false;
-  for (char c : line)
-  {
-    if (c == '"')
-      quoted = !quoted;
-    else if (c == ',' && !quoted)
-    {
-      out.push_back(cell);
-      cell.clear();
-    }
-    else
-      cell += c;
-  }
-  out.push_back(cell);
-  return out;
-}
-
 /// locale id -> its map sets, relative to the database's directory.
 std::map<std::string, std::vector<std::string>> datasetPatterns(const fs::path& dataset, const fs::path& out_dir)
 {
@@ -53,7 +33,7 @@ std::map<std::string, std::vector<std::string>> datasetPatterns(const fs::path& 
     throw std::runtime_error("no dataset index at " + (dataset / "index.csv").string());
   std::string line;
   std::getline(in, line);
-  const auto header = splitCsvLine(line);
+  const auto header = locale_core::splitCsvLine(line);
   const auto column = [&](const std::string& name) {
     const auto it = std::find(header.begin(), header.end(), name);
     if (it == header.end())
@@ -64,7 +44,7 @@ std::map<std::string, std::vector<std::string>> datasetPatterns(const fs::path& 
   std::map<std::string, std::vector<std::string>> out;
   for (int number = 2; std::getline(in, line); ++number)
   {
-    const auto cells = splitCsvLine(line);
+    const auto cells = locale_core::splitCsvLine(line);
     if (cells.size() <= std::max(id_col, map_col))
     {
       std::cerr << "build_locale_database: index.csv line " << number << " is short: skipped\n";
