@@ -2,7 +2,8 @@
 """rostest: the locale localizer trained on 3 simulated runs per locale (build_dataset, seed 5) recognises
 runs it never saw (seed 9); the belief follows the robot's motion along the corridor, the recognised
 locale's frame appears under odom, a map set of nowhere is unknown, a kidnapped robot is found again
-within two recognitions, and bad requests are refused by name."""
+within two recognitions, bad requests are refused by name, and an edit through the locale manager
+retrains the localizer."""
 
 import os
 import shutil
@@ -19,7 +20,7 @@ import tf2_ros
 import yaml
 from geometry_msgs.msg import TransformStamped
 from locale_msgs.msg import LocaleBelief
-from locale_msgs.srv import RecogniseLocale
+from locale_msgs.srv import EditLocale, RecogniseLocale
 from std_srvs.srv import Trigger
 
 NODE = "/locale_localizer"
@@ -146,6 +147,33 @@ class LocalizerRecognition(unittest.TestCase):
                 break
         self.assertEqual(r.belief.most_likely, "door_d350")
         self.assertLessEqual(k, 2, "recovered within two recognitions")
+
+    def test_5_follows_the_manager(self):
+        # The manager edits the database (saved at once); the localizer retrains on it.
+        rospy.set_param("/locale_manager/database", self.database)
+        rospy.set_param("/locale_manager/frame_id", "world")
+        manager = subprocess.Popen([tool("locale_manager", "locale_manager"), "__name:=locale_manager"],
+                                   stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
+        try:
+            rospy.wait_for_service("/locale_manager/edit_locale", timeout=20.0)
+            edit = rospy.ServiceProxy("/locale_manager/edit_locale", EditLocale)
+            r = edit(EditLocale._request_class(id="room_eb360", action="remove"))
+            self.assertTrue(r.success, r.message)
+            deadline = time.time() + 60.0
+            while time.time() < deadline:
+                with self.lock:
+                    if self.beliefs and len(self.beliefs[-1].locale_ids) == 19:
+                        break
+                time.sleep(0.2)
+            with self.lock:
+                self.assertEqual(len(self.beliefs[-1].locale_ids), 19)
+                self.assertNotIn("room_eb360", self.beliefs[-1].locale_ids)
+            r = self.ask("door_d360", "door")
+            self.assertTrue(r.success, r.message)
+            self.assertEqual(r.belief.most_likely, "door_d360")
+        finally:
+            manager.terminate()
+            manager.communicate(timeout=10)
 
     def test_4_bad_requests(self):
         r = self.recognise(type_hint="door", map_set=os.path.join(self.tmp, "nowhere/none_run00"))

@@ -20,6 +20,7 @@
 #include "locale_localization/recogniser.h"
 #include "locale_manager/conversions.h"
 #include "locale_msgs/LocaleBelief.h"
+#include "locale_msgs/LocaleGraph.h"
 #include "locale_msgs/RecogniseLocale.h"
 #include "locale_topology/belief_filter.h"
 
@@ -76,12 +77,13 @@ public:
       throw std::invalid_argument("parameter ~sensors must name at least one map (the first aligns)");
     options.match.align_sensor = sensors_.front();
 
-    db_ = locale_topology::loadDatabase(database_path_);  // a bad file stops the node at start, by name
-    ROS_INFO("locale_localizer: loading the training map sets of %zu locales ...", db_.locales().size());
-    recogniser_ = std::make_unique<locale_localization::LocaleRecogniser>(db_, directoryOf(database_path_), options);
-    filter_ = std::make_unique<locale_topology::BeliefFilter>(db_, motion);
-    ROS_INFO("locale_localizer: %d training map sets, rejection distance %.3f", recogniser_->patterns(),
-             recogniser_->defaultThreshold());
+    options_ = options;
+    motion_ = motion;
+    train(locale_topology::loadDatabase(database_path_));  // a bad file stops the node at start, by name
+    std::string manager;
+    pnh.param<std::string>("manager", manager, "locale_manager");
+    if (!manager.empty())  // the manager saves every edit: follow it
+      graph_sub_ = nh.subscribe(manager + "/graph", 1, &LocaleLocalizer::onGraph, this);
 
     for (const std::string& sensor : sensors_)
     {
@@ -107,6 +109,39 @@ public:
   }
 
 private:
+  void train(locale_topology::LocaleDatabase db)
+  {
+    ROS_INFO("locale_localizer: loading the training map sets of %zu locales ...", db.locales().size());
+    auto recogniser = std::make_unique<locale_localization::LocaleRecogniser>(db, directoryOf(database_path_),
+                                                                              options_);
+    filter_ = std::make_unique<locale_topology::BeliefFilter>(db, motion_);
+    recogniser_ = std::move(recogniser);
+    db_ = std::move(db);
+    have_last_pose_ = false;
+    ROS_INFO("locale_localizer: %d training map sets, rejection distance %.3f", recogniser_->patterns(),
+             recogniser_->defaultThreshold());
+  }
+
+  /// The manager published a changed database (it has saved it): retrain on the file. On failure the
+  /// database in use is kept.
+  void onGraph(const locale_msgs::LocaleGraph::ConstPtr& graph)
+  {
+    (void)graph;  // its content is the file's: read the file, with its training patterns
+    const std::string signature = locale_topology::databaseToYaml(db_);
+    try
+    {
+      locale_topology::LocaleDatabase db = locale_topology::loadDatabase(database_path_);
+      if (locale_topology::databaseToYaml(db) == signature)
+        return;  // the same database: keep the belief
+      train(std::move(db));
+      publish("reset", false);
+    }
+    catch (const std::exception& e)
+    {
+      ROS_ERROR("locale_localizer: the changed database cannot be used (%s); keeping the one in use", e.what());
+    }
+  }
+
   bool robotPose(double* x, double* y, std::string* problem)
   {
     try
@@ -282,6 +317,9 @@ private:
   tf2_ros::TransformListener tf_listener_;
   tf2_ros::StaticTransformBroadcaster static_broadcaster_;
   std::vector<ros::Subscriber> grid_subs_;
+  ros::Subscriber graph_sub_;
+  locale_localization::RecogniserOptions options_;
+  locale_topology::MotionModel motion_;
   ros::Publisher belief_pub_, markers_pub_, image_pub_;
   std::vector<ros::ServiceServer> services_;
 };
