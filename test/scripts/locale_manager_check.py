@@ -11,7 +11,7 @@ import rospy
 import rostest
 import yaml
 from locale_msgs.msg import LocaleGraph, LocaleNode
-from locale_msgs.srv import AddLocale, EditLocale, QueryLocale
+from locale_msgs.srv import AddLocale, EditLocale, PlanRoute, QueryLocale
 from std_srvs.srv import Trigger
 from visualization_msgs.msg import MarkerArray
 
@@ -22,12 +22,13 @@ class LocaleManagerServices(unittest.TestCase):
     @classmethod
     def setUpClass(cls):
         rospy.init_node("locale_manager_check")
-        for name in ("add_locale", "edit_locale", "query_locale", "reload"):
+        for name in ("add_locale", "edit_locale", "query_locale", "reload", "plan_route"):
             rospy.wait_for_service(NODE + "/" + name, timeout=20.0)
         cls.add = rospy.ServiceProxy(NODE + "/add_locale", AddLocale)
         cls.edit = rospy.ServiceProxy(NODE + "/edit_locale", EditLocale)
         cls.query = rospy.ServiceProxy(NODE + "/query_locale", QueryLocale)
         cls.reload = rospy.ServiceProxy(NODE + "/reload", Trigger)
+        cls.plan = rospy.ServiceProxy(NODE + "/plan_route", PlanRoute)
         cls.path = rospy.get_param(NODE + "/database")
         cls.lock = threading.Condition()
         cls.graph, cls.markers = None, None
@@ -77,6 +78,15 @@ class LocaleManagerServices(unittest.TestCase):
         self.assertTrue(r.success)
         self.assertEqual(r.locale.entered_through, "door_d330")
         self.assertEqual(r.neighbours, ["door_d330"])
+
+        # A delivery route: from EB 325's door west along the corridor, into EB 312.
+        r = self.plan("door_d325", "room_eb312")
+        self.assertTrue(r.success, r.message)
+        self.assertEqual(r.locales, ["door_d325", "door_d330", "door_d320", "door_d315", "door_d312", "room_eb312"])
+        self.assertEqual(r.directions, ["", "west", "west", "west", "west", "enter"])
+        r = self.plan("door_d325", "room_eb999")
+        self.assertFalse(r.success)
+        self.assertIn("room_eb999", r.message)
 
         # Add a door east of EB 360's and relate it: saved at once, on disk.
         door = LocaleNode(id="door_d370", name="EB 370 door", type="door", frame_x=44.0, frame_y=2.4)

@@ -10,7 +10,9 @@
 #include "locale_manager/conversions.h"
 #include "locale_msgs/AddLocale.h"
 #include "locale_msgs/EditLocale.h"
+#include "locale_msgs/PlanRoute.h"
 #include "locale_msgs/QueryLocale.h"
+#include "locale_topology/route_planner.h"
 
 namespace
 {
@@ -33,6 +35,7 @@ public:
     services_.push_back(pnh_.advertiseService("edit_locale", &LocaleManager::edit, this));
     services_.push_back(pnh_.advertiseService("query_locale", &LocaleManager::query, this));
     services_.push_back(pnh_.advertiseService("reload", &LocaleManager::reload, this));
+    services_.push_back(pnh_.advertiseService("plan_route", &LocaleManager::planRoute, this));
     publish();
   }
 
@@ -143,6 +146,26 @@ private:
     {
       res.locale = locale_manager::toMessage(db_.locale(req.id));
       res.neighbours = db_.neighbours(req.id);
+      res.success = true;
+    }
+    catch (const std::exception& e)
+    {
+      res.success = false;
+      res.message = e.what();
+    }
+    return true;
+  }
+
+  bool planRoute(locale_msgs::PlanRoute::Request& req, locale_msgs::PlanRoute::Response& res)
+  {
+    try
+    {
+      for (const auto& step : locale_topology::planRoute(db_, req.from, req.to))
+      {
+        res.locales.push_back(step.locale);
+        res.directions.push_back(step.direction);
+        res.distances.push_back(step.distance);
+      }
       res.success = true;
     }
     catch (const std::exception& e)
