@@ -3,7 +3,7 @@
 runs it never saw (seed 9); the belief follows the robot's motion along the corridor, the recognised
 locale's frame appears under odom, a map set of nowhere is unknown, a kidnapped robot is found again
 within two recognitions, bad requests are refused by name, and an edit through the locale manager
-retrains the localizer."""
+retrains the localizer, and the end of a mapping (the mapper's Scan off) triggers a recognition."""
 
 import os
 import shutil
@@ -174,6 +174,40 @@ class LocalizerRecognition(unittest.TestCase):
         finally:
             manager.terminate()
             manager.communicate(timeout=10)
+
+    def test_6_recognises_when_the_mapper_finishes(self):
+        # The mapper's grids of a locale (a saved map set, as the mapper would publish it), then Scan off.
+        import numpy as np
+        import locale_features_py as lf
+        from locale_msgs.msg import MapperStatus
+        from nav_msgs.msg import OccupancyGrid
+        self.assertTrue(self.reset().success)
+        maps = lf.load_locale_maps(os.path.dirname(self.test_sets % ("door_d320", "door_d320")), "door_d320_run00")
+        pubs = {}
+        for sensor in ("sonar", "vision"):
+            pubs[sensor] = rospy.Publisher("/himm_mapper/%s/grid" % sensor, OccupancyGrid, queue_size=1, latch=True)
+            cv = maps[sensor].astype(int)
+            grid = OccupancyGrid()
+            grid.header.frame_id = "locale_map"
+            grid.info.resolution, grid.info.width, grid.info.height = 0.2, cv.shape[1], cv.shape[0]
+            grid.info.origin.position.x = grid.info.origin.position.y = -10.0
+            grid.data = np.where(cv == 0, -1, np.round((cv - 1) * 100.0 / 14.0)).astype(int).ravel().tolist()
+            pubs[sensor].publish(grid)
+        status = rospy.Publisher("/himm_mapper/status", MapperStatus, queue_size=2, latch=True)
+        time.sleep(1.0)
+        with self.lock:
+            seen = len(self.beliefs)
+        status.publish(MapperStatus(scanning=True))
+        time.sleep(0.5)
+        status.publish(MapperStatus(scanning=False))
+        deadline = time.time() + 20.0
+        found = None
+        while time.time() < deadline and found is None:
+            with self.lock:
+                found = next((b for b in self.beliefs[seen:] if b.source == "recognition"), None)
+            time.sleep(0.1)
+        self.assertIsNotNone(found, "no recognition when the Scan went off")
+        self.assertEqual(found.most_likely, "door_d320")
 
     def test_4_bad_requests(self):
         r = self.recognise(type_hint="door", map_set=os.path.join(self.tmp, "nowhere/none_run00"))

@@ -21,6 +21,7 @@
 #include "locale_manager/conversions.h"
 #include "locale_msgs/LocaleBelief.h"
 #include "locale_msgs/LocaleGraph.h"
+#include "locale_msgs/MapperStatus.h"
 #include "locale_msgs/RecogniseLocale.h"
 #include "locale_topology/belief_filter.h"
 
@@ -82,6 +83,11 @@ public:
     train(locale_topology::loadDatabase(database_path_));  // a bad file stops the node at start, by name
     std::string manager;
     pnh.param<std::string>("manager", manager, "locale_manager");
+    bool when_mapped = true;
+    pnh.param("recognise_when_mapped", when_mapped, true);
+    pnh.param<std::string>("mapped_type_hint", mapped_type_hint_, "");
+    if (when_mapped)
+      status_sub_ = nh.subscribe(mapper_ + "/status", 5, &LocaleLocalizer::onMapperStatus, this);
     if (!manager.empty())  // the manager saves every edit: follow it
       graph_sub_ = nh.subscribe(manager + "/graph", 1, &LocaleLocalizer::onGraph, this);
 
@@ -160,6 +166,28 @@ private:
 
   bool recognise(locale_msgs::RecogniseLocale::Request& req, locale_msgs::RecogniseLocale::Response& res)
   {
+    recogniseNow(req, res);
+    return true;
+  }
+
+  /// The mapper's Scan went off: a locale's maps are finished, recognise them.
+  void onMapperStatus(const locale_msgs::MapperStatus::ConstPtr& status)
+  {
+    const bool finished = was_scanning_ && !status->scanning;
+    was_scanning_ = status->scanning;
+    if (!finished)
+      return;
+    locale_msgs::RecogniseLocale::Request req;
+    locale_msgs::RecogniseLocale::Response res;
+    req.type_hint = mapped_type_hint_;
+    recogniseNow(req, res);
+    if (res.success)
+      ROS_INFO("locale_localizer: mapping finished: %s (%.0f %%), nearest pattern %s", res.belief.most_likely.c_str(),
+               100.0 * res.belief.most_likely_probability, res.nearest.c_str());
+  }
+
+  void recogniseNow(const locale_msgs::RecogniseLocale::Request& req, locale_msgs::RecogniseLocale::Response& res)
+  {
     std::map<std::string, locale_core::HimmGrid> maps;
     try
     {
@@ -204,7 +232,6 @@ private:
       res.message = e.what();
       ROS_WARN("locale_localizer: recognition failed: %s", e.what());
     }
-    return true;
   }
 
   bool resetBelief(std_srvs::Trigger::Request&, std_srvs::Trigger::Response& res)
@@ -317,7 +344,9 @@ private:
   tf2_ros::TransformListener tf_listener_;
   tf2_ros::StaticTransformBroadcaster static_broadcaster_;
   std::vector<ros::Subscriber> grid_subs_;
-  ros::Subscriber graph_sub_;
+  ros::Subscriber graph_sub_, status_sub_;
+  bool was_scanning_ = false;
+  std::string mapped_type_hint_;
   locale_localization::RecogniserOptions options_;
   locale_topology::MotionModel motion_;
   ros::Publisher belief_pub_, markers_pub_, image_pub_;
