@@ -166,7 +166,7 @@ def markdown(results, figures, dataset, skipped):
                        ", ".join("`%s`" % c for c in s["candidates"]), percent(s["e632_error"]), interval(s["e632_ci"]),
                        percent(s["e0_error"]), ", ".join("%s %d" % (c, n) for c, n in s["chosen_counts"].items()))]
         md += [""]
-        if r.get("unknown"):
+        if r.get("unknown", {}).get("rates"):
             u = r["unknown"]
             md += ["### Unknown locales (`%s`)" % u["pipeline"], "",
                    "Each locale in turn is left out of training; the other locales' map sets are split %d/%d into "
