@@ -6,7 +6,7 @@ find_package(catkin REQUIRED COMPONENTS message_generation std_msgs)
 add_message_files(FILES SensorStatus.msg MapperStatus.msg BumperState.msg LocaleNode.msg LocaleEdge.msg
   LocaleGraph.msg LocaleBelief.msg)
 add_service_files(FILES SaveLocaleMaps.srv ConfigureSensors.srv SetDoor.srv GetLocaleFeatures.srv AddLocale.srv
-  EditLocale.srv QueryLocale.srv RecogniseLocale.srv PlanRoute.srv)
+  EditLocale.srv QueryLocale.srv RecogniseLocale.srv PlanRoute.srv ExploreLocale.srv)
 generate_messages(DEPENDENCIES std_msgs)
 
 catkin_package(CATKIN_DEPENDS message_runtime std_msgs)

@@ -93,6 +93,16 @@ void Simulator::reset(const Pose& pose)
   blocked_ = false;
 }
 
+void Simulator::carry(const Pose& pose)
+{
+  if (world_.clearance(pose.position(), robot_.bumpers.height, 1.0) < robot_.base.radius)
+    throw std::invalid_argument("cannot carry the robot to (" + std::to_string(pose.x) + ", " +
+                                std::to_string(pose.y) + "): it would stand inside an obstacle");
+  truth_ = pose;  // the odometry goes on from where it was
+  speed_ = turn_rate_ = cmd_speed_ = cmd_turn_rate_ = 0.0;
+  blocked_ = false;
+}
+
 void Simulator::setCommand(double speed, double turn_rate)
 {
   cmd_speed_ = std::clamp(speed, -robot_.base.max_speed, robot_.base.max_speed);

@@ -115,7 +115,7 @@ SimulatorNode::SimulatorNode(const ros::NodeHandle& nh, const ros::NodeHandle& p
     options = locale_sim::runSimulatorOptions(*world_, robot_, locale, params_.explore_run, params_.seed);
     options.physics_step = params_.physics_step;
     start = plan.start;
-    map_frame_ = plan.map_frame;
+    map_in_odom_ = start.inverse().compose(plan.map_frame);  // the odometry starts at the run's start
     explorer_ = std::make_unique<locale_sim::WaypointFollower>(plan, dataset.exploration.max_duration);
   }
   sim_ = std::make_unique<locale_sim::Simulator>(*world_, robot_, start, options);
@@ -141,6 +141,7 @@ SimulatorNode::SimulatorNode(const ros::NodeHandle& nh, const ros::NodeHandle& p
   reset_srv_ = private_nh_.advertiseService("reset", &SimulatorNode::onReset, this);
   sensors_srv_ = private_nh_.advertiseService("configure_sensors", &SimulatorNode::onConfigureSensors, this);
   door_srv_ = private_nh_.advertiseService("set_door", &SimulatorNode::onSetDoor, this);
+  explore_srv_ = private_nh_.advertiseService("explore", &SimulatorNode::onExplore, this);
 
   publishStaticFrames();
   publishWorldMarkers();
@@ -179,7 +180,7 @@ void SimulatorNode::publishStaticFrames()
   if (params_.publish_world_to_odom)
     frames.push_back(transform(params_.world_frame, params_.odom_frame, now, odom_origin_inverse_.inverse()));
   if (explorer_)  // the run's map frame where the robot's odometry puts it
-    frames.push_back(transform(params_.odom_frame, params_.map_frame, now, odom_origin_inverse_.compose(map_frame_)));
+    frames.push_back(transform(params_.odom_frame, params_.map_frame, now, map_in_odom_));
   static_tf_.sendTransform(frames);
 }
 
@@ -300,6 +301,11 @@ void SimulatorNode::spin()
           done_pub_.publish(done);
           ROS_INFO("[rome_simulator] exploration done at %.1f s, %.1f m driven", sim_->time(),
                    explorer_->pathLength());
+          if (explored_on_request_)
+          {
+            explorer_.reset();  // back to cmd_vel; the run's map frame stays published
+            explored_on_request_ = false;
+          }
         }
       }
       else
@@ -447,6 +453,44 @@ void SimulatorNode::onCmdVel(const geometry_msgs::Twist::ConstPtr& msg)
   std::lock_guard<std::mutex> lock(mutex_);
   sim_->setCommand(msg->linear.x, msg->angular.z);
   last_cmd_time_ = sim_->time();
+}
+
+bool SimulatorNode::onExplore(locale_msgs::ExploreLocale::Request& req, locale_msgs::ExploreLocale::Response& res)
+{
+  std::lock_guard<std::mutex> lock(mutex_);
+  try
+  {
+    if (req.run < 0)
+      throw std::invalid_argument("run must be >= 0, got " + std::to_string(req.run));
+    if (explorer_ && !explorer_->done())
+      throw std::invalid_argument("a run is being driven; wait for exploration_done");
+    const locale_sim::Locale& locale = world_->locale(req.locale);  // throws listing the known ones
+    const locale_sim::DatasetOptions dataset;
+    const locale_sim::ExplorationPlan plan =
+        locale_sim::planExploration(*world_, locale, req.run, params_.seed, dataset.exploration);
+    sim_->carry(plan.start);
+    // Where the odometry puts the run's map frame: the robot perceives the doorway relative to itself.
+    const locale_sim::Pose odom_pose = odom_origin_inverse_.compose(sim_->odometryPose());
+    map_in_odom_ = odom_pose.compose(sim_->truePose().inverse().compose(plan.map_frame));
+    explorer_ = std::make_unique<locale_sim::WaypointFollower>(plan, sim_->time() + dataset.exploration.max_duration);
+    explored_on_request_ = true;
+    announced_done_ = false;
+    params_.explore_locale = req.locale;
+    params_.explore_run = req.run;
+    publishStaticFrames();
+    std_msgs::Bool done;
+    done.data = false;
+    done_pub_.publish(done);
+    res.success = true;
+    res.message = "exploring " + req.locale + ", run " + std::to_string(req.run);
+    ROS_INFO("[rome_simulator] %s (carried to its start)", res.message.c_str());
+  }
+  catch (const std::exception& e)
+  {
+    res.success = false;
+    res.message = e.what();
+  }
+  return true;
 }
 
 bool SimulatorNode::onReset(std_srvs::Trigger::Request&, std_srvs::Trigger::Response& res)

@@ -103,6 +103,9 @@ public:
   const SensorSwitches& switches() const { return switches_; }
   /// Back to a pose (the odometry restarts there too) and standstill.
   void reset(const Pose& pose);
+  /// Carried to a pose without the odometry noticing (a kidnapped robot), and standstill.
+  /// @throws std::invalid_argument for a pose inside an obstacle.
+  void carry(const Pose& pose);
 
   /// Advances simulated time by `duration`, in physics steps, delivering sensor events when due.
   /// A controller, if given, sets the command before every step.

@@ -17,6 +17,7 @@
 #include <vector>
 
 #include <locale_msgs/ConfigureSensors.h>
+#include <locale_msgs/ExploreLocale.h>
 #include <locale_msgs/SetDoor.h>
 
 #include "locale_sim/exploration.h"
@@ -75,6 +76,7 @@ private:
   bool onReset(std_srvs::Trigger::Request&, std_srvs::Trigger::Response& res);
   bool onConfigureSensors(locale_msgs::ConfigureSensors::Request& req, locale_msgs::ConfigureSensors::Response& res);
   bool onSetDoor(locale_msgs::SetDoor::Request& req, locale_msgs::SetDoor::Response& res);
+  bool onExplore(locale_msgs::ExploreLocale::Request& req, locale_msgs::ExploreLocale::Response& res);
 
   static constexpr double kClockStart = 1.0;  // ros::Time(0) means "no time": start the clock at 1 s
 
@@ -89,7 +91,8 @@ private:
   locale_sim::Pose odom_origin_inverse_;  // odometry is published relative to where it started
 
   std::unique_ptr<locale_sim::WaypointFollower> explorer_;
-  locale_sim::Pose map_frame_;  // exploration mode: the run's map frame, in the world
+  locale_sim::Pose map_in_odom_;  // exploration mode: the run's map frame where the odometry puts it
+  bool explored_on_request_ = false;  // a run of ~explore: back to cmd_vel when it ends
   double idle_time_ = 0.0;      // clock time after the run ended, when the simulator stands still
   bool announced_done_ = false;
   bool waitForSubscribers(double timeout);
@@ -97,7 +100,7 @@ private:
   ros::Publisher clock_pub_, odom_pub_, truth_pub_, markers_pub_, done_pub_;
   std::vector<ros::Publisher> sonar_pubs_, infrared_pubs_, bumper_pubs_, image_pubs_, info_pubs_;
   ros::Subscriber cmd_sub_;
-  ros::ServiceServer reset_srv_, sensors_srv_, door_srv_;
+  ros::ServiceServer reset_srv_, sensors_srv_, door_srv_, explore_srv_;
   tf2_ros::TransformBroadcaster tf_;
   tf2_ros::StaticTransformBroadcaster static_tf_;
 };
