@@ -13,7 +13,6 @@ import threading
 import time
 import unittest
 
-import roslib.packages
 import rospy
 import rostest
 import tf2_ros
@@ -23,11 +22,9 @@ from locale_msgs.msg import LocaleBelief
 from locale_msgs.srv import EditLocale, RecogniseLocale
 from std_srvs.srv import Trigger
 
+from localization_test_support import build_dataset, tool, trained_database
+
 NODE = "/locale_localizer"
-
-
-def tool(package, name):
-    return roslib.packages.find_node(package, name)[0]
 
 
 def static(parent, child, x, y, yaw=0.0):
@@ -46,14 +43,9 @@ class LocalizerRecognition(unittest.TestCase):
         rospy.init_node("localizer_recognition_check")
         cls.tmp = tempfile.mkdtemp(prefix="localizer_test_")
         world, robot = rospy.get_param("~world"), rospy.get_param("~robot")
-        train, test = os.path.join(cls.tmp, "train"), os.path.join(cls.tmp, "test")
-        for out, runs, seed in ((train, 3, 5), (test, 1, 9)):
-            subprocess.run([tool("locale_sim", "build_dataset"), "--world", world, "--robot", robot, "--runs",
-                            str(runs), "--seed", str(seed), "--jobs", "2", "--out", out], check=True,
-                           capture_output=True, timeout=300)
-        cls.database = os.path.join(cls.tmp, "db.yaml")
-        subprocess.run([tool("locale_manager", "build_locale_database"), "--world", world, "--dataset", train,
-                        "--out", cls.database], check=True, capture_output=True, timeout=60)
+        cls.database = trained_database(cls.tmp, world, robot, runs=3, seed=5)
+        test = os.path.join(cls.tmp, "test")
+        build_dataset(world, robot, test, runs=1, seed=9)
         with open(cls.database) as f:
             cls.locales = {l["id"]: l for l in yaml.safe_load(f)["locales"]}
         cls.test_sets = os.path.join(test, "%s/%s_run00")
@@ -64,7 +56,7 @@ class LocalizerRecognition(unittest.TestCase):
         rospy.set_param(NODE + "/database", cls.database)
         rospy.set_param(NODE + "/frame_id", "world")
         cls.node = subprocess.Popen([tool("locale_localization", "locale_localizer"), "__name:=locale_localizer"],
-                                    stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True)
+                                    stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
         rospy.wait_for_service(NODE + "/recognise", timeout=120.0)
         cls.recognise = rospy.ServiceProxy(NODE + "/recognise", RecogniseLocale)
         cls.reset = rospy.ServiceProxy(NODE + "/reset_belief", Trigger)

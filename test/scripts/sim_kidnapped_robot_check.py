@@ -13,7 +13,6 @@ import threading
 import time
 import unittest
 
-import roslib.packages
 import rospy
 import rostest
 from locale_msgs.msg import LocaleBelief
@@ -21,11 +20,9 @@ from locale_msgs.srv import ExploreLocale
 from std_msgs.msg import Bool
 from std_srvs.srv import SetBool, Trigger
 
+from localization_test_support import tool, trained_database
+
 LOCALIZER = "/locale_localizer"
-
-
-def tool(package, name):
-    return roslib.packages.find_node(package, name)[0]
 
 
 class SimKidnappedRobot(unittest.TestCase):
@@ -34,12 +31,7 @@ class SimKidnappedRobot(unittest.TestCase):
         rospy.init_node("sim_kidnapped_robot_check")
         cls.tmp = tempfile.mkdtemp(prefix="sim_kidnapped_")
         world, robot = rospy.get_param("~world"), rospy.get_param("~robot")
-        train = os.path.join(cls.tmp, "train")
-        subprocess.run([tool("locale_sim", "build_dataset"), "--world", world, "--robot", robot, "--runs", "3",
-                        "--seed", "5", "--jobs", "2", "--out", train], check=True, capture_output=True, timeout=300)
-        database = os.path.join(cls.tmp, "db.yaml")
-        subprocess.run([tool("locale_manager", "build_locale_database"), "--world", world, "--dataset", train,
-                        "--out", database], check=True, capture_output=True, timeout=60)
+        database = trained_database(cls.tmp, world, robot, runs=3, seed=5)
         for key, value in (("database", database), ("frame_id", "world"), ("mapped_type_hint", "door")):
             rospy.set_param(LOCALIZER + "/" + key, value)
         cls.localizer = subprocess.Popen([tool("locale_localization", "locale_localizer"),
