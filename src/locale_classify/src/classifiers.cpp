@@ -14,6 +14,11 @@ void checkTraining(const Eigen::MatrixXd& X, const std::vector<int>& y, int clas
 {
   if (X.rows() != static_cast<Eigen::Index>(y.size()) || X.rows() == 0)
     throw std::invalid_argument(std::to_string(X.rows()) + " patterns but " + std::to_string(y.size()) + " labels");
+  checkLabelRange(y, classes);
+}
+
+void checkLabelRange(const std::vector<int>& y, int classes)
+{
   for (int label : y)
     if (label < 0 || label >= classes)
       throw std::invalid_argument("label " + std::to_string(label) + " is outside 0.." + std::to_string(classes - 1));

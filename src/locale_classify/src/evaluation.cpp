@@ -16,9 +16,22 @@ void checkLabels(const std::vector<int>& y, int classes)
 {
   if (y.empty())
     throw std::invalid_argument("no patterns to evaluate");
-  for (int label : y)
-    if (label < 0 || label >= classes)
-      throw std::invalid_argument("label " + std::to_string(label) + " is outside 0.." + std::to_string(classes - 1));
+  checkLabelRange(y, classes);
+}
+
+/// Adds to `wrong` and `left_out` the errors on the patterns a bootstrap sample left out.
+void testLeftOut(const Predictor& predict, const std::vector<int>& y, const std::vector<int>& sample, long* wrong,
+                 long* left_out)
+{
+  std::vector<char> in(y.size(), 0);
+  for (int i : sample)
+    in.at(i) = 1;
+  for (size_t i = 0; i < y.size(); ++i)
+    if (!in[i])
+    {
+      *wrong += predict(static_cast<int>(i)) != y[i];
+      ++*left_out;
+    }
 }
 
 ErrorEstimate test(const Predictor& predict, const std::vector<int>& y, int classes, const std::vector<int>& testing)
@@ -202,22 +215,9 @@ BootstrapEstimate bootstrap(const Trainer& train, const std::vector<int>& y, int
                             const std::vector<std::vector<int>>& samples)
 {
   checkLabels(y, classes);
-  const int n = static_cast<int>(y.size());
   long wrong = 0, left_out = 0;
-  std::vector<char> in(static_cast<size_t>(n));
   for (const auto& sample : samples)
-  {
-    std::fill(in.begin(), in.end(), 0);
-    for (int i : sample)
-      in.at(i) = 1;
-    const Predictor predict = train(sample);
-    for (int i = 0; i < n; ++i)
-      if (!in[i])
-      {
-        wrong += predict(i) != y[i];
-        ++left_out;
-      }
-  }
+    testLeftOut(train(sample), y, sample, &wrong, &left_out);
   BootstrapEstimate out;
   out.e0 = left_out > 0 ? static_cast<double>(wrong) / left_out : 0.0;
   out.e0_tested = left_out;
@@ -271,24 +271,13 @@ SelectionBootstrapEstimate bootstrapWithSelection(const std::vector<Trainer>& ca
   checkLabels(y, classes);
   if (candidates.empty())
     throw std::invalid_argument("bootstrap with selection: no candidates");
-  const int n = static_cast<int>(y.size());
   SelectionBootstrapEstimate out;
   long wrong = 0, left_out = 0;
-  std::vector<char> in(static_cast<size_t>(n));
   for (const auto& sample : samples)
   {
     const int chosen = chooseCandidate(candidates, y, sample);
     out.chosen_per_sample.push_back(chosen);
-    std::fill(in.begin(), in.end(), 0);
-    for (int i : sample)
-      in.at(i) = 1;
-    const Predictor predict = candidates[chosen](sample);
-    for (int i = 0; i < n; ++i)
-      if (!in[i])
-      {
-        wrong += predict(i) != y[i];
-        ++left_out;
-      }
+    testLeftOut(candidates[chosen](sample), y, sample, &wrong, &left_out);
   }
   const std::vector<int> all = allPatterns(y.size());
   out.chosen_on_all = chooseCandidate(candidates, y, all);

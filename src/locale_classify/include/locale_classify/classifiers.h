@@ -15,6 +15,8 @@
 
 namespace locale_classify
 {
+/// @throws std::invalid_argument naming the first label outside 0..classes-1.
+void checkLabelRange(const std::vector<int>& y, int classes);
 /// @throws std::invalid_argument unless X has one row per label, at least one, and labels are 0..classes-1.
 void checkTraining(const Eigen::MatrixXd& X, const std::vector<int>& y, int classes);
 
