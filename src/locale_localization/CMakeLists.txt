@@ -2,7 +2,7 @@ cmake_minimum_required(VERSION 3.16)
 project(locale_localization)
 
 set(CATKIN_DEPS roscpp tf2 tf2_ros geometry_msgs nav_msgs sensor_msgs std_srvs visualization_msgs locale_msgs
-    locale_core locale_features locale_topology locale_manager)
+    locale_core locale_features locale_topology locale_manager locale_mapping locale_classify)
 find_package(catkin REQUIRED COMPONENTS ${CATKIN_DEPS})
 find_package(OpenCV 4 REQUIRED COMPONENTS core imgproc)
 
@@ -19,7 +19,7 @@ add_compile_options(-Wall -Wextra)
 add_library(locale_recogniser src/recogniser.cpp)
 target_include_directories(locale_recogniser PUBLIC include ${catkin_INCLUDE_DIRS})
 target_link_libraries(locale_recogniser PUBLIC ${locale_features_LIBRARIES} ${locale_topology_LIBRARIES}
-                      ${locale_core_LIBRARIES} ${OpenCV_LIBS})
+                      ${locale_classify_LIBRARIES} ${locale_core_LIBRARIES} ${OpenCV_LIBS})
 
 add_executable(locale_localizer src/locale_localizer_node.cpp)
 target_link_libraries(locale_localizer locale_recogniser ${catkin_LIBRARIES} ${OpenCV_LIBS})

@@ -25,5 +25,7 @@
   <depend>locale_features</depend>
   <depend>locale_topology</depend>
   <depend>locale_manager</depend>
+  <depend>locale_mapping</depend>
+  <depend>locale_classify</depend>
   <test_depend>gtest</test_depend>
 </package>

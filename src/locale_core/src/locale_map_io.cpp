@@ -244,6 +244,15 @@ std::vector<SensorGrid> loadLocaleMaps(const std::string& directory, const std::
   return grids;
 }
 
+std::map<std::string, HimmGrid> loadLocaleMapSet(const std::string& path)
+{
+  const fs::path p(path);
+  std::map<std::string, HimmGrid> out;
+  for (auto& g : loadLocaleMaps(p.has_parent_path() ? p.parent_path().string() : ".", p.filename().string()))
+    out.emplace(g.sensor, std::move(g.grid));
+  return out;
+}
+
 HimmGrid loadMapServerFrame(const std::string& yaml_path)
 {
   const YAML::Node doc = loadYaml(yaml_path);

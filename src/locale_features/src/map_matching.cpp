@@ -156,6 +156,19 @@ MatchResult matchMaps(const PreparedMaps& a, const PreparedMaps& b, const MatchO
   return out;
 }
 
+double matchDistance(const PreparedMaps& a, const PreparedMaps& b, const MatchOptions& options,
+                     const std::vector<double>& weights)
+{
+  if (!weights.empty() && weights.size() != options.sensors.size())
+    throw std::invalid_argument("map matching: " + std::to_string(weights.size()) + " weights for " +
+                                std::to_string(options.sensors.size()) + " sensors");
+  const MatchResult r = matchMaps(a, b, options);
+  double d = 0.0;
+  for (size_t s = 0; s < r.similarity.size(); ++s)
+    d += (weights.empty() ? 1.0 : weights[s]) * (1.0 - r.similarity[s]);
+  return d;
+}
+
 cv::Mat matchDistanceMatrix(const std::vector<PreparedMaps>& sets, const MatchOptions& options,
                             const std::vector<double>& weights, const std::function<void(int, int)>& progress)
 {
@@ -169,14 +182,8 @@ cv::Mat matchDistanceMatrix(const std::vector<PreparedMaps>& sets, const MatchOp
   auto work = [&](bool report) {
     for (int i = next_row++; i < n; i = next_row++)
     {
-      for (int j = i + 1; j < n; ++j)
-      {
-        const MatchResult r = matchMaps(sets[i], sets[j], options);
-        double d = 0.0;
-        for (size_t s = 0; s < sensors; ++s)
-          d += (weights.empty() ? 1.0 : weights[s]) * (1.0 - r.similarity[s]);
-        distance.at<double>(i, j) = distance.at<double>(j, i) = d;  // each thread writes its own rows' cells
-      }
+      for (int j = i + 1; j < n; ++j)  // each thread writes its own rows' cells
+        distance.at<double>(i, j) = distance.at<double>(j, i) = matchDistance(sets[i], sets[j], options, weights);
       ++done_rows;
       if (report && progress)
         progress(done_rows, n);

@@ -6,6 +6,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <filesystem>
 #include <iostream>
 #include <map>
 #include <random>
@@ -31,11 +32,6 @@ int runOf(const std::string& pattern)
   return at == std::string::npos ? -1 : std::atoi(pattern.c_str() + at + 4);
 }
 
-std::string directoryOf(const std::string& path)
-{
-  const size_t slash = path.find_last_of('/');
-  return slash == std::string::npos ? "." : path.substr(0, slash);
-}
 }  // namespace
 
 int main(int argc, char** argv)
@@ -74,7 +70,7 @@ int main(int argc, char** argv)
                                  std::to_string(train_runs) + " to test on");
       trained.retrainLocale(full.locales()[c].id, keep, 0.0);
     }
-    const std::string base = directoryOf(database);
+    const std::string base = std::filesystem::path(database).parent_path().string();
     const locale_localization::LocaleRecogniser recogniser(trained, base);
     locale_topology::BeliefFilter filter(trained);
     const auto& positions = filter.positions();
@@ -112,10 +108,7 @@ int main(int argc, char** argv)
         }
         const auto& tests = held_out[truth];
         const std::string pattern = tests[std::uniform_int_distribution<int>(0, static_cast<int>(tests.size()) - 1)(rng)];
-        std::map<std::string, locale_core::HimmGrid> maps;
-        const std::string path_name = base + "/" + pattern;
-        for (auto& g : locale_core::loadLocaleMaps(directoryOf(path_name), path_name.substr(path_name.rfind('/') + 1)))
-          maps.emplace(g.sensor, std::move(g.grid));
+        const auto maps = locale_core::loadLocaleMapSet(base + "/" + pattern);
         const auto t0 = std::chrono::steady_clock::now();
         const auto r = recogniser.recognise(maps, locale_topology::toString(trained.locales()[truth].type));
         seconds += std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();

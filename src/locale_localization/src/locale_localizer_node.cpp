@@ -12,12 +12,13 @@
 #include <tf2_ros/transform_listener.h>
 
 #include <cmath>
+#include <filesystem>
 #include <memory>
 #include <opencv2/imgproc.hpp>
 
 #include "locale_core/locale_map_io.h"
-#include "locale_core/occupancy_values.h"
 #include "locale_localization/recogniser.h"
+#include "locale_mapping/msg_conversion.h"
 #include "locale_manager/conversions.h"
 #include "locale_msgs/LocaleBelief.h"
 #include "locale_msgs/LocaleGraph.h"
@@ -27,32 +28,6 @@
 
 namespace
 {
-std::string directoryOf(const std::string& path)
-{
-  const size_t slash = path.find_last_of('/');
-  return slash == std::string::npos ? "." : path.substr(0, slash);
-}
-
-/// A mapper grid back to certainty values (the exact inverse of the mapper's CV -> occupancy map).
-locale_core::HimmGrid toGrid(const nav_msgs::OccupancyGrid& msg)
-{
-  locale_core::GridGeometry g;
-  g.width = static_cast<int>(msg.info.width);
-  g.height = static_cast<int>(msg.info.height);
-  g.resolution = msg.info.resolution;
-  g.origin_x = msg.info.origin.position.x;
-  g.origin_y = msg.info.origin.position.y;
-  locale_core::HimmGrid grid(g);
-  if (msg.data.size() != static_cast<size_t>(g.width) * g.height)
-    throw std::invalid_argument("an occupancy grid of " + std::to_string(msg.data.size()) + " cells for " +
-                                std::to_string(g.width) + " x " + std::to_string(g.height));
-  std::vector<uint8_t> cells(msg.data.size());
-  for (size_t i = 0; i < cells.size(); ++i)
-    cells[i] = locale_core::certaintyFromOccupancy(msg.data[i]);
-  grid.assign(cells);
-  return grid;
-}
-
 class LocaleLocalizer
 {
 public:
@@ -98,7 +73,7 @@ public:
           topic, 1, [this, sensor, topic](const nav_msgs::OccupancyGrid::ConstPtr& msg) {
             try
             {
-              live_[sensor] = toGrid(*msg);
+              live_[sensor] = locale_mapping::fromOccupancyGrid(*msg);
             }
             catch (const std::exception& e)
             {
@@ -118,7 +93,7 @@ private:
   void train(locale_topology::LocaleDatabase db)
   {
     ROS_INFO("locale_localizer: loading the training map sets of %zu locales ...", db.locales().size());
-    auto recogniser = std::make_unique<locale_localization::LocaleRecogniser>(db, directoryOf(database_path_),
+    auto recogniser = std::make_unique<locale_localization::LocaleRecogniser>(db, std::filesystem::path(database_path_).parent_path().string(),
                                                                               options_);
     filter_ = std::make_unique<locale_topology::BeliefFilter>(db, motion_);
     recogniser_ = std::move(recogniser);
@@ -192,11 +167,7 @@ private:
     try
     {
       if (!req.map_set.empty())
-      {
-        for (auto& g : locale_core::loadLocaleMaps(directoryOf(req.map_set), req.map_set.substr(
-                                                                                 req.map_set.find_last_of('/') + 1)))
-          maps.emplace(g.sensor, std::move(g.grid));
-      }
+        maps = locale_core::loadLocaleMapSet(req.map_set);
       else
       {
         for (const std::string& sensor : sensors_)

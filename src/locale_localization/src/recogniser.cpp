@@ -3,37 +3,14 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <numeric>
 #include <stdexcept>
 
+#include "locale_classify/evaluation.h"
 #include "locale_core/locale_map_io.h"
 
 namespace locale_localization
 {
-namespace
-{
-double matchDistance(const locale_features::PreparedMaps& a, const locale_features::PreparedMaps& b,
-                     const locale_features::MatchOptions& options)
-{
-  const auto r = locale_features::matchMaps(a, b, options);
-  double d = 0.0;
-  for (double s : r.similarity)
-    d += 1.0 - s;
-  return d;
-}
-
-std::map<std::string, locale_core::HimmGrid> loadMapSet(const std::string& base, const std::string& relative)
-{
-  const std::string path = relative.empty() || relative[0] == '/' ? relative : base + "/" + relative;
-  const size_t slash = path.find_last_of('/');
-  const std::string directory = slash == std::string::npos ? "." : path.substr(0, slash);
-  const std::string name = slash == std::string::npos ? path : path.substr(slash + 1);
-  std::map<std::string, locale_core::HimmGrid> out;
-  for (auto& g : locale_core::loadLocaleMaps(directory, name))
-    out.emplace(g.sensor, std::move(g.grid));
-  return out;
-}
-}  // namespace
-
 LocaleRecogniser::LocaleRecogniser(const locale_topology::LocaleDatabase& db, const std::string& base_directory,
                                    const RecogniserOptions& options)
   : db_(db), options_(options)
@@ -47,7 +24,8 @@ LocaleRecogniser::LocaleRecogniser(const locale_topology::LocaleDatabase& db, co
     {
       try
       {
-        patterns_.push_back(locale_features::prepareMaps(loadMapSet(base_directory, p), options.match));
+        const std::string path = !p.empty() && p[0] == '/' ? p : base_directory + "/" + p;
+        patterns_.push_back(locale_features::prepareMaps(locale_core::loadLocaleMapSet(path), options.match));
       }
       catch (const std::exception& e)
       {
@@ -55,23 +33,23 @@ LocaleRecogniser::LocaleRecogniser(const locale_topology::LocaleDatabase& db, co
       }
       pattern_locale_.push_back(static_cast<int>(c));
     }
-  // The lab's rejection rule, on training data only: each pattern's distance to its nearest same-locale one.
-  std::vector<double> nearest;
-  for (size_t i = 0; i < patterns_.size(); ++i)
+  // The lab's rejection rule, on training data only: each pattern's distance to its nearest same-locale
+  // one. Only those distances are needed; the others stay infinite.
+  const Eigen::Index n = static_cast<Eigen::Index>(patterns_.size());
+  Eigen::MatrixXd same = Eigen::MatrixXd::Constant(n, n, std::numeric_limits<double>::infinity());
+  for (Eigen::Index i = 0; i < n; ++i)
+    for (Eigen::Index j = i + 1; j < n; ++j)
+      if (pattern_locale_[i] == pattern_locale_[j])
+        same(i, j) = same(j, i) = locale_features::matchDistance(patterns_[i], patterns_[j], options.match);
+  std::vector<int> all(static_cast<size_t>(n));
+  std::iota(all.begin(), all.end(), 0);
+  try
   {
-    double best = std::numeric_limits<double>::infinity();
-    for (size_t j = 0; j < patterns_.size(); ++j)
-      if (j != i && pattern_locale_[j] == pattern_locale_[i])
-        best = std::min(best, matchDistance(patterns_[i], patterns_[j], options.match));
-    if (std::isfinite(best))
-      nearest.push_back(best);
+    default_threshold_ = locale_classify::rejectionThreshold(same, pattern_locale_, all, options.rejection_quantile);
   }
-  if (!nearest.empty())
+  catch (const std::invalid_argument&)
   {
-    std::sort(nearest.begin(), nearest.end());
-    const double at = options.rejection_quantile * (nearest.size() - 1);
-    const size_t lo = static_cast<size_t>(std::floor(at)), hi = std::min(nearest.size() - 1, lo + 1);
-    default_threshold_ = nearest[lo] + (at - lo) * (nearest[hi] - nearest[lo]);
+    default_threshold_ = 0.0;  // no locale has two patterns: nothing to learn a threshold from, no rejection
   }
 }
 
@@ -96,7 +74,7 @@ Recognition LocaleRecogniser::recognise(const std::map<std::string, locale_core:
     const auto& type = db_.locales()[c].type;
     if (!type_hint.empty() && locale_topology::toString(type) != type_hint)
       continue;  // only the hinted type competes for the nearest pattern
-    out.distance[c] = std::min(out.distance[c], matchDistance(query, patterns_[i], options_.match));
+    out.distance[c] = std::min(out.distance[c], locale_features::matchDistance(query, patterns_[i], options_.match));
   }
   const auto nearest = std::min_element(out.distance.begin(), out.distance.end());
   if (!std::isfinite(*nearest))

@@ -14,6 +14,7 @@
  */
 #pragma once
 
+#include <map>
 #include <string>
 #include <vector>
 
@@ -48,6 +49,10 @@ std::vector<std::string> saveLocaleMaps(const std::string& directory, const std:
  * @throws std::runtime_error naming the file that is missing, corrupt or inconsistent.
  */
 std::vector<SensorGrid> loadLocaleMaps(const std::string& directory, const std::string& name);
+
+/// loadLocaleMaps() of a map set given as one path, `directory/name` (as a dataset's index names them),
+/// as {sensor: grid}.
+std::map<std::string, HimmGrid> loadLocaleMapSet(const std::string& path);
 
 /**
  * @brief Loads one frame from its map_server YAML (as written by saveLocaleMaps).

@@ -52,8 +52,12 @@ struct MatchResult
 /// The alignment of b onto a and the similarities there. A sensor whose map is empty in either set: 0.
 MatchResult matchMaps(const PreparedMaps& a, const PreparedMaps& b, const MatchOptions& options);
 
+/// The distance of two map sets: sum over sensors of weight (1 if none given) * (1 - similarity).
+double matchDistance(const PreparedMaps& a, const PreparedMaps& b, const MatchOptions& options,
+                     const std::vector<double>& weights = {});
+
 /**
- * @brief Distances between all map sets: d(i, j) = sum over sensors of weight * (1 - similarity),
+ * @brief Distances between all map sets (matchDistance): d(i, j) = sum over sensors of weight * (1 - similarity),
  * symmetric with a zero diagonal (b is matched onto a for i < j). Both threads of the machine are used;
  * `progress(done, total)` is called from the calling thread.
  */
