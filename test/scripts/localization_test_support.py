@@ -12,6 +12,21 @@ def tool(package, name):
     return roslib.packages.find_node(package, name)[0]
 
 
+def start_node(package, executable, name, params):
+    """Sets the node's private params and starts it in the background (stop it with stop_node)."""
+    import rospy
+
+    for key, value in params.items():
+        rospy.set_param("/%s/%s" % (name, key), value)
+    return subprocess.Popen([tool(package, executable), "__name:=" + name], stdout=subprocess.DEVNULL,
+                            stderr=subprocess.DEVNULL)
+
+
+def stop_node(process):
+    process.terminate()
+    process.communicate(timeout=10)
+
+
 def build_dataset(world, robot, out, runs, seed):
     subprocess.run([tool("locale_sim", "build_dataset"), "--world", world, "--robot", robot, "--runs", str(runs),
                     "--seed", str(seed), "--jobs", "2", "--out", out], check=True, capture_output=True, timeout=300)

@@ -7,7 +7,6 @@ retrains the localizer, and the end of a mapping (the mapper's Scan off) trigger
 
 import os
 import shutil
-import subprocess
 import tempfile
 import threading
 import time
@@ -22,7 +21,7 @@ from locale_msgs.msg import LocaleBelief
 from locale_msgs.srv import EditLocale, RecogniseLocale
 from std_srvs.srv import Trigger
 
-from localization_test_support import build_dataset, tool, trained_database
+from localization_test_support import build_dataset, start_node, stop_node, trained_database
 
 NODE = "/locale_localizer"
 
@@ -53,10 +52,8 @@ class LocalizerRecognition(unittest.TestCase):
         cls.tf = tf2_ros.StaticTransformBroadcaster()
         cls.odom = static("world", "odom", 1.0, 0.0)
         cls.place(1.85, 1.2)
-        rospy.set_param(NODE + "/database", cls.database)
-        rospy.set_param(NODE + "/frame_id", "world")
-        cls.node = subprocess.Popen([tool("locale_localization", "locale_localizer"), "__name:=locale_localizer"],
-                                    stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
+        cls.node = start_node("locale_localization", "locale_localizer", "locale_localizer",
+                              {"database": cls.database, "frame_id": "world"})
         rospy.wait_for_service(NODE + "/recognise", timeout=120.0)
         cls.recognise = rospy.ServiceProxy(NODE + "/recognise", RecogniseLocale)
         cls.reset = rospy.ServiceProxy(NODE + "/reset_belief", Trigger)
@@ -68,8 +65,7 @@ class LocalizerRecognition(unittest.TestCase):
 
     @classmethod
     def tearDownClass(cls):
-        cls.node.terminate()
-        cls.node.communicate(timeout=10)
+        stop_node(cls.node)
         shutil.rmtree(cls.tmp, ignore_errors=True)
 
     @classmethod
@@ -142,10 +138,8 @@ class LocalizerRecognition(unittest.TestCase):
 
     def test_5_follows_the_manager(self):
         # The manager edits the database (saved at once); the localizer retrains on it.
-        rospy.set_param("/locale_manager/database", self.database)
-        rospy.set_param("/locale_manager/frame_id", "world")
-        manager = subprocess.Popen([tool("locale_manager", "locale_manager"), "__name:=locale_manager"],
-                                   stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
+        manager = start_node("locale_manager", "locale_manager", "locale_manager",
+                             {"database": self.database, "frame_id": "world"})
         try:
             rospy.wait_for_service("/locale_manager/edit_locale", timeout=20.0)
             edit = rospy.ServiceProxy("/locale_manager/edit_locale", EditLocale)
@@ -164,8 +158,7 @@ class LocalizerRecognition(unittest.TestCase):
             self.assertTrue(r.success, r.message)
             self.assertEqual(r.belief.most_likely, "door_d360")
         finally:
-            manager.terminate()
-            manager.communicate(timeout=10)
+            stop_node(manager)
 
     def test_6_recognises_when_the_mapper_finishes(self):
         # The mapper's grids of a locale (a saved map set, as the mapper would publish it), then Scan off.

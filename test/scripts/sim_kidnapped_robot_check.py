@@ -5,9 +5,7 @@ on (rome_simulator ~explore, runs 3 and 4), and the localizer recognises each wh
 off. Then the robot is carried to a far door without its odometry noticing: the belief, sure of the first
 door, must move to the new one within two recognitions."""
 
-import os
 import shutil
-import subprocess
 import tempfile
 import threading
 import time
@@ -20,7 +18,7 @@ from locale_msgs.srv import ExploreLocale
 from std_msgs.msg import Bool
 from std_srvs.srv import SetBool, Trigger
 
-from localization_test_support import tool, trained_database
+from localization_test_support import start_node, stop_node, trained_database
 
 LOCALIZER = "/locale_localizer"
 
@@ -32,11 +30,8 @@ class SimKidnappedRobot(unittest.TestCase):
         cls.tmp = tempfile.mkdtemp(prefix="sim_kidnapped_")
         world, robot = rospy.get_param("~world"), rospy.get_param("~robot")
         database = trained_database(cls.tmp, world, robot, runs=3, seed=5)
-        for key, value in (("database", database), ("frame_id", "world"), ("mapped_type_hint", "door")):
-            rospy.set_param(LOCALIZER + "/" + key, value)
-        cls.localizer = subprocess.Popen([tool("locale_localization", "locale_localizer"),
-                                          "__name:=locale_localizer"], stdout=subprocess.DEVNULL,
-                                         stderr=subprocess.DEVNULL)
+        cls.localizer = start_node("locale_localization", "locale_localizer", "locale_localizer",
+                                   {"database": database, "frame_id": "world", "mapped_type_hint": "door"})
         for service in ("/rome_simulator/explore", "/himm_mapper/reset", "/himm_mapper/set_scanning",
                         LOCALIZER + "/recognise"):
             rospy.wait_for_service(service, timeout=120.0)
@@ -52,8 +47,7 @@ class SimKidnappedRobot(unittest.TestCase):
 
     @classmethod
     def tearDownClass(cls):
-        cls.localizer.terminate()
-        cls.localizer.communicate(timeout=10)
+        stop_node(cls.localizer)
         shutil.rmtree(cls.tmp, ignore_errors=True)
 
     @classmethod
