@@ -13,6 +13,7 @@ PACKAGES=(
   libgeometry-msgs-dev python3-geometry-msgs
   libsensor-msgs-dev python3-sensor-msgs
   libnav-msgs-dev python3-nav-msgs
+  libvisualization-msgs-dev python3-visualization-msgs python3-roslib
   libtf2-dev libtf2-ros-dev libtf2-geometry-msgs-dev libtf2-msgs-dev
   python3-tf2-ros python3-tf2-geometry-msgs
   pluginlib-dev
