@@ -10,7 +10,7 @@ CMAKE_ARGS := -DCMAKE_BUILD_TYPE=Release -DPYTHON_EXECUTABLE=/usr/bin/python3
 # devel/setup.bash is not `set -u` safe; source it in a plain shell.
 IN_WS     := cd $(WS) && source devel/setup.bash &&
 
-.PHONY: all deps build tests test demo demo-mapping dataset features locales report bench clean
+.PHONY: all deps build tests test demo demo-mapping dataset features locales report bench bench-delivery clean
 
 all: build
 
@@ -80,6 +80,10 @@ report: build
 bench: locales
 	@mkdir -p $(OUT)
 	@$(IN_WS) bash $(CURDIR)/scripts/run_bench.sh $(OUT)/bench.json
+
+# The delivery benchmark alone (part of `make bench`): DELIVERY_RUNS=50 randomised deliveries.
+bench-delivery: locales
+	@$(IN_WS) bash $(CURDIR)/scripts/run_delivery_bench.sh
 
 clean:
 	rm -rf $(WS)/build $(WS)/devel $(OUT)

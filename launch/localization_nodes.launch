@@ -1,11 +1,14 @@
 <launch>
-  <!-- The localization nodes alone: the locale manager and the Bayes-weighted localizer. Included by
-       localization_sim.launch and localization_robot.launch. -->
+  <!-- The localization nodes alone: the locale manager, the Bayes-weighted localizer and (planner:=true)
+       the delivery planner. Included by localization_sim.launch and localization_robot.launch. With the
+       planner, the mapper must map in the planner's mapping frame (delivery_locale) and the localizer
+       recognises when the planner asks (with the type hint), not whenever the Scan goes off. -->
   <arg name="database"/>
   <arg name="building_frame" default="map"/>
   <arg name="mapper" default="himm_mapper"/>
   <arg name="odom_frame" default="odom"/>
   <arg name="base_frame" default="base_link"/>
+  <arg name="planner" default="false"/>
   <include file="$(find locale_manager)/launch/locale_manager.launch">
     <arg name="database" value="$(arg database)"/>
     <arg name="frame_id" value="$(arg building_frame)"/>
@@ -16,5 +19,11 @@
     <param name="odom_frame" value="$(arg odom_frame)"/>
     <param name="base_frame" value="$(arg base_frame)"/>
     <param name="mapper" value="$(arg mapper)"/>
+    <param name="recognise_when_mapped" value="$(eval not planner)"/>
+  </node>
+  <node if="$(arg planner)" pkg="locale_delivery" type="delivery_planner" name="delivery_planner" output="screen">
+    <param name="mapper" value="$(arg mapper)"/>
+    <param name="odom_frame" value="$(arg odom_frame)"/>
+    <param name="base_frame" value="$(arg base_frame)"/>
   </node>
 </launch>

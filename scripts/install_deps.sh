@@ -14,6 +14,7 @@ PACKAGES=(
   libsensor-msgs-dev python3-sensor-msgs
   libnav-msgs-dev python3-nav-msgs
   libvisualization-msgs-dev python3-visualization-msgs python3-roslib
+  libactionlib-msgs-dev python3-actionlib-msgs ros-actionlib-msgs python3-actionlib
   libtf2-dev libtf2-ros-dev libtf2-geometry-msgs-dev libtf2-msgs-dev
   python3-tf2-ros python3-tf2-geometry-msgs
   pluginlib-dev

@@ -25,6 +25,8 @@ here=$(cd "$(dirname "$0")/.." && pwd)
 # Needs the trained database of `make locales` (the Makefile's bench target builds it first).
 "$(libexec locale_localization route_bench)" --database "$here/out/eb_floor3.locales.yaml" --routes 50 |
   tee -a "$lines"
+# 50 randomised deliveries in the simulated building (the whole ROS system, ~1 h at 3x real time).
+DELIVERY_RUNS=${DELIVERY_RUNS:-50} "$here/scripts/run_delivery_bench.sh" | grep '^{"bench"' | tee -a "$lines"
 
 {
   echo "["

@@ -50,7 +50,7 @@ protected:
     std::string odom_topic;
     private_nh_.param<std::string>("odom_topic", odom_topic, "odom");
     model_ = locale_core::SonarModel(context_.rules);  // HIMM along the line of sight
-    odom_sub_ = nh_.subscribe(odom_topic, 20, &VisionPlugin::onOdometry, this);
+    odom_sub_ = nh_.subscribe(odom_topic, 200, &VisionPlugin::onOdometry, this);
     // Side-looking cameras use lateral-motion vision; forward-looking ones, if listed, forward-motion
     // vision (off by default: measured less accurate, see the README).
     std::vector<std::string> forward;
@@ -72,8 +72,9 @@ protected:
       const std::string short_name = label.substr(label.find_last_of('/') + 1);
       camera->info_sub = nh_.subscribe<sensor_msgs::CameraInfo>(
           camera->info_topic, 1, [this, camera](const sensor_msgs::CameraInfo::ConstPtr& m) { onInfo(*camera, m); });
+      // Deep queues: faster than real time the frames come in bursts, and a dropped frame breaks the EPI.
       camera->image_sub = nh_.subscribe<sensor_msgs::Image>(
-          topic, 5, [this, camera](const sensor_msgs::Image::ConstPtr& m) { onImage(*camera, m); });
+          topic, 50, [this, camera](const sensor_msgs::Image::ConstPtr& m) { onImage(*camera, m); });
       if (debug_images_)
       {
         camera->epi_pub = private_nh_.advertise<sensor_msgs::Image>(short_name + "/epi", 1);

@@ -142,6 +142,7 @@ SimulatorNode::SimulatorNode(const ros::NodeHandle& nh, const ros::NodeHandle& p
   sensors_srv_ = private_nh_.advertiseService("configure_sensors", &SimulatorNode::onConfigureSensors, this);
   door_srv_ = private_nh_.advertiseService("set_door", &SimulatorNode::onSetDoor, this);
   explore_srv_ = private_nh_.advertiseService("explore", &SimulatorNode::onExplore, this);
+  pose_srv_ = private_nh_.advertiseService("set_pose", &SimulatorNode::onSetPose, this);
 
   publishStaticFrames();
   publishWorldMarkers();
@@ -334,6 +335,10 @@ void SimulatorNode::spin()
 
 void SimulatorNode::publishOdomTf(double time, const locale_sim::Pose& odometry)
 {
+  // Sensor events and the odometry period can fall on one step: tf2 warns about a repeated stamp.
+  if (time == last_tf_time_)
+    return;
+  last_tf_time_ = time;
   tf_.sendTransform(transform(params_.odom_frame, params_.base_frame, stamp(time),
                               odom_origin_inverse_.compose(odometry)));
 }
@@ -499,6 +504,33 @@ bool SimulatorNode::onReset(std_srvs::Trigger::Request&, std_srvs::Trigger::Resp
   sim_->reset(odom_origin_inverse_.inverse());
   res.success = true;
   res.message = "robot back at its start pose, odometry reset";
+  return true;
+}
+
+bool SimulatorNode::onSetPose(locale_msgs::SetPose::Request& req, locale_msgs::SetPose::Response& res)
+{
+  std::lock_guard<std::mutex> lock(mutex_);
+  try
+  {
+    if (!std::isfinite(req.x) || !std::isfinite(req.y) || !std::isfinite(req.yaw))
+      throw std::invalid_argument("set_pose needs a finite x, y and yaw");
+    if (explorer_ && !explorer_->done())
+      throw std::invalid_argument("a run is being driven; wait for exploration_done");
+    const locale_sim::Pose pose{ req.x, req.y, locale_sim::Pose::normalizeAngle(req.yaw) };
+    sim_->carry(pose);  // refuses a pose inside an obstacle
+    sim_->reset(pose);  // and the odometry restarts there
+    odom_origin_inverse_ = pose.inverse();
+    publishStaticFrames();
+    res.success = true;
+    res.message = "robot restarted at (" + std::to_string(pose.x) + ", " + std::to_string(pose.y) + ", " +
+                  std::to_string(pose.theta) + "), odometry restarted";
+    ROS_INFO("[rome_simulator] %s", res.message.c_str());
+  }
+  catch (const std::invalid_argument& e)
+  {
+    res.success = false;
+    res.message = e.what();
+  }
   return true;
 }
 

@@ -19,6 +19,7 @@
 #include <locale_msgs/ConfigureSensors.h>
 #include <locale_msgs/ExploreLocale.h>
 #include <locale_msgs/SetDoor.h>
+#include <locale_msgs/SetPose.h>
 
 #include "locale_sim/exploration.h"
 #include "locale_sim/simulator.h"
@@ -77,6 +78,7 @@ private:
   bool onConfigureSensors(locale_msgs::ConfigureSensors::Request& req, locale_msgs::ConfigureSensors::Response& res);
   bool onSetDoor(locale_msgs::SetDoor::Request& req, locale_msgs::SetDoor::Response& res);
   bool onExplore(locale_msgs::ExploreLocale::Request& req, locale_msgs::ExploreLocale::Response& res);
+  bool onSetPose(locale_msgs::SetPose::Request& req, locale_msgs::SetPose::Response& res);
 
   static constexpr double kClockStart = 1.0;  // ros::Time(0) means "no time": start the clock at 1 s
 
@@ -88,6 +90,7 @@ private:
   std::mutex mutex_;  // guards sim_ and world_ between the stepping loop and the callbacks
   double last_cmd_time_ = -1e9;
   double last_odom_publish_ = -1e9;
+  double last_tf_time_ = -1e9;  // stamp of the last odom -> base_link sent
   locale_sim::Pose odom_origin_inverse_;  // odometry is published relative to where it started
 
   std::unique_ptr<locale_sim::WaypointFollower> explorer_;
@@ -100,7 +103,7 @@ private:
   ros::Publisher clock_pub_, odom_pub_, truth_pub_, markers_pub_, done_pub_;
   std::vector<ros::Publisher> sonar_pubs_, infrared_pubs_, bumper_pubs_, image_pubs_, info_pubs_;
   ros::Subscriber cmd_sub_;
-  ros::ServiceServer reset_srv_, sensors_srv_, door_srv_, explore_srv_;
+  ros::ServiceServer reset_srv_, sensors_srv_, door_srv_, explore_srv_, pose_srv_;
   tf2_ros::TransformBroadcaster tf_;
   tf2_ros::StaticTransformBroadcaster static_tf_;
 };

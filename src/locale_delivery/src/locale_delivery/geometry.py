@@ -1,0 +1,31 @@
+"""Planar poses (x, y, yaw) as tuples: composition, inverse, and points between frames."""
+
+import math
+
+
+def wrap(angle):
+    """The angle in (-pi, pi]."""
+    return math.atan2(math.sin(angle), math.cos(angle))
+
+
+def compose(a, b):
+    """a * b: b given in frame a, expressed in a's parent frame."""
+    c, s = math.cos(a[2]), math.sin(a[2])
+    return (a[0] + c * b[0] - s * b[1], a[1] + s * b[0] + c * b[1], wrap(a[2] + b[2]))
+
+
+def inverse(a):
+    c, s = math.cos(a[2]), math.sin(a[2])
+    return (-c * a[0] - s * a[1], s * a[0] - c * a[1], wrap(-a[2]))
+
+
+def point_in(frame, x, y):
+    """The point (x, y) of `frame`, in the frame's parent."""
+    p = compose(frame, (x, y, 0.0))
+    return p[0], p[1]
+
+
+def local_point(frame, x, y):
+    """The parent's point (x, y), in `frame`."""
+    p = compose(inverse(frame), (x, y, 0.0))
+    return p[0], p[1]
