@@ -1,6 +1,6 @@
 <launch>
-  <!-- Coarse-level localization on a real robot: the same nodes as localization_sim.launch without the
-       simulator. The robot's driver publishes odom -> base_link, the sensor frames and sensor_msgs/Range
+  <!-- Coarse-level localization and delivery on a real robot: the same nodes as localization_sim.launch
+       without the simulator. The robot's driver publishes odom -> base_link, the sensor frames and sensor_msgs/Range
        topics; remap them here (or in the mapper's config) to the mapper's names. The building frame is
        whatever frame the database's locale frames were recorded in (default map: another localizer, or a
        static transform, must provide map -> odom; this stack never publishes it). -->
@@ -9,8 +9,11 @@
   <arg name="out_dir" default="$(dirname)/../out"/>
   <arg name="mapper_config" default="$(find locale_mapping)/config/rome_sensors.yaml"/>
   <arg name="rviz" default="false"/>
-  <!-- The frame the grids are fixed in while a locale is mapped (see locale_mapping's README). -->
-  <arg name="locale_frame" default="odom"/>
+  <!-- The delivery planner (needs odom, sonar/k, ir/k, bumper/<name> as the simulator names them: remap). -->
+  <arg name="planner" default="true"/>
+  <!-- The frame the grids are fixed in while a locale is mapped (see locale_mapping's README): the
+       planner's mapping frame when it runs, else odom (mapping by hand). -->
+  <arg name="locale_frame" default="$(eval 'delivery_locale' if planner else 'odom')"/>
 
   <include file="$(find locale_mapping)/launch/himm_mapper.launch">
     <arg name="save_directory" value="$(arg out_dir)"/>
@@ -20,6 +23,7 @@
   <include file="$(dirname)/localization_nodes.launch">
     <arg name="database" value="$(arg database)"/>
     <arg name="building_frame" value="$(arg building_frame)"/>
+    <arg name="planner" value="$(arg planner)"/>
   </include>
   <node if="$(arg rviz)" pkg="rviz" type="rviz" name="rviz" args="-d $(dirname)/../rviz/localization.rviz"/>
 </launch>

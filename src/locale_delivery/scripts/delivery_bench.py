@@ -28,16 +28,8 @@ import yaml
 from locale_msgs.msg import BumperState, DeliverAction, DeliverGoal
 from locale_msgs.srv import SetPose
 from nav_msgs.msg import Odometry
+from locale_delivery.geometry import inside_polygon
 from std_srvs.srv import Trigger
-
-
-def inside(polygon, x, y):
-    """Even-odd rule."""
-    result = False
-    for (x1, y1), (x2, y2) in zip(polygon, polygon[1:] + polygon[:1]):
-        if (y1 > y) != (y2 > y) and x < x1 + (y - y1) * (x2 - x1) / (y2 - y1):
-            result = not result
-    return result
 
 
 class GroundTruth:
@@ -135,7 +127,7 @@ def main():
             client.wait_for_result(rospy.Duration(30.0))
         result = client.get_result()
         end = truth.latest()
-        in_target = end is not None and inside(rooms[room_id]["polygon"], *end)
+        in_target = end is not None and inside_polygon(rooms[room_id]["polygon"], *end)
         delivered = result is not None and result.delivered
         outcome = ("delivered" if in_target else "wrong") if delivered else "failed"
         counts[outcome] += 1
@@ -143,7 +135,7 @@ def main():
         for believed, nearest, stamp, unknown in (zip(result.recognised, result.nearest, result.observed_at,
                                                        result.rejected) if result else []):
             where = truth.at(stamp.to_sec())
-            true_room = next((r for r in rooms.values() if where and inside(r["polygon"], *where)), None)
+            true_room = next((r for r in rooms.values() if where and inside_polygon(r["polygon"], *where)), None)
             if true_room is None:
                 continue  # not inside any room: nothing to judge against
             is_room = believed.startswith("room_") or nearest.startswith("room_")

@@ -29,3 +29,12 @@ def local_point(frame, x, y):
     """The parent's point (x, y), in `frame`."""
     p = compose(inverse(frame), (x, y, 0.0))
     return p[0], p[1]
+
+
+def inside_polygon(polygon, x, y):
+    """Whether (x, y) lies inside the polygon [(x, y), ...] (even-odd rule)."""
+    result = False
+    for (x1, y1), (x2, y2) in zip(polygon, polygon[1:] + polygon[:1]):
+        if (y1 > y) != (y2 > y) and x < x1 + (y - y1) * (x2 - x1) / (y2 - y1):
+            result = not result
+    return result

@@ -1,0 +1,96 @@
+#!/usr/bin/python3
+"""rostest: three deliveries in the simulated building, end to end. The localizer is trained on 6 runs per
+locale (build_dataset, seed 5); the robot starts in the corridor not knowing where it is (goal relocalize),
+then delivers to a second and a third room from where the last delivery left it. Each must end with the
+planner reporting success, the robot truly inside the target room (ground truth), and no bumper contact."""
+
+import shutil
+import tempfile
+import threading
+import unittest
+
+import actionlib
+import rospy
+import rostest
+import yaml
+from locale_msgs.msg import BumperState, DeliverAction, DeliverGoal
+from nav_msgs.msg import Odometry
+from locale_delivery.geometry import inside_polygon
+
+from localization_test_support import start_node, stop_node, trained_database
+
+DELIVERIES = [("EB 340", True), ("EB 330", False), ("EB 345", False)]
+
+
+class DeliveryThreeRooms(unittest.TestCase):
+    @classmethod
+    def setUpClass(cls):
+        rospy.init_node("delivery_three_rooms_check")
+        cls.tmp = tempfile.mkdtemp(prefix="delivery_three_rooms_")
+        world, robot = rospy.get_param("~world"), rospy.get_param("~robot")
+        with open(world) as f:
+            cls.rooms = {r["name"]: r for r in yaml.safe_load(f)["rooms"]}
+        database = trained_database(cls.tmp, world, robot, runs=6, seed=5)
+        cls.nodes = [
+            start_node("locale_manager", "locale_manager", "locale_manager", {"database": database, "frame_id": "world"}),
+            start_node("locale_localization", "locale_localizer", "locale_localizer",
+                       {"database": database, "frame_id": "world", "recognise_when_mapped": False}),
+            start_node("locale_delivery", "delivery_planner", "delivery_planner", {}),
+        ]
+        cls.lock = threading.Lock()
+        cls.truth, cls.contacts = None, []
+        rospy.Subscriber("/ground_truth", Odometry, cls.on_truth)
+        for name in ("front", "left", "back", "right"):
+            rospy.Subscriber("/bumper/" + name, BumperState, cls.on_bumper, name)
+        cls.client = actionlib.SimpleActionClient("/delivery_planner/deliver", DeliverAction)
+        if not cls.client.wait_for_server(rospy.Duration(120.0)):
+            raise RuntimeError("no /delivery_planner/deliver action server")
+
+    @classmethod
+    def tearDownClass(cls):
+        for node in cls.nodes:
+            stop_node(node)
+        shutil.rmtree(cls.tmp, ignore_errors=True)
+
+    @classmethod
+    def on_truth(cls, msg):
+        with cls.lock:
+            cls.truth = (msg.pose.pose.position.x, msg.pose.pose.position.y)
+
+    @classmethod
+    def on_bumper(cls, msg, name):
+        if msg.contact:
+            with cls.lock:
+                cls.contacts.append((name, cls.truth))
+
+    def test_three_deliveries_end_in_the_right_rooms(self):
+        feedback_states = set()
+        for room, relocalize in DELIVERIES:
+            self.client.send_goal(DeliverGoal(room=room, relocalize=relocalize),
+                                  feedback_cb=lambda f: feedback_states.add(f.state))
+            self.assertTrue(self.client.wait_for_result(rospy.Duration(1200.0)), "no result for " + room)
+            result = self.client.get_result()
+            with self.lock:
+                where, contacts = self.truth, list(self.contacts)
+            rospy.loginfo("delivery to %s: %s; recognised %s (nearest %s); truly at %s", room, result.message,
+                          result.recognised, result.nearest, where)
+            self.assertTrue(result.delivered, "%s: %s" % (room, result.message))
+            self.assertTrue(inside_polygon(self.rooms[room]["polygon"], *where),
+                            "reported delivered to %s but the robot is at %s" % (room, where))
+            self.assertEqual(contacts, [], "bumper contacts (bumper, where): %s" % contacts)
+            self.assertIn("room_" + self.rooms[room]["id"], result.recognised)
+        # The feedback went through the phases of a delivery.
+        for state in ("localizing", "driving", "mapping_door", "mapping_room", "leaving"):
+            self.assertIn(state, feedback_states)
+
+    def test_an_unknown_room_is_refused_by_name(self):
+        self.client.send_goal(DeliverGoal(room="EB 999"))
+        self.assertTrue(self.client.wait_for_result(rospy.Duration(60.0)))
+        result = self.client.get_result()
+        self.assertFalse(result.delivered)
+        self.assertIn("EB 999", result.message)
+        self.assertIn("EB 312", result.message)  # the known rooms are listed
+
+
+if __name__ == "__main__":
+    rostest.rosrun("locale_integration_tests", "delivery_three_rooms", DeliveryThreeRooms)
