@@ -9,7 +9,7 @@ when it reports failure. Each recognition on the way is judged against the local
 (the room whose polygon held it when it was deepest inside the locale it mapped; for a door, that room's
 door): the belief's most likely locale (with the topological priors) and the nearest training pattern
 (without them). Prints one JSON line per run and a summary line, and merges the summary into
-`results.json` under "delivery" (written atomically)."""
+`results.json` under "delivery" after every run (written atomically; "runs" of "of" tells how far it got)."""
 
 import argparse
 import bisect
@@ -155,16 +155,17 @@ def main():
                           "duration_s": round(result.duration, 1) if result else None,
                           "recognitions": judged, "replans": result.replans if result else 0,
                           "bumper_contacts": truth.contacts - bumps_before}), flush=True)
-    summary = {"runs": args.runs, "delivered": counts["delivered"], "wrong": counts["wrong"],
-               "failed": counts["failed"],
-               "accuracy_with_priors": round(right_with / recognitions, 4) if recognitions else None,
-               "accuracy_without_priors": round(right_without / recognitions, 4) if recognitions else None,
-               "recognitions": recognitions, "rejected_as_unknown": rejected, "mean_time_s": round(sum(times) / len(times), 1) if times else None,
-               "bumper_contacts": contacts, "seed": args.seed, "wall_time_s": round(time.time() - wall_start, 1)}
+        # The summary so far, after every run: an interrupted bench keeps what it measured.
+        summary = {"runs": run + 1, "of": args.runs, "delivered": counts["delivered"], "wrong": counts["wrong"],
+                   "failed": counts["failed"],
+                   "accuracy_with_priors": round(right_with / recognitions, 4) if recognitions else None,
+                   "accuracy_without_priors": round(right_without / recognitions, 4) if recognitions else None,
+                   "recognitions": recognitions, "rejected_as_unknown": rejected,
+                   "mean_time_s": round(sum(times) / len(times), 1) if times else None,
+                   "bumper_contacts": contacts, "seed": args.seed, "wall_time_s": round(time.time() - wall_start, 1)}
+        if args.results:
+            write_results(args.results, summary)
     print(json.dumps(dict(bench="delivery", **summary)), flush=True)
-    if args.results:
-        write_results(args.results, summary)
-
 
 if __name__ == "__main__":
     main()
