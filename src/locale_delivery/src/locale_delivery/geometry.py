@@ -8,6 +8,11 @@ def wrap(angle):
     return math.atan2(math.sin(angle), math.cos(angle))
 
 
+def yaw_of(q):
+    """The yaw (rad) of a quaternion with fields x, y, z, w."""
+    return math.atan2(2 * (q.w * q.z + q.x * q.y), 1 - 2 * (q.y * q.y + q.z * q.z))
+
+
 def compose(a, b):
     """a * b: b given in frame a, expressed in a's parent frame."""
     c, s = math.cos(a[2]), math.sin(a[2])
