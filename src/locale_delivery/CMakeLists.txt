@@ -9,7 +9,7 @@ catkin_install_python(PROGRAMS scripts/delivery_planner scripts/deliver scripts/
   DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
 
 if(CATKIN_ENABLE_TESTING)
-  # The corridor tracker, doorway detector and route geometry, free of ROS.
+  # The corridor tracker, doorway detector, route geometry and room loop, free of ROS.
   add_test(NAME locale_delivery_python
            COMMAND ${CATKIN_ENV} /usr/bin/python3 -m unittest discover -v -s ${CMAKE_CURRENT_SOURCE_DIR}/test -p "test_*.py")
 endif()

@@ -1,0 +1,82 @@
+"""The room loop's waypoints (locale_delivery.room), from sonar scans ray-cast in known rooms."""
+
+import math
+import os
+import sys
+import unittest
+
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.realpath(__file__)), "..", "src"))
+
+from locale_delivery.room import loop_points  # noqa: E402
+
+ENTRY = (0.0, 0.75)
+YAWS = [2 * math.pi * k / 24 for k in range(24)]  # the ring, counter-clockwise from ahead
+
+
+def box(x0, y0, x1, y1):
+    return [((x0, y0), (x1, y0)), ((x1, y0), (x1, y1)), ((x1, y1), (x0, y1)), ((x0, y1), (x0, y0))]
+
+
+def scan(segments):
+    """Each sonar's range from the entry (facing +y of the door frame) to the nearest segment, inf if none."""
+    ranges = []
+    for yaw in YAWS:
+        dx, dy = -math.sin(yaw), math.cos(yaw)  # bearing counter-clockwise from +y
+        best = math.inf
+        for (ax, ay), (bx, by) in segments:
+            ex, ey = bx - ax, by - ay
+            det = ex * dy - ey * dx
+            if abs(det) < 1e-12:
+                continue
+            t = (ex * (ay - ENTRY[1]) - ey * (ax - ENTRY[0])) / det   # along the beam
+            u = (dx * (ay - ENTRY[1]) - dy * (ax - ENTRY[0])) / det   # along the segment
+            if t > 0 and 0 <= u <= 1:
+                best = min(best, t)
+        ranges.append(best)
+    return ranges
+
+
+def distance_to_box(p, b):
+    x0, y0, x1, y1 = b
+    dx = max(x0 - p[0], 0.0, p[0] - x1)
+    dy = max(y0 - p[1], 0.0, p[1] - y1)
+    return math.hypot(dx, dy)
+
+
+def leg_clearance(a, b, obstacle):
+    return min(distance_to_box((a[0] + (b[0] - a[0]) * i / 50, a[1] + (b[1] - a[1]) * i / 50), obstacle)
+               for i in range(51))
+
+
+class RoomLoopTest(unittest.TestCase):
+    room = box(-2.5, 0.0, 2.5, 4.0)  # a 5 x 4 m office, its door in the middle of the near wall
+
+    def test_an_empty_office_gives_seven_points_swept_right_to_left_inside(self):
+        points = loop_points(scan(self.room), YAWS, margin=1.0)
+        self.assertEqual(len(points), 7)
+        bearings = [math.atan2(y - ENTRY[1], x - ENTRY[0]) for x, y in points]  # from the robot's right (+x)
+        self.assertEqual(bearings, sorted(bearings))
+        for x, y in points:
+            self.assertLessEqual(abs(x), 2.5 - 0.5)
+            self.assertTrue(0.75 - 1e-9 <= y <= 4.0 - 0.9, (x, y))
+
+    def test_a_bench_in_front_of_the_door_gives_no_leg_through_it(self):
+        bench = (-0.45, 2.0, 1.95, 2.8)
+        points = loop_points(scan(self.room + box(*bench)), YAWS, margin=1.0)
+        self.assertTrue(points)
+        for a, b in zip([ENTRY] + points, points + [ENTRY]):
+            self.assertGreater(leg_clearance(a, b, bench), 0.3, (a, b))
+        self.assertFalse(any(abs(x) < 0.3 for x, _ in points), points)  # the beam ahead gives none
+
+    def test_no_echo_at_all_reaches_out_at_most_max_reach(self):
+        points = loop_points([math.inf] * 24, YAWS, margin=1.0, max_reach=3.0)
+        self.assertEqual(len(points), 7)
+        for x, y in points:
+            self.assertAlmostEqual(math.hypot(x - ENTRY[0], y - ENTRY[1]), 3.0)
+
+    def test_walls_close_all_round_give_no_loop(self):
+        self.assertEqual(loop_points(scan(box(-1.0, 0.0, 1.0, 1.9)), YAWS, margin=1.0), [])
+
+
+if __name__ == "__main__":
+    unittest.main()
