@@ -19,7 +19,7 @@ from locale_delivery.geometry import inside_polygon
 
 from localization_test_support import start_node, stop_node, trained_database
 
-DELIVERIES = [("EB 335", True), ("EB 325", False), ("EB 315", False)]
+DELIVERIES = [("EB 335", True), ("EB 345", False), ("EB 315", False)]
 
 
 class DeliveryThreeRooms(unittest.TestCase):
