@@ -45,6 +45,12 @@ class DeliveryThreeRooms(unittest.TestCase):
         cls.client = actionlib.SimpleActionClient("/delivery_planner/deliver", DeliverAction)
         if not cls.client.wait_for_server(rospy.Duration(120.0)):
             raise RuntimeError("no /delivery_planner/deliver action server")
+        # The server's status reaching us does not mean its goal subscriber has connected: a goal sent
+        # before that is lost (actionlib), so wait for both ends of the goal and cancel topics.
+        deadline = rospy.Time.now() + rospy.Duration(30.0)
+        while (cls.client.action_client.pub_goal.get_num_connections() == 0 or
+               cls.client.action_client.pub_cancel.get_num_connections() == 0) and rospy.Time.now() < deadline:
+            rospy.sleep(0.1)
 
     @classmethod
     def tearDownClass(cls):
