@@ -13,13 +13,19 @@ def tool(package, name):
 
 
 def start_node(package, executable, name, params):
-    """Sets the node's private params and starts it in the background (stop it with stop_node)."""
+    """Sets the node's private params and starts it in the background (stop it with stop_node). Its
+    output goes to <ROS log directory>/<name>.out (what a failed rostest is diagnosed from)."""
+    import rospkg
     import rospy
 
     for key, value in params.items():
         rospy.set_param("/%s/%s" % (name, key), value)
-    return subprocess.Popen([tool(package, executable), "__name:=" + name], stdout=subprocess.DEVNULL,
-                            stderr=subprocess.DEVNULL)
+    log_dir = rospkg.get_log_dir()
+    os.makedirs(log_dir, exist_ok=True)
+    with open(os.path.join(log_dir, name + ".out"), "w") as out:
+        env = dict(os.environ, ROSCONSOLE_STDOUT_LINE_BUFFERED="1")  # roscpp's lines as they come
+        return subprocess.Popen([tool(package, executable), "__name:=" + name], stdout=out,
+                                stderr=subprocess.STDOUT, env=env)
 
 
 def stop_node(process):

@@ -7,7 +7,7 @@ import unittest
 
 sys.path.insert(0, os.path.join(os.path.dirname(os.path.realpath(__file__)), "..", "src"))
 
-from locale_delivery.room import loop_points  # noqa: E402
+from locale_delivery.room import loop_points, place_facing_out, route_corners  # noqa: E402
 
 ENTRY = (0.0, 0.75)
 YAWS = [2 * math.pi * k / 24 for k in range(24)]  # the ring, counter-clockwise from ahead
@@ -76,6 +76,32 @@ class RoomLoopTest(unittest.TestCase):
 
     def test_walls_close_all_round_give_no_loop(self):
         self.assertEqual(loop_points(scan(box(-1.0, 0.0, 1.0, 1.9)), YAWS, margin=1.0), [])
+
+
+class RouteCornersTest(unittest.TestCase):
+    def test_lattice_steps_become_one_leg_per_straight_stretch(self):
+        # An L of 0.25 m lattice steps, out and back along itself (a loop ends where it started).
+        out = [(0.0, 0.75 + 0.25 * k) for k in range(9)] + [(-0.25 * k, 2.75) for k in range(1, 9)]
+        route = out + list(reversed(out[:-1]))
+        self.assertEqual(route_corners(route), [(0.0, 0.75), (0.0, 2.75), (-2.0, 2.75), (0.0, 2.75), (0.0, 0.75)])
+
+    def test_a_slight_wobble_stays_one_leg_and_a_real_turn_does_not(self):
+        self.assertEqual(route_corners([(0, 0), (1, 0.05), (2, 0)]), [(0, 0), (2, 0)])
+        self.assertEqual(route_corners([(0, 0), (1, 0.3), (2, 0)]), [(0, 0), (1, 0.3), (2, 0)])
+        self.assertEqual(route_corners([(0, 0), (0, 0), (1, 1)]), [(0, 0), (1, 1)], "repeats dropped")
+
+
+class PlaceFacingOutTest(unittest.TestCase):
+    def test_the_jambs_ranges_give_the_place_in_front_of_the_doorway(self):
+        for x, y in ((0.0, 0.75), (0.2, 0.7), (-0.3, 1.1)):
+            left, right = math.hypot(0.45 - x, y), math.hypot(0.45 + x, y)
+            px, py = place_facing_out(left, right)
+            self.assertAlmostEqual(px, x, places=9)
+            self.assertAlmostEqual(py, y, places=9)
+
+    def test_ranges_that_fit_no_doorway_give_nothing(self):
+        self.assertIsNone(place_facing_out(math.inf, 0.8))
+        self.assertIsNone(place_facing_out(0.2, 2.0), "off to the side of the doorway")
 
 
 if __name__ == "__main__":

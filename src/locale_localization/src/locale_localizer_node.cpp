@@ -13,7 +13,10 @@
 
 #include <cmath>
 #include <filesystem>
+#include <algorithm>
+#include <cstdio>
 #include <memory>
+#include <numeric>
 #include <opencv2/imgproc.hpp>
 
 #include "locale_core/locale_map_io.h"
@@ -74,6 +77,7 @@ public:
             try
             {
               live_[sensor] = locale_mapping::fromOccupancyGrid(*msg);
+              live_frame_[sensor] = msg->header.frame_id;
             }
             catch (const std::exception& e)
             {
@@ -139,6 +143,59 @@ private:
     }
   }
 
+  /// Where the robot stands in the building if the live grids are of each locale: the live grid is taken
+  /// to cover the ground of the locale's training grids, so the robot's place in the grid frame carries
+  /// over to the locale's frame (a room's grid lies 8 m into the room, a door's is centred). Empty (the
+  /// filter then uses the locales' positions) without the transform; locales without patterns keep theirs.
+  std::vector<std::pair<double, double>> robotInLocales(std::string* problem)
+  {
+    const std::string& sensor = sensors_.front();
+    if (!live_.count(sensor) || live_frame_[sensor].empty())
+      return {};
+    geometry_msgs::TransformStamped t;
+    try
+    {
+      t = tf_buffer_.lookupTransform(live_frame_[sensor], base_frame_, ros::Time(0), ros::Duration(0.5));
+    }
+    catch (const tf2::TransformException& e)
+    {
+      *problem += (problem->empty() ? "" : "; ") + std::string("no transform ") + live_frame_[sensor] + " -> " +
+                  base_frame_ + " (" + e.what() + "): the robot's place in the locale is not known";
+      return {};
+    }
+    const auto& live = live_.at(sensor).geometry();
+    std::vector<std::pair<double, double>> out = filter_->positions();
+    for (size_t c = 0; c < db_.locales().size(); ++c)
+    {
+      double ox = 0.0, oy = 0.0;
+      if (!recogniser_->patternOrigin(static_cast<int>(c), &ox, &oy))
+        continue;
+      const double lx = t.transform.translation.x - live.origin_x + ox;
+      const double ly = t.transform.translation.y - live.origin_y + oy;
+      const auto& f = db_.locales()[c].frame;
+      out[c] = { f.x + std::cos(f.yaw) * lx - std::sin(f.yaw) * ly, f.y + std::sin(f.yaw) * lx + std::cos(f.yaw) * ly };
+    }
+    return out;
+  }
+
+  /// The three nearest locales: distance, prior and posterior (what a wrong or unsure recognition is made of).
+  void logNearest(const locale_localization::Recognition& r, const std::vector<double>& prior) const
+  {
+    std::vector<size_t> order(r.distance.size());
+    std::iota(order.begin(), order.end(), 0);
+    std::sort(order.begin(), order.end(), [&r](size_t a, size_t b) { return r.distance[a] < r.distance[b]; });
+    std::string text;
+    for (size_t k = 0; k < std::min<size_t>(3, order.size()) && std::isfinite(r.distance[order[k]]); ++k)
+    {
+      char item[160];
+      std::snprintf(item, sizeof(item), "%s%s at %.3f (prior %.3f, posterior %.3f)", k ? ", " : "",
+                    db_.locales()[order[k]].id.c_str(), r.distance[order[k]], prior[order[k]],
+                    filter_->belief()[order[k]]);
+      text += item;
+    }
+    ROS_INFO("locale_localizer: nearest %s%s", text.c_str(), r.unknown ? "; rejected" : "");
+  }
+
   bool recognise(locale_msgs::RecogniseLocale::Request& req, locale_msgs::RecogniseLocale::Response& res)
   {
     recogniseNow(req, res);
@@ -190,7 +247,11 @@ private:
       else
         ROS_WARN("locale_localizer: %s", problem.c_str());
       const auto r = recogniser_->recognise(maps, req.type_hint);
+      const std::vector<double> prior = filter_->belief();
       filter_->update(r.likelihood);
+      logNearest(r, prior);
+      filter_->setRobotPositions(req.map_set.empty() ? robotInLocales(&problem) :
+                                                       std::vector<std::pair<double, double>>());
       res.success = true;
       res.message = problem;
       res.nearest = r.nearest >= 0 ? db_.locales()[r.nearest].id : "";
@@ -309,6 +370,7 @@ private:
   std::unique_ptr<locale_localization::LocaleRecogniser> recogniser_;
   std::unique_ptr<locale_topology::BeliefFilter> filter_;
   std::map<std::string, locale_core::HimmGrid> live_;
+  std::map<std::string, std::string> live_frame_;  ///< per sensor: the frame its live grid is in
   bool have_last_pose_ = false;
   double last_x_ = 0.0, last_y_ = 0.0;
   tf2_ros::Buffer tf_buffer_;

@@ -25,7 +25,9 @@ LocaleRecogniser::LocaleRecogniser(const locale_topology::LocaleDatabase& db, co
       try
       {
         const std::string path = !p.empty() && p[0] == '/' ? p : base_directory + "/" + p;
-        patterns_.push_back(locale_features::prepareMaps(locale_core::loadLocaleMapSet(path), options.match));
+        const auto maps = locale_core::loadLocaleMapSet(path);
+        patterns_.push_back(locale_features::prepareMaps(maps, options.match));
+        pattern_geometry_.emplace(static_cast<int>(c), maps.at(options.match.align_sensor).geometry());
       }
       catch (const std::exception& e)
       {
@@ -51,6 +53,16 @@ LocaleRecogniser::LocaleRecogniser(const locale_topology::LocaleDatabase& db, co
   {
     default_threshold_ = 0.0;  // no locale has two patterns: nothing to learn a threshold from, no rejection
   }
+}
+
+bool LocaleRecogniser::patternOrigin(int c, double* x, double* y) const
+{
+  const auto g = pattern_geometry_.find(c);
+  if (g == pattern_geometry_.end())
+    return false;
+  *x = g->second.origin_x;
+  *y = g->second.origin_y;
+  return true;
 }
 
 Recognition LocaleRecogniser::recognise(const std::map<std::string, locale_core::HimmGrid>& maps,

@@ -116,3 +116,39 @@ TEST(LocaleRecogniser, AMissingPatternIsNamed)
     EXPECT_NE(std::string(e.what()).find("no_such_run"), std::string::npos);
   }
 }
+
+// The localizer carries the robot's place in a live grid over to each locale's frame through where that
+// locale's training grids lie (a room's 8 m into the room).
+TEST(LocaleRecogniser, KnowsWhereEachLocalesTrainingGridsLie)
+{
+  Fixture f;
+  locale_core::GridGeometry room_grid;
+  room_grid.origin_y = -2.0;
+  std::vector<locale_core::SensorGrid> grids;
+  for (const auto& [sensor, grid] : box(30, 35, 30, 30, 5))
+  {
+    locale_core::HimmGrid shifted(room_grid);
+    for (int y = 0; y < grid.height(); ++y)
+      for (int x = 0; x < grid.width(); ++x)
+        if (grid.at(x, y) > 0)
+          shifted.set({ x, y }, grid.at(x, y));
+    grids.push_back({ sensor, shifted });
+  }
+  locale_core::saveLocaleMaps(f.dir, "room_c_run0", grids);
+  locale_topology::Locale room_c, door_c;
+  room_c.id = "room_c";
+  room_c.type = locale_topology::LocaleType::kRoom;
+  room_c.patterns = { "room_c_run0" };
+  door_c.id = "door_c";
+  f.db.addLocale(room_c);
+  f.db.addLocale(door_c);
+  const LocaleRecogniser recogniser(f.db, f.dir);
+  double x = 0.0, y = 0.0;
+  ASSERT_TRUE(recogniser.patternOrigin(f.db.indexOf("door_a"), &x, &y));
+  EXPECT_DOUBLE_EQ(x, -10.0);
+  EXPECT_DOUBLE_EQ(y, -10.0);
+  ASSERT_TRUE(recogniser.patternOrigin(f.db.indexOf("room_c"), &x, &y));
+  EXPECT_DOUBLE_EQ(x, -10.0);
+  EXPECT_DOUBLE_EQ(y, -2.0);
+  EXPECT_FALSE(recogniser.patternOrigin(f.db.indexOf("door_c"), &x, &y)) << "no patterns, no grid";
+}

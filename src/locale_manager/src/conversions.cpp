@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <stdexcept>
 
 #include "locale_topology/belief_filter.h"
 
@@ -19,6 +20,11 @@ locale_msgs::LocaleNode toMessage(const locale_topology::Locale& l)
   n.entered_through = l.entered_through;
   n.patterns = l.patterns;
   n.rejection_distance = l.rejection_distance;
+  for (const auto& p : l.route)
+  {
+    n.route_x.push_back(p.first);
+    n.route_y.push_back(p.second);
+  }
   return n;
 }
 
@@ -32,6 +38,10 @@ locale_topology::Locale fromMessage(const locale_msgs::LocaleNode& n)
   l.entered_through = n.entered_through;
   l.patterns = n.patterns;
   l.rejection_distance = n.rejection_distance;
+  if (n.route_x.size() != n.route_y.size())
+    throw std::invalid_argument("locale '" + n.id + "': route_x and route_y differ in length");
+  for (size_t i = 0; i < n.route_x.size(); ++i)
+    l.route.emplace_back(n.route_x[i], n.route_y[i]);
   return l;
 }
 

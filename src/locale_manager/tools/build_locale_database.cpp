@@ -1,8 +1,9 @@
 // Builds a locale database from a simulator world (and, optionally, the dataset that trained it): the
 // thesis's weekend experiment in one step. Locales and frames come from the world; the corridor
 // relations from the exploration tour, which passes the doors in order along the corridor; patterns
-// from the dataset's index.csv.
+// and each locale's route (how its first training run drove it) from the dataset's index.csv.
 #include <algorithm>
+#include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <iostream>
@@ -25,8 +26,32 @@ int usage()
   return 2;
 }
 
-/// locale id -> its map sets, relative to the database's directory.
-std::map<std::string, std::vector<std::string>> datasetPatterns(const fs::path& dataset, const fs::path& out_dir)
+struct Trained
+{
+  std::vector<std::string> patterns;                ///< map sets, relative to the database's directory
+  std::vector<std::pair<double, double>> route;     ///< the first run's route (index column `route`)
+};
+
+/// A route field, "x y;x y;...": false when it is not one.
+bool parseRoute(const std::string& text, std::vector<std::pair<double, double>>* route)
+{
+  route->clear();
+  std::stringstream points(text);
+  std::string point;
+  while (std::getline(points, point, ';'))
+  {
+    std::istringstream xy(point);
+    double x = 0.0, y = 0.0;
+    std::string rest;
+    if (!(xy >> x >> y) || (xy >> rest) || !std::isfinite(x) || !std::isfinite(y))
+      return false;
+    route->emplace_back(x, y);
+  }
+  return !route->empty();
+}
+
+/// locale id -> its map sets and route.
+std::map<std::string, Trained> datasetLocales(const fs::path& dataset, const fs::path& out_dir)
 {
   std::ifstream in(dataset / "index.csv");
   if (!in)
@@ -41,7 +66,10 @@ std::map<std::string, std::vector<std::string>> datasetPatterns(const fs::path& 
     return static_cast<size_t>(it - header.begin());
   };
   const size_t id_col = column("locale_id"), map_col = column("map_name");
-  std::map<std::string, std::vector<std::string>> out;
+  // Older datasets have no routes: the database then has none either.
+  const bool has_routes = std::find(header.begin(), header.end(), "route") != header.end();
+  const size_t route_col = has_routes ? column("route") : 0;
+  std::map<std::string, Trained> out;
   for (int number = 2; std::getline(in, line); ++number)
   {
     const auto cells = locale_core::splitCsvLine(line);
@@ -50,7 +78,11 @@ std::map<std::string, std::vector<std::string>> datasetPatterns(const fs::path& 
       std::cerr << "build_locale_database: index.csv line " << number << " is short: skipped\n";
       continue;
     }
-    out[cells[id_col]].push_back(fs::relative(fs::absolute(dataset / cells[map_col]), out_dir).string());
+    Trained& t = out[cells[id_col]];
+    t.patterns.push_back(fs::relative(fs::absolute(dataset / cells[map_col]), out_dir).string());
+    if (has_routes && t.route.empty() && cells.size() > route_col && !parseRoute(cells[route_col], &t.route))
+      std::cerr << "build_locale_database: index.csv line " << number << ": the route is not \"x y;x y;...\": "
+                << "not used\n";
   }
   return out;
 }
@@ -79,8 +111,7 @@ int main(int argc, char** argv)
   {
     const locale_sim::World world = locale_sim::loadWorld(world_path);
     const fs::path out_dir = fs::absolute(fs::path(out_path)).parent_path();
-    const auto patterns = dataset.empty() ? std::map<std::string, std::vector<std::string>>()
-                                          : datasetPatterns(fs::path(dataset), out_dir);
+    const auto trained = dataset.empty() ? std::map<std::string, Trained>() : datasetLocales(fs::path(dataset), out_dir);
     locale_topology::LocaleDatabase db;
     db.name = world.name;
     std::vector<const locale_sim::Locale*> doors;
@@ -96,9 +127,12 @@ int main(int argc, char** argv)
                                                        : locale_topology::LocaleType::kRoom;
       t.frame = locale_topology::Pose2D{ l.frame.x, l.frame.y, l.frame.theta };
       t.entered_through = entered_through;
-      const auto it = patterns.find(l.id);
-      if (it != patterns.end())
-        t.patterns = it->second;
+      const auto it = trained.find(l.id);
+      if (it != trained.end())
+      {
+        t.patterns = it->second.patterns;
+        t.route = it->second.route;
+      }
       db.addLocale(t);
     };
     for (size_t k = 0; k < doors.size(); ++k)  // the tour along the corridor, west to east

@@ -8,3 +8,5 @@ float64 frame_yaw              # rad; the frame's y axis points into the room
 string entered_through         # a room: the door whose frame it uses; empty for a door
 string[] patterns              # its training map sets (paths relative to the database's directory)
 float64 rejection_distance     # learned: farther than this from every pattern is not this locale (0: untrained)
+float64[] route_x              # learned: the route a training run drove to map it (locale frame, m), start first;
+float64[] route_y              #   a robot maps the locale again along it. Empty: none known

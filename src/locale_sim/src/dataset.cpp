@@ -4,6 +4,7 @@
 #include <atomic>
 #include <cmath>
 #include <deque>
+#include <iomanip>
 #include <limits>
 #include <cstdio>
 #include <mutex>
@@ -151,6 +152,15 @@ std::string csvField(const std::string& s)
 }
 }  // namespace
 
+std::string routeField(const std::vector<Vec2>& route)
+{
+  std::ostringstream out;
+  out << std::fixed << std::setprecision(2);
+  for (size_t i = 0; i < route.size(); ++i)
+    out << (i ? ";" : "") << route[i].x << " " << route[i].y;
+  return out.str();
+}
+
 const std::vector<std::string>& datasetSensors()
 {
   static const std::vector<std::string> sensors{ "sonar", "infrared", "bumper", "vision" };
@@ -219,6 +229,11 @@ std::vector<locale_core::SensorGrid> mapLocaleRun(const World& world, const Robo
   record->map_error = plan.map_error;
   record->map_name = locale.id + "_run" + (run < 10 ? "0" : "") + std::to_string(run);
   auto grids = recorder.grids();
+  record->route.clear();
+  const Pose to_locale = locale.frame.inverse();
+  record->route.push_back(to_locale.compose(plan.start).position());
+  for (const Vec2& p : plan.waypoints)
+    record->route.push_back(to_locale.compose(Pose{ p.x, p.y, 0.0 }).position());
   record->cells_sensed.clear();
   for (const auto& g : grids)
     record->cells_sensed.push_back(g.grid.countSensed());
@@ -308,7 +323,7 @@ std::vector<RunRecord> buildDataset(const World& world, const RobotDescription& 
          "map_error_yaw_deg,map_name";
   for (const std::string& s : datasetSensors())
     csv << ",cells_" << s;
-  csv << "\n";
+  csv << ",route\n";
   std::vector<RunRecord> kept;
   for (size_t j = 0; j < records.size(); ++j)
     if (built[j])
@@ -324,7 +339,7 @@ std::vector<RunRecord> buildDataset(const World& world, const RobotDescription& 
         << r.locale_id << "/" << r.map_name;
     for (int c : r.cells_sensed)
       csv << "," << c;
-    csv << "\n";
+    csv << "," << routeField(r.route) << "\n";
   }
   locale_core::writeTextFileAtomically(out_dir + "/index.csv", csv.str());
   return records;

@@ -43,7 +43,17 @@ TEST(Exploration, EveryLocaleOfTheDefaultWorldIsExploredWithinItsRegion)
     EXPECT_GT(record.path_length, locale.type == LocaleType::kDoor ? 3.0 : 4.0) << locale.id;
     EXPECT_GT(record.cells_sensed[0], 300) << locale.id << ": the sonar grid grew";
     EXPECT_GT(record.cells_sensed[1], 30) << locale.id << ": the IR grid grew";
+    // The route: the start, then the waypoints, in the locale frame (what a robot repeats to map it again).
+    ASSERT_EQ(record.route.size(), plan.waypoints.size() + 1) << locale.id;
+    const Pose start = locale.frame.inverse().compose(plan.start);
+    EXPECT_NEAR(record.route[0].x, start.x, 1e-9);
+    EXPECT_NEAR(record.route[0].y, start.y, 1e-9);
+    const Vec2 last = locale.frame.compose(Pose{ record.route.back().x, record.route.back().y, 0.0 }).position();
+    EXPECT_NEAR((last - plan.waypoints.back()).norm(), 0.0, 1e-9) << locale.id;
+    if (locale.type == LocaleType::kRoom)
+      EXPECT_GT(record.route[0].y, 0.0) << locale.id << ": a room's route starts inside, y into the room";
   }
+  EXPECT_EQ(routeField({ Vec2{ 0.1, 0.75 }, Vec2{ -1.234, 2.0 } }), "0.10 0.75;-1.23 2.00");
 }
 
 TEST(Exploration, RunsDifferAndAreDeterministicBySeed)

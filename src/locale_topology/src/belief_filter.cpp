@@ -59,6 +59,18 @@ BeliefFilter::BeliefFilter(const LocaleDatabase& db, const MotionModel& model) :
 void BeliefFilter::reset()
 {
   belief_.assign(positions_.size(), 1.0 / positions_.size());
+  robot_positions_.clear();
+}
+
+void BeliefFilter::setRobotPositions(std::vector<std::pair<double, double>> positions)
+{
+  if (!positions.empty() && positions.size() != positions_.size())
+    throw std::invalid_argument("robot positions for " + std::to_string(positions.size()) + " of " +
+                                std::to_string(positions_.size()) + " locales");
+  for (const auto& p : positions)
+    if (!std::isfinite(p.first) || !std::isfinite(p.second))
+      throw std::invalid_argument("a robot position must be finite");
+  robot_positions_ = std::move(positions);
 }
 
 void BeliefFilter::setBelief(std::vector<double> belief)
@@ -75,13 +87,14 @@ void BeliefFilter::predict(double dx, double dy)
   if (!std::isfinite(dx) || !std::isfinite(dy))
     throw std::invalid_argument("a displacement must be finite");
   const size_t n = positions_.size();
+  const auto& from = robot_positions_.empty() ? positions_ : robot_positions_;
   const double sigma = model_.sigma_m + model_.sigma_per_metre * std::hypot(dx, dy);
   std::vector<double> moved(n, 0.0);
   for (size_t i = 0; i < n; ++i)
   {
     if (belief_[i] <= 0.0)
       continue;
-    const double tx = positions_[i].first + dx, ty = positions_[i].second + dy;
+    const double tx = from[i].first + dx, ty = from[i].second + dy;
     std::vector<double> w(n);
     double total = 0.0;
     for (size_t j = 0; j < n; ++j)
@@ -111,6 +124,7 @@ void BeliefFilter::predict(double dx, double dy)
     v = (1.0 - model_.uniform_floor) * v + model_.uniform_floor / n;
   normalise(shared, "belief values");
   belief_ = std::move(shared);
+  robot_positions_.clear();  // the mass now stands for the locales it moved to
 }
 
 const std::vector<double>& BeliefFilter::update(const std::vector<double>& likelihood)

@@ -64,6 +64,9 @@ void LocaleDatabase::addLocale(Locale locale)
     locale.name = locale.id;
   if (locale.type == LocaleType::kDoor)
     locale.entered_through.clear();
+  for (const auto& p : locale.route)
+    if (!std::isfinite(p.first) || !std::isfinite(p.second))
+      throw std::invalid_argument("locale '" + locale.id + "': a route point must be two finite numbers");
   locales_.push_back(std::move(locale));
   reindex();
   const Locale& added = locales_.back();
@@ -101,6 +104,14 @@ void LocaleDatabase::renameLocale(const std::string& id, const std::string& new_
   if (new_name.empty())
     throw std::invalid_argument("locale '" + id + "': a name must not be empty");
   locales_[indexOf(id)].name = new_name;
+}
+
+void LocaleDatabase::setRoute(const std::string& id, std::vector<std::pair<double, double>> route)
+{
+  for (const auto& p : route)
+    if (!std::isfinite(p.first) || !std::isfinite(p.second))
+      throw std::invalid_argument("locale '" + id + "': a route point must be two finite numbers");
+  locales_[indexOf(id)].route = std::move(route);
 }
 
 void LocaleDatabase::retrainLocale(const std::string& id, std::vector<std::string> patterns, double rejection_distance)
@@ -269,6 +280,15 @@ LocaleDatabase loadDatabase(const std::string& path)
       l.rejection_distance = field<double>(n, "rejection_distance", at);
     if (!(l.rejection_distance >= 0.0) || !std::isfinite(l.rejection_distance))
       throw DatabaseError(at + ": 'rejection_distance' must be finite and >= 0");
+    if (n["route"])
+    {
+      for (const auto& p : field<std::vector<std::vector<double>>>(n, "route", at))
+      {
+        if (p.size() != 2 || !std::isfinite(p[0]) || !std::isfinite(p[1]))
+          throw DatabaseError(at + ": 'route' must be a list of [x, y], two finite numbers each");
+        l.route.emplace_back(p[0], p[1]);
+      }
+    }
     if (n["entered_through"] && l.type == LocaleType::kRoom)
       entered.emplace_back(l.id, field<std::string>(n, "entered_through", at));
     try
@@ -334,7 +354,15 @@ std::string databaseToYaml(const LocaleDatabase& db)
     out << YAML::Key << "patterns" << YAML::Value << (l.patterns.empty() ? YAML::Flow : YAML::Block) << YAML::BeginSeq;
     for (const std::string& p : l.patterns)
       out << p;
-    out << YAML::EndSeq << YAML::EndMap;
+    out << YAML::EndSeq;
+    if (!l.route.empty())
+    {
+      out << YAML::Key << "route" << YAML::Value << YAML::Flow << YAML::BeginSeq;
+      for (const auto& p : l.route)
+        out << YAML::Flow << YAML::BeginSeq << p.first << p.second << YAML::EndSeq;
+      out << YAML::EndSeq;
+    }
+    out << YAML::EndMap;
   }
   out << YAML::EndSeq;
   out << YAML::Key << "relations" << YAML::Value << YAML::BeginSeq;

@@ -93,6 +93,40 @@ TEST(BeliefFilter, RecognitionsSharpenTheBeliefAndAKidnappedRobotRecovers)
   EXPECT_EQ(g.mostLikely(), db.indexOf("room_3"));
 }
 
+// Recognised at the end of door 2's pattern, 1.6 m along the corridor towards door 3 and 1.2 m out from
+// the doorway, the robot then enters room 2. Moved from door 2's own position, the mass would land
+// 1.6 m towards room 1; moved from where the robot stood, it lands in room 2.
+TEST(BeliefFilter, APredictionMovesTheMassFromWhereTheRecognitionPlacedTheRobot)
+{
+  const LocaleDatabase db = corridorDatabase();
+  MotionModel model;
+  model.room_depth_m = 2.0;
+  BeliefFilter from_locales(db, model), from_robot(db, model);
+  from_locales.setBelief(certainAt(db, "door_2"));
+  from_robot.setBelief(certainAt(db, "door_2"));
+  std::vector<std::pair<double, double>> robot;
+  for (const Locale& l : db.locales())  // 1.6 m east of each locale's origin, 1.2 m out of its doorway
+    robot.emplace_back(l.frame.x + 1.6, l.frame.y - 1.2);
+  from_robot.setRobotPositions(robot);
+  from_locales.predict(-1.6, 1.95);  // back west and 0.75 m into the room
+  from_robot.predict(-1.6, 1.95);
+  const auto room = [&db](const BeliefFilter& f, const std::string& id) { return f.belief()[db.indexOf(id)]; };
+  EXPECT_GT(room(from_robot, "room_2"), room(from_locales, "room_2"));
+  EXPECT_GT(room(from_robot, "room_2"), 10.0 * room(from_robot, "room_1"))
+      << "the neighbouring room, 5 m away, stays unlikely";
+  EXPECT_GT(room(from_locales, "room_1"), room(from_robot, "room_1"));
+  // The positions serve one prediction: the next one moves the mass from the locales again.
+  BeliefFilter again(db, model);
+  again.setBelief(from_robot.belief());
+  from_robot.predict(0.0, 0.0);
+  again.predict(0.0, 0.0);
+  for (size_t i = 0; i < db.locales().size(); ++i)
+    EXPECT_NEAR(from_robot.belief()[i], again.belief()[i], 1e-12);
+  EXPECT_THROW(from_robot.setRobotPositions({ { 0.0, 0.0 } }), std::invalid_argument);
+  robot[0].first = std::nan("");
+  EXPECT_THROW(from_robot.setRobotPositions(robot), std::invalid_argument);
+}
+
 TEST(BeliefFilter, BadInputIsRefused)
 {
   const LocaleDatabase db = corridorDatabase();

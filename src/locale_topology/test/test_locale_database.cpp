@@ -1,5 +1,7 @@
 #include <gtest/gtest.h>
 
+#include <cmath>
+
 #include <cstdio>
 #include <fstream>
 #include <sstream>
@@ -84,9 +86,15 @@ TEST(DatabaseFile, RoundTripKeepsThePreviousAndRefusesBadFiles)
   std::remove((path + ".refused").c_str());
   LocaleDatabase db = corridorDatabase();
   db.retrainLocale("door_2", { "door_2/run00" }, 0.25);
+  db.setRoute("room_2", { { 0.1, 0.75 }, { -1.25, 2.5 }, { 0.0, 0.8 } });
+  EXPECT_THROW(db.setRoute("room_2", { { 0.0, std::nan("") } }), std::invalid_argument);
+  EXPECT_THROW(db.setRoute("room_9", {}), std::invalid_argument);
   saveDatabase(db, path);
   const LocaleDatabase back = loadDatabase(path);
   EXPECT_EQ(databaseToYaml(back), databaseToYaml(db)) << "bit-identical round trip";
+  ASSERT_EQ(back.locale("room_2").route.size(), 3u);
+  EXPECT_DOUBLE_EQ(back.locale("room_2").route[1].first, -1.25);
+  EXPECT_TRUE(back.locale("room_1").route.empty());
   EXPECT_EQ(back.locale("room_3").entered_through, "door_3");
   EXPECT_DOUBLE_EQ(back.locale("door_2").rejection_distance, 0.25);
 
@@ -137,6 +145,8 @@ TEST(DatabaseFile, RoundTripKeepsThePreviousAndRefusesBadFiles)
   writeText(path, "format_version: 1\nlocales:\n  - {id: a, type: hall, frame: [0, 0, 0]}\n");
   EXPECT_THROW(loadDatabase(path), DatabaseError);
   writeText(path, "format_version: 1\nlocales:\n  - {id: a, type: door, frame: [0, 0]}\n");
+  EXPECT_THROW(loadDatabase(path), DatabaseError);
+  writeText(path, "format_version: 1\nlocales:\n  - {id: a, type: door, frame: [0, 0, 0], route: [[1, 2], [3]]}\n");
   EXPECT_THROW(loadDatabase(path), DatabaseError);
   EXPECT_THROW(loadDatabase(tempPath("missing.yaml")), DatabaseError);
   for (const char* suffix : { "", ".previous", ".refused" })

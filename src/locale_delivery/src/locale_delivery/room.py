@@ -1,4 +1,5 @@
-"""The room loop: waypoints through a room from one sonar scan taken at its entry (no map needed)."""
+"""The room loop: waypoints through a room, from one sonar scan taken at its entry (no map needed), or
+from the route a training run drove through it."""
 
 import math
 
@@ -33,3 +34,44 @@ def loop_points(ranges, yaws, margin=1.0, max_reach=9.0, entry_depth=0.75):
         a = yaws[k % n]
         points.append((-reach * math.sin(a), entry_depth + reach * math.cos(a)))
     return points
+
+
+def route_corners(route, tolerance=0.1):
+    """The corners of a route (a list of (x, y)): the points where it turns, so that each straight stretch
+    is one leg (a training route comes as lattice steps). A point within `tolerance` of the straight line
+    between the last corner and the next point is dropped; so are repeats."""
+    points = []
+    for p in route:
+        if not points or math.hypot(p[0] - points[-1][0], p[1] - points[-1][1]) > 1e-6:
+            points.append(tuple(p))
+    if len(points) < 3:
+        return points
+    corners, last = [points[0]], 0  # last: the index of the last corner
+    for i in range(1, len(points) - 1):
+        a, b = points[last], points[i + 1]
+        length = math.hypot(b[0] - a[0], b[1] - a[1])
+        # Every point after the last corner up to this one must lie near the segment a -> b (near the
+        # line, and between its ends: a route that turns back is not straight).
+        straight = length > 0 and all(
+            abs((b[0] - a[0]) * (a[1] - q[1]) - (a[0] - q[0]) * (b[1] - a[1])) / length <= tolerance and
+            -tolerance <= ((q[0] - a[0]) * (b[0] - a[0]) + (q[1] - a[1]) * (b[1] - a[1])) / length <= length + tolerance
+            for q in points[last + 1:i + 1])
+        if not straight:
+            corners.append(points[i])
+            last = i
+    corners.append(points[-1])
+    return corners
+
+
+def place_facing_out(left, right, half_width=0.45):
+    """Where the robot stands in the door frame (x along the doorway, y into the room), facing out of the
+    room, from the ranges (from its centre) of the jambs' edges on its left (+x) and right (-x): each is
+    sqrt((half_width -+ x)^2 + y^2), so x = (right^2 - left^2) / (4 half_width). None when a range is not
+    finite, or they fit no place in front of a doorway that wide."""
+    if not (math.isfinite(left) and math.isfinite(right)) or half_width <= 0:
+        return None
+    x = (right * right - left * left) / (4 * half_width)
+    depth2 = left * left - (half_width - x) ** 2
+    if abs(x) >= half_width or depth2 <= 0:
+        return None
+    return x, math.sqrt(depth2)

@@ -51,6 +51,9 @@ public:
   Recognition recognise(const std::map<std::string, locale_core::HimmGrid>& maps, const std::string& type_hint) const;
 
   int patterns() const { return static_cast<int>(patterns_.size()); }
+  /// Where locale `c`'s training grids lie in its frame: the origin (x, y) of its first pattern's
+  /// alignment grid. A live grid compared with them is taken to cover the same ground. False without patterns.
+  bool patternOrigin(int c, double* x, double* y) const;
   /// The threshold of a locale without a learned rejection distance (0 with fewer than two patterns of a locale).
   double defaultThreshold() const { return default_threshold_; }
 
@@ -59,6 +62,7 @@ private:
   RecogniserOptions options_;
   std::vector<locale_features::PreparedMaps> patterns_;
   std::vector<int> pattern_locale_;
+  std::map<int, locale_core::GridGeometry> pattern_geometry_;  ///< per locale with patterns: its first one's
   double default_threshold_ = 0.0;
 };
 

@@ -54,7 +54,13 @@ struct RunRecord
   Pose map_error;            ///< the map frame's offset from the ideal locale frame (evaluation only)
   std::string map_name;      ///< the saved maps' name (locale_map_io)
   std::vector<int> cells_sensed;  ///< per sensor, in sensor order
+  /// The run's route in the locale frame (m): its start, then the waypoints it drove through. A robot
+  /// that learned the locale from this run can map it again the same way (the delivery planner does).
+  std::vector<Vec2> route;
 };
+
+/// A route as the index's `route` field: "x y;x y;..." (cm resolution).
+std::string routeField(const std::vector<Vec2>& route);
 
 /// The sensors of every run, in the order of the saved frames.
 const std::vector<std::string>& datasetSensors();

@@ -8,6 +8,11 @@
  * behind. Adjacent locales (a door and its room, neighbouring doors) then share some mass, and a small
  * uniform floor keeps every locale possible, so a surprising recognition (a kidnapped robot) recovers.
  * A recognition is a likelihood per locale: posterior = prior x likelihood, normalised.
+ *
+ * A locale's position stands for where the robot is when it is in that locale, which is off by however
+ * far from the locale's origin the robot stood when it was recognised (at the end of a door's pattern,
+ * 1.6 m along the corridor). Where a recognition knows the robot's place within each locale, it says so
+ * (setRobotPositions) and the next prediction moves each locale's mass from there.
  */
 #pragma once
 
@@ -40,8 +45,16 @@ public:
   /// A given belief (normalised). @throws std::invalid_argument for a wrong size, negative values or all 0.
   void setBelief(std::vector<double> belief);
 
-  /// The robot moved by (dx, dy) in the building frame since the last recognition.
+  /// The robot moved by (dx, dy) in the building frame since the last recognition: each locale's mass
+  /// moves from its robot position (setRobotPositions; else the locale's own position) by (dx, dy).
   void predict(double dx, double dy);
+
+  /**
+   * @brief Where the robot stands (building frame, database order) if it is in each locale, as the last
+   * recognition placed it; used by the next predict() only. An empty vector forgets them.
+   * @throws std::invalid_argument for a wrong size or a non-finite coordinate.
+   */
+  void setRobotPositions(std::vector<std::pair<double, double>> positions);
 
   /**
    * @brief A recognition: per-locale likelihoods (database order, >= 0). Returns the posterior. If every
@@ -60,6 +73,7 @@ private:
   MotionModel model_;
   std::vector<double> belief_;
   std::vector<std::pair<double, double>> positions_;
+  std::vector<std::pair<double, double>> robot_positions_;  ///< empty: the robot is at the locales' positions
   std::vector<std::vector<int>> neighbours_;
 };
 

@@ -14,6 +14,7 @@
 #include <map>
 #include <stdexcept>
 #include <string>
+#include <utility>
 #include <vector>
 
 namespace locale_topology
@@ -42,6 +43,9 @@ struct Locale
   std::string entered_through;  ///< a room: the door whose frame it uses (empty for a door)
   std::vector<std::string> patterns;  ///< its training map sets (dataset-relative paths)
   double rejection_distance = 0.0;    ///< learned: a map set farther than this from every pattern is not it
+  /// Learned: the route (x, y in the locale frame, m) a training run drove to map it, start first; a
+  /// robot maps the locale again along it (its maps then resemble the patterns). Empty: none known.
+  std::vector<std::pair<double, double>> route;
 };
 
 enum class RelationKind
@@ -94,6 +98,8 @@ public:
   /// @throws UnknownLocale, std::invalid_argument for an empty name
   void renameLocale(const std::string& id, const std::string& new_name);
   /// New training patterns and rejection distance. @throws UnknownLocale
+  /// @throws std::invalid_argument for an unknown id or a non-finite coordinate.
+  void setRoute(const std::string& id, std::vector<std::pair<double, double>> route);
   void retrainLocale(const std::string& id, std::vector<std::string> patterns, double rejection_distance);
 
   /**
