@@ -99,7 +99,13 @@ Recognition LocaleRecogniser::recognise(const std::map<std::string, locale_core:
   out.threshold = learned > 0.0 ? learned : default_threshold_;
   out.unknown = out.threshold > 0.0 && *nearest > out.threshold;
   if (out.unknown)
-    return out;  // no information: the likelihood stays uniform
+  {
+    // No locale's map is like it: no information among the hinted type, but the hint still tells the type.
+    for (size_t c = 0; c < n; ++c)
+      if (!type_hint.empty() && locale_topology::toString(db_.locales()[c].type) != type_hint)
+        out.likelihood[c] = options_.other_type_likelihood;
+    return out;
+  }
   for (size_t c = 0; c < n; ++c)
   {
     if (std::isfinite(out.distance[c]))

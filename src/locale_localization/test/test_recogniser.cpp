@@ -91,6 +91,9 @@ TEST(LocaleRecogniser, RecognisesAKnownLocaleAndRejectsAnUnknownOne)
   const Recognition as_room = recogniser.recognise(box(33, 31, 40, 25, 8), "room");
   EXPECT_EQ(as_room.nearest, f.db.indexOf("room_a"));
   EXPECT_TRUE(as_room.unknown);
+  // Unknown, but the hint still says what was mapped: the doors stay unlikely.
+  EXPECT_DOUBLE_EQ(as_room.likelihood[f.db.indexOf("room_a")], 1.0);
+  EXPECT_LT(as_room.likelihood[f.db.indexOf("door_a")], 0.01);
 
   // A shape never seen: unknown, and no information in the likelihood.
   const Recognition unknown = recogniser.recognise(box(20, 45, 60, 12, 50), "");

@@ -31,7 +31,7 @@ struct RecogniserOptions
 struct Recognition
 {
   std::vector<double> distance;    ///< per locale (database order): to its nearest pattern; +inf without patterns
-  std::vector<double> likelihood;  ///< per locale; uniform when unknown
+  std::vector<double> likelihood;  ///< per locale; when unknown uniform over the hinted type (the other type low)
   int nearest = -1;                ///< the locale of the nearest pattern
   bool unknown = false;            ///< the nearest pattern is farther than the rejection distance
   double threshold = 0.0;          ///< the rejection distance used
