@@ -54,6 +54,16 @@ UnknownLocale::UnknownLocale(const std::string& id) : std::invalid_argument("unk
 {
 }
 
+namespace
+{
+void checkRoute(const std::string& id, const std::vector<std::pair<double, double>>& route)
+{
+  for (const auto& p : route)
+    if (!std::isfinite(p.first) || !std::isfinite(p.second))
+      throw std::invalid_argument("locale '" + id + "': a route point must be two finite numbers");
+}
+}  // namespace
+
 void LocaleDatabase::addLocale(Locale locale)
 {
   if (locale.id.empty())
@@ -64,9 +74,7 @@ void LocaleDatabase::addLocale(Locale locale)
     locale.name = locale.id;
   if (locale.type == LocaleType::kDoor)
     locale.entered_through.clear();
-  for (const auto& p : locale.route)
-    if (!std::isfinite(p.first) || !std::isfinite(p.second))
-      throw std::invalid_argument("locale '" + locale.id + "': a route point must be two finite numbers");
+  checkRoute(locale.id, locale.route);
   locales_.push_back(std::move(locale));
   reindex();
   const Locale& added = locales_.back();
@@ -108,9 +116,7 @@ void LocaleDatabase::renameLocale(const std::string& id, const std::string& new_
 
 void LocaleDatabase::setRoute(const std::string& id, std::vector<std::pair<double, double>> route)
 {
-  for (const auto& p : route)
-    if (!std::isfinite(p.first) || !std::isfinite(p.second))
-      throw std::invalid_argument("locale '" + id + "': a route point must be two finite numbers");
+  checkRoute(id, route);
   locales_[indexOf(id)].route = std::move(route);
 }
 
