@@ -7,7 +7,9 @@ import unittest
 
 sys.path.insert(0, os.path.join(os.path.dirname(os.path.realpath(__file__)), "..", "src"))
 
-from locale_delivery.room import loop_points, place_facing_out, route_corners  # noqa: E402
+from locale_delivery.geometry import compose, inverse  # noqa: E402
+from locale_delivery.room import (frame_correction, loop_points, place_facing_out, route_corners,  # noqa: E402
+                                  within_route)
 
 ENTRY = (0.0, 0.75)
 YAWS = [2 * math.pi * k / 24 for k in range(24)]  # the ring, counter-clockwise from ahead
@@ -102,6 +104,41 @@ class PlaceFacingOutTest(unittest.TestCase):
     def test_ranges_that_fit_no_doorway_give_nothing(self):
         self.assertIsNone(place_facing_out(math.inf, 0.8))
         self.assertIsNone(place_facing_out(0.2, 2.0), "off to the side of the doorway")
+
+
+class FrameCorrectionTest(unittest.TestCase):
+    def test_two_fixes_recover_the_frames_heading_and_position(self):
+        door = (3.0, -2.0, 0.4)   # the door frame the robot believed, in odometry
+        truth = (3.08, -2.05, 0.4 + math.radians(4))  # where the doorway truly is, in odometry
+        fixes = [(0.02, 1.3), (-0.03, 0.7)]  # where the robot truly stood, by the jambs (true door frame)
+        believed = []
+        for x, y in fixes:  # the same two places, in the frame the robot believed
+            p = compose(inverse(door), compose(truth, (x, y, 0.0)))
+            believed.append((p[0], p[1]))
+        corrected = compose(door, frame_correction(believed, fixes))
+        for a, b in zip(corrected, truth):
+            self.assertAlmostEqual(a, b, places=9)
+
+    def test_no_error_no_correction(self):
+        fixes = [(0.0, 1.3), (0.1, 0.7)]
+        for a in frame_correction(fixes, fixes):
+            self.assertAlmostEqual(a, 0.0, places=12)
+
+
+class WithinRouteTest(unittest.TestCase):
+    # A route round a row of tables (y 3 to 4, x -3 to 5): along the front, up the right end, back behind.
+    ROUTE = [(0.0, 0.75), (5.8, 2.6), (5.8, 4.2), (-2.5, 5.8)]
+
+    def test_a_short_cut_across_the_tables_is_refused(self):
+        self.assertFalse(within_route((3.5, 2.3), (-2.5, 5.8), self.ROUTE, 0.6))
+
+    def test_going_on_along_the_route_is_allowed(self):
+        self.assertTrue(within_route((5.0, 2.3), (5.8, 4.2), self.ROUTE, 0.6))   # cut the corner a little
+        self.assertTrue(within_route((5.8, 3.0), (5.8, 4.2), self.ROUTE, 0.6))
+
+    def test_a_single_point_route(self):
+        self.assertTrue(within_route((0.0, 0.0), (0.3, 0.0), [(0.0, 0.0)], 0.5))
+        self.assertFalse(within_route((0.0, 0.0), (0.8, 0.0), [(0.0, 0.0)], 0.5))
 
 
 if __name__ == "__main__":

@@ -3,6 +3,8 @@ from the route a training run drove through it."""
 
 import math
 
+from locale_delivery.geometry import segment_distance
+
 
 def loop_points(ranges, yaws, margin=1.0, max_reach=9.0, entry_depth=0.75):
     """Waypoints (x, y) in the door frame (y into the room) of a loop through the room, from a sonar scan
@@ -75,3 +77,29 @@ def place_facing_out(left, right, half_width=0.45):
     if abs(x) >= half_width or depth2 <= 0:
         return None
     return x, math.sqrt(depth2)
+
+
+def frame_correction(believed, true):
+    """The rigid motion (x, y, yaw) that takes the places where the robot truly stood (in the door frame,
+    from the jambs) to where the door frame put it: two or more fixes, so that the frame's heading is
+    corrected as well as its position. believed, true: lists of (x, y), the same length (>= 2, the first
+    and last fixes apart). The new door frame is compose(door, correction)."""
+    (ab, bb), (at, bt) = (believed[0], believed[-1]), (true[0], true[-1])
+    yaw = math.atan2(bb[1] - ab[1], bb[0] - ab[0]) - math.atan2(bt[1] - at[1], bt[0] - at[0])
+    yaw = math.atan2(math.sin(yaw), math.cos(yaw))
+    c, s = math.cos(yaw), math.sin(yaw)
+    mb = [sum(p[i] for p in believed) / len(believed) for i in (0, 1)]
+    mt = [sum(p[i] for p in true) / len(true) for i in (0, 1)]
+    return mb[0] - (c * mt[0] - s * mt[1]), mb[1] - (s * mt[0] + c * mt[1]), yaw
+
+
+def within_route(a, b, route, tolerance, step=0.1):
+    """Whether the straight drive from a to b stays within `tolerance` of the polyline `route` (a list of
+    (x, y)) all along: a short cut across what the route drove round (a row of tables) does not."""
+    segments = list(zip(route, route[1:])) or [(route[0], route[0])]
+    n = max(1, int(math.ceil(math.hypot(b[0] - a[0], b[1] - a[1]) / step)))
+    for k in range(n + 1):
+        p = (a[0] + (b[0] - a[0]) * k / n, a[1] + (b[1] - a[1]) * k / n)
+        if min(segment_distance(p, s, e) for s, e in segments) > tolerance:
+            return False
+    return True
