@@ -3,7 +3,7 @@ from the route a training run drove through it."""
 
 import math
 
-from locale_delivery.geometry import segment_distance
+from locale_delivery.geometry import segment_distance, wrap
 
 
 def loop_points(ranges, yaws, margin=1.0, max_reach=9.0, entry_depth=0.75):
@@ -85,8 +85,7 @@ def frame_correction(believed, true):
     corrected as well as its position. believed, true: lists of (x, y), the same length (>= 2, the first
     and last fixes apart). The new door frame is compose(door, correction)."""
     (ab, bb), (at, bt) = (believed[0], believed[-1]), (true[0], true[-1])
-    yaw = math.atan2(bb[1] - ab[1], bb[0] - ab[0]) - math.atan2(bt[1] - at[1], bt[0] - at[0])
-    yaw = math.atan2(math.sin(yaw), math.cos(yaw))
+    yaw = wrap(math.atan2(bb[1] - ab[1], bb[0] - ab[0]) - math.atan2(bt[1] - at[1], bt[0] - at[0]))
     c, s = math.cos(yaw), math.sin(yaw)
     mb = [sum(p[i] for p in believed) / len(believed) for i in (0, 1)]
     mt = [sum(p[i] for p in true) / len(true) for i in (0, 1)]
