@@ -8,8 +8,8 @@ import unittest
 sys.path.insert(0, os.path.join(os.path.dirname(os.path.realpath(__file__)), "..", "src"))
 
 from locale_delivery.geometry import compose, inverse  # noqa: E402
-from locale_delivery.room import (frame_correction, loop_points, place_facing_out, route_corners,  # noqa: E402
-                                  within_route)
+from locale_delivery.room import (  # noqa: E402
+    fit_residual, frame_correction, loop_points, place_by_jambs, route_corners, within_route)
 
 ENTRY = (0.0, 0.75)
 YAWS = [2 * math.pi * k / 24 for k in range(24)]  # the ring, counter-clockwise from ahead
@@ -93,31 +93,51 @@ class RouteCornersTest(unittest.TestCase):
         self.assertEqual(route_corners([(0, 0), (0, 0), (1, 1)]), [(0, 0), (1, 1)], "repeats dropped")
 
 
-class PlaceFacingOutTest(unittest.TestCase):
-    def test_the_jambs_ranges_give_the_place_in_front_of_the_doorway(self):
-        for x, y in ((0.0, 0.75), (0.2, 0.7), (-0.3, 1.1)):
-            left, right = math.hypot(0.45 - x, y), math.hypot(0.45 + x, y)
-            px, py = place_facing_out(left, right)
+class PlaceByJambsTest(unittest.TestCase):
+    def test_the_jambs_ranges_give_the_place_on_either_side_of_the_doorway(self):
+        for x, y in ((0.0, 0.75), (0.2, 0.7), (-0.3, 1.1), (0.1, -1.1), (-0.05, -0.6)):
+            plus, minus = math.hypot(0.45 - x, y), math.hypot(0.45 + x, y)
+            px, py = place_by_jambs(plus, minus, 0.45, side=y)
             self.assertAlmostEqual(px, x, places=9)
             self.assertAlmostEqual(py, y, places=9)
 
     def test_ranges_that_fit_no_doorway_give_nothing(self):
-        self.assertIsNone(place_facing_out(math.inf, 0.8))
-        self.assertIsNone(place_facing_out(0.2, 2.0), "off to the side of the doorway")
+        self.assertIsNone(place_by_jambs(math.inf, 0.8))
+        self.assertIsNone(place_by_jambs(0.2, 2.0), "off to the side of the doorway")
+
+
+def believed_places(door, truth, places):
+    """The places (true door frame) as the robot believes them: in the frame `door` it believed, when the
+    doorway truly is at `truth` (both in odometry)."""
+    return [tuple(compose(inverse(door), compose(truth, (x, y, 0.0)))[:2]) for x, y in places]
 
 
 class FrameCorrectionTest(unittest.TestCase):
+    DOOR = (3.0, -2.0, 0.4)   # the door frame the robot believed, in odometry
+    TRUTH = (3.08, -2.05, 0.4 + math.radians(4))  # where the doorway truly is, in odometry
+
     def test_two_fixes_recover_the_frames_heading_and_position(self):
-        door = (3.0, -2.0, 0.4)   # the door frame the robot believed, in odometry
-        truth = (3.08, -2.05, 0.4 + math.radians(4))  # where the doorway truly is, in odometry
         fixes = [(0.02, 1.3), (-0.03, 0.7)]  # where the robot truly stood, by the jambs (true door frame)
-        believed = []
-        for x, y in fixes:  # the same two places, in the frame the robot believed
-            p = compose(inverse(door), compose(truth, (x, y, 0.0)))
-            believed.append((p[0], p[1]))
-        corrected = compose(door, frame_correction(believed, fixes))
-        for a, b in zip(corrected, truth):
+        corrected = compose(self.DOOR, frame_correction(believed_places(self.DOOR, self.TRUTH, fixes), fixes))
+        for a, b in zip(corrected, self.TRUTH):
             self.assertAlmostEqual(a, b, places=9)
+
+    def test_fixes_on_both_sides_of_the_doorway_fit_in_least_squares(self):
+        fixes = [(0.02, -1.1), (-0.03, -0.6), (0.05, 0.75)]
+        believed = believed_places(self.DOOR, self.TRUTH, fixes)
+        correction = frame_correction(believed, fixes)
+        for a, b in zip(compose(self.DOOR, correction), self.TRUTH):
+            self.assertAlmostEqual(a, b, places=9)
+        self.assertAlmostEqual(fit_residual(believed, fixes, correction), 0.0, places=9)
+        # A fix 2 cm off turns a frame fitted across 1.85 m by about a degree, one across 0.5 m by four.
+        misheard = [fixes[0], fixes[1], (fixes[2][0] + 0.02, fixes[2][1])]
+        wide = frame_correction(believed, misheard)[2] - correction[2]
+        narrow = frame_correction(believed[:2], [fixes[0], (fixes[1][0] + 0.02, fixes[1][1])])[2] - correction[2]
+        self.assertLess(abs(math.degrees(wide)), 1.0)
+        self.assertGreater(abs(math.degrees(narrow)), 2.0)
+        # One 0.1 m off in depth fits no rigid frame: odometry and the jambs disagree on the distance.
+        misheard = [fixes[0], fixes[1], (fixes[2][0], fixes[2][1] + 0.1)]
+        self.assertGreater(fit_residual(believed, misheard, frame_correction(believed, misheard)), 0.03)
 
     def test_no_error_no_correction(self):
         fixes = [(0.0, 1.3), (0.1, 0.7)]

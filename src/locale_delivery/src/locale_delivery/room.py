@@ -3,7 +3,7 @@ from the route a training run drove through it."""
 
 import math
 
-from locale_delivery.geometry import segment_distance, wrap
+from locale_delivery.geometry import local_point, segment_distance
 
 
 def loop_points(ranges, yaws, margin=1.0, max_reach=9.0, entry_depth=0.75):
@@ -65,31 +65,61 @@ def route_corners(route, tolerance=0.1):
     return corners
 
 
-def place_facing_out(left, right, half_width=0.45):
-    """Where the robot stands in the door frame (x along the doorway, y into the room), facing out of the
-    room, from the ranges (from its centre) of the jambs' edges on its left (+x) and right (-x): each is
-    sqrt((half_width -+ x)^2 + y^2), so x = (right^2 - left^2) / (4 half_width). None when a range is not
-    finite, or they fit no place in front of a doorway that wide."""
-    if not (math.isfinite(left) and math.isfinite(right)) or half_width <= 0:
+def place_by_jambs(plus, minus, half_width=0.45, side=1.0):
+    """Where the robot stands in the door frame (x along the doorway, y into the room) from the ranges
+    (from its centre) of the jambs' edges at (+half_width, 0) and (-half_width, 0): each is
+    sqrt((half_width -+ x)^2 + y^2), so x = (minus^2 - plus^2) / (4 half_width); y takes the sign of
+    `side` (inside the room: +1, in the corridor: -1). The robot's heading does not enter. None when a
+    range is not finite, or they fit no place in front of a doorway that wide."""
+    if not (math.isfinite(plus) and math.isfinite(minus)) or half_width <= 0:
         return None
-    x = (right * right - left * left) / (4 * half_width)
-    depth2 = left * left - (half_width - x) ** 2
+    x = (minus * minus - plus * plus) / (4 * half_width)
+    depth2 = plus * plus - (half_width - x) ** 2
     if abs(x) >= half_width or depth2 <= 0:
         return None
-    return x, math.sqrt(depth2)
+    return x, math.copysign(math.sqrt(depth2), side)
 
 
 def frame_correction(believed, true):
     """The rigid motion (x, y, yaw) that takes the places where the robot truly stood (in the door frame,
-    from the jambs) to where the door frame put it: two or more fixes, so that the frame's heading is
-    corrected as well as its position. believed, true: lists of (x, y), the same length (>= 2, the first
-    and last fixes apart). The new door frame is compose(door, correction)."""
-    (ab, bb), (at, bt) = (believed[0], believed[-1]), (true[0], true[-1])
-    yaw = wrap(math.atan2(bb[1] - ab[1], bb[0] - ab[0]) - math.atan2(bt[1] - at[1], bt[0] - at[0]))
+    from the jambs) to where the door frame put it, least squares over two or more fixes, so that the
+    frame's heading is corrected as well as its position. believed, true: lists of (x, y), the same length
+    (>= 2, not all at one place). The new door frame is compose(door, correction)."""
+    n = len(true)
+    mb = [sum(p[i] for p in believed) / n for i in (0, 1)]
+    mt = [sum(p[i] for p in true) / n for i in (0, 1)]
+    # The rotation that best turns the true places about their mean onto the believed ones (2-D Kabsch).
+    cross = sum((t[0] - mt[0]) * (b[1] - mb[1]) - (t[1] - mt[1]) * (b[0] - mb[0]) for b, t in zip(believed, true))
+    dot = sum((t[0] - mt[0]) * (b[0] - mb[0]) + (t[1] - mt[1]) * (b[1] - mb[1]) for b, t in zip(believed, true))
+    yaw = math.atan2(cross, dot)
     c, s = math.cos(yaw), math.sin(yaw)
-    mb = [sum(p[i] for p in believed) / len(believed) for i in (0, 1)]
-    mt = [sum(p[i] for p in true) / len(true) for i in (0, 1)]
     return mb[0] - (c * mt[0] - s * mt[1]), mb[1] - (s * mt[0] + c * mt[1]), yaw
+
+
+def fit_residual(believed, true, correction):
+    """The largest distance between a believed place and the true one moved by `correction`: how far the
+    fixes disagree with one rigid frame (a misheard jamb, or odometry that slipped between them)."""
+    c, s = math.cos(correction[2]), math.sin(correction[2])
+    return max(math.hypot(correction[0] + c * t[0] - s * t[1] - b[0], correction[1] + s * t[0] + c * t[1] - b[1])
+               for b, t in zip(believed, true))
+
+
+class DoorwayFixes:
+    """The jamb fixes taken at one doorway: where odometry had the robot, and where the jambs put it in the
+    door's frame; `door` is the door frame (in odometry) they were taken against, `way` entering or
+    leaving."""
+
+    def __init__(self, door, way):
+        self.door, self.way = door, way
+        self.odometry, self.true = [], []
+
+    def add(self, odometry, true):
+        self.odometry.append(tuple(odometry))
+        self.true.append(tuple(true))
+
+    def believed(self):
+        """Where the door frame `door` puts the robot at each fix."""
+        return [local_point(self.door, x, y) for x, y in self.odometry]
 
 
 def within_route(a, b, route, tolerance, step=0.1):
