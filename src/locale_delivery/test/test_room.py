@@ -9,7 +9,7 @@ sys.path.insert(0, os.path.join(os.path.dirname(os.path.realpath(__file__)), "..
 
 from locale_delivery.geometry import compose, inverse  # noqa: E402
 from locale_delivery.room import (  # noqa: E402
-    fit_residual, frame_correction, loop_points, place_by_jambs, route_corners, within_route)
+    fit_residual, frame_correction, loop_points, place_by_jambs, rejoin_point, route_corners, within_route)
 
 ENTRY = (0.0, 0.75)
 YAWS = [2 * math.pi * k / 24 for k in range(24)]  # the ring, counter-clockwise from ahead
@@ -159,6 +159,23 @@ class WithinRouteTest(unittest.TestCase):
     def test_a_single_point_route(self):
         self.assertTrue(within_route((0.0, 0.0), (0.3, 0.0), [(0.0, 0.0)], 0.5))
         self.assertFalse(within_route((0.0, 0.0), (0.8, 0.0), [(0.0, 0.0)], 0.5))
+
+
+class RejoinPointTest(unittest.TestCase):
+    ROUTE = WithinRouteTest.ROUTE
+
+    def test_a_leg_cut_short_gets_back_to_its_corner_first(self):
+        # Cut at (3.5, 2.3) on the way to (5.8, 2.6): the next corner is a short cut, its own corner is not.
+        self.assertFalse(within_route((3.5, 2.3), self.ROUTE[2], self.ROUTE, 0.6))
+        self.assertEqual(rejoin_point((3.5, 2.3), self.ROUTE, 1, 0.6), (5.8, 2.6))
+
+    def test_not_where_the_robot_stands(self):
+        p = rejoin_point((5.8, 2.6), self.ROUTE, 1, 0.6)  # at the stretch's start: 0.25 m up it
+        self.assertAlmostEqual(p[0], 5.8)
+        self.assertAlmostEqual(p[1], 2.85)
+
+    def test_none_when_the_route_is_out_of_reach(self):
+        self.assertIsNone(rejoin_point((-2.0, 2.0), self.ROUTE, 1, 0.6))
 
 
 if __name__ == "__main__":

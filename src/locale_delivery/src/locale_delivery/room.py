@@ -132,3 +132,18 @@ def within_route(a, b, route, tolerance, step=0.1):
         if min(segment_distance(p, s, e) for s, e in segments) > tolerance:
             return False
     return True
+
+
+def rejoin_point(here, route, start, tolerance, step=0.25):
+    """After a leg cut short, where to get back onto the route (a list of (x, y)): the first point of
+    its stretch from route[start] towards route[start + 1], every `step` from route[start] on, that a
+    straight drive from `here` reaches keeping within `tolerance` of the route (within_route), and not
+    where the robot already stands; None when there is none."""
+    a, b = route[start], route[start + 1]
+    length = math.hypot(b[0] - a[0], b[1] - a[1])
+    for k in range(int(length // step) + 1):
+        t = k * step / length if length > 0 else 0.0
+        p = (a[0] + (b[0] - a[0]) * t, a[1] + (b[1] - a[1]) * t)
+        if math.hypot(p[0] - here[0], p[1] - here[1]) > 0.1 and within_route(here, p, route, tolerance):
+            return p
+    return None
