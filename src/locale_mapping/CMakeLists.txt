@@ -25,7 +25,7 @@ target_link_libraries(locale_mapping ${catkin_LIBRARIES})
 add_dependencies(locale_mapping ${catkin_EXPORTED_TARGETS})
 
 add_library(locale_mapping_plugins src/sonar_plugin.cpp src/infrared_plugin.cpp src/bumper_plugin.cpp
-                                   src/vision_plugin.cpp)
+                                   src/vision_plugin.cpp src/laser_plugin.cpp)
 target_link_libraries(locale_mapping_plugins locale_mapping ${catkin_LIBRARIES})
 
 add_executable(himm_mapper_node src/himm_mapper_node.cpp)

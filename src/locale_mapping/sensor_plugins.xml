@@ -26,4 +26,11 @@
       centre -1, in one vision grid for all cameras.
     </description>
   </class>
+  <class type="locale_mapping::LaserPlugin" base_class_type="locale_mapping::SensorPlugin">
+    <description>
+      Laser scanners as range sensors: sensor_msgs/LaserScan topics. Every beam_step-th beam is one
+      narrow range reading along its own axis, with the sonar's HIMM rule (+3 at the sensed distance,
+      -1 on each cell before it), so laser-only logs build sonar-like maps.
+    </description>
+  </class>
 </library>

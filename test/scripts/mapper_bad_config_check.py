@@ -47,6 +47,11 @@ class MapperBadConfig(unittest.TestCase):
             "plugins": [{"name": "ir", "type": "locale_mapping::InfraredPlugin"}],
             "ir": {"topics": ["ir/0"], "detection_increment": 20}}, ["/bad_increment/ir/detection_increment"])
 
+    def test_laser_beam_step_below_one(self):
+        self.expect_refused("bad_beam_step", {
+            "plugins": [{"name": "laser", "type": "locale_mapping::LaserPlugin"}],
+            "laser": {"topics": ["scan"], "beam_step": 0}}, ["/bad_beam_step/laser/beam_step"])
+
     def test_good_config_keeps_running(self):
         code, out = run_mapper("good_mapper", GOOD, timeout=5.0)
         self.assertIsNone(code, "a good configuration must keep running; output:\n%s" % out)

@@ -2,6 +2,7 @@
 
 #include <tf2/exceptions.h>
 
+#include <limits>
 #include <stdexcept>
 
 #include "locale_mapping/msg_conversion.h"
@@ -100,6 +101,15 @@ void SensorPlugin::enqueueRange(const sensor_msgs::Range::ConstPtr& msg)
   r.max_range = msg->max_range;
   r.range_class = locale_core::classifyRange(msg->range, msg->min_range, msg->max_range);
   enqueue(r);
+}
+
+double SensorPlugin::axisRange(const PendingReading& reading)
+{
+  if (reading.range_class == locale_core::RangeClass::kNoDetection)
+    return std::numeric_limits<double>::infinity();
+  if (reading.range_class == locale_core::RangeClass::kDetectionTooClose)
+    return reading.min_range;
+  return reading.range;
 }
 
 SensorPlugin::Outcome SensorPlugin::place(const PendingReading& reading, const ros::Time& now,

@@ -1,8 +1,6 @@
 // Sonar ring: a list of sensor_msgs/Range (ULTRASOUND) topics, one grid, the HIMM axis update.
 #include <pluginlib/class_list_macros.hpp>
 
-#include <limits>
-
 #include "locale_mapping/sensor_plugin.h"
 
 namespace locale_mapping
@@ -21,12 +19,7 @@ protected:
 
   void insert(const PendingReading& r, const locale_core::Pose2D& sensor, locale_core::HimmGrid* grid) override
   {
-    double range = r.range;
-    if (r.range_class == locale_core::RangeClass::kNoDetection)
-      range = std::numeric_limits<double>::infinity();
-    else if (r.range_class == locale_core::RangeClass::kDetectionTooClose)
-      range = r.min_range;  // an echo closer than the sensor can time: the nearest it can report
-    model_.insert(locale_core::RangeReading{ sensor, range, r.max_range }, grid);
+    model_.insert(locale_core::RangeReading{ sensor, axisRange(r), r.max_range }, grid);
   }
 
 private:

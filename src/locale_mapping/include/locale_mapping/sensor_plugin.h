@@ -93,6 +93,9 @@ protected:
   void enqueue(const PendingReading& reading);
   /// Subscriber callback for range sensors: classifies the range (REP-117) and enqueues it.
   void enqueueRange(const sensor_msgs::Range::ConstPtr& msg);
+  /// The range a ray sensor's model takes for an accepted reading: +Inf (nothing within max range) as
+  /// infinity, -Inf (closer than it can time) as its min range, the nearest it can report.
+  static double axisRange(const PendingReading& reading);
 
   /// A required list of topic names, @throws std::invalid_argument if missing or empty.
   std::vector<std::string> topicsParameter() const;

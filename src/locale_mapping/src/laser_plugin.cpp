@@ -1,0 +1,68 @@
+// Laser scanners as range sensors: sensor_msgs/LaserScan topics; every beam_step-th beam is one narrow
+// range reading on its own axis, inserted with the sonar's HIMM rule, so laser-only logs build
+// sonar-like maps the thesis's features and classifiers take unchanged.
+#include <pluginlib/class_list_macros.hpp>
+#include <sensor_msgs/LaserScan.h>
+
+#include <cmath>
+#include <stdexcept>
+
+#include "locale_mapping/sensor_plugin.h"
+
+namespace locale_mapping
+{
+class LaserPlugin : public SensorPlugin
+{
+protected:
+  void onInitialize() override
+  {
+    model_ = locale_core::SonarModel(context_.rules);
+    private_nh_.param("beam_step", beam_step_, 1);
+    if (beam_step_ < 1)
+      throw std::invalid_argument("parameter " + private_nh_.resolveName("beam_step") +
+                                  " must be >= 1 (1: every beam), got " + std::to_string(beam_step_));
+    for (const std::string& topic : topicsParameter())
+      subscribers_.push_back(nh_.subscribe(topic, 20, &LaserPlugin::enqueueScan, this));
+    ROS_INFO("[%s] laser plugin on %zu topics, every %d%s beam", name().c_str(), subscribers_.size(), beam_step_,
+             beam_step_ == 1 ? "" : "th");
+  }
+
+  void insert(const PendingReading& r, const locale_core::Pose2D& sensor, locale_core::HimmGrid* grid) override
+  {
+    locale_core::Pose2D beam = sensor;
+    beam.theta += r.bearing;
+    model_.insert(locale_core::RangeReading{ beam, axisRange(r), r.max_range }, grid);
+  }
+
+private:
+  void enqueueScan(const sensor_msgs::LaserScan::ConstPtr& msg)
+  {
+    if (!std::isfinite(msg->angle_min) || !std::isfinite(msg->angle_increment) ||
+        (msg->angle_increment == 0.0f && msg->ranges.size() > 1))
+    {
+      rejectBadInput("scan from frame '" + msg->header.frame_id + "' has angle_min " +
+                     std::to_string(msg->angle_min) + ", angle_increment " + std::to_string(msg->angle_increment));
+      return;
+    }
+    const bool timed = std::isfinite(msg->time_increment) && msg->time_increment > 0.0f;
+    for (size_t i = 0; i < msg->ranges.size(); i += static_cast<size_t>(beam_step_))
+    {
+      PendingReading r;
+      r.header = msg->header;
+      if (timed)  // a beam is read time_increment after the one before it: placed where the robot was then
+        r.header.stamp += ros::Duration(static_cast<double>(i) * msg->time_increment);
+      r.range = msg->ranges[i];
+      r.min_range = msg->range_min;
+      r.max_range = msg->range_max;
+      r.range_class = locale_core::classifyRange(r.range, r.min_range, r.max_range);
+      r.bearing = msg->angle_min + static_cast<double>(i) * msg->angle_increment;
+      enqueue(r);
+    }
+  }
+
+  locale_core::SonarModel model_;
+  int beam_step_ = 1;
+};
+}  // namespace locale_mapping
+
+PLUGINLIB_EXPORT_CLASS(locale_mapping::LaserPlugin, locale_mapping::SensorPlugin)
