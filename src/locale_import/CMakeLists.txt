@@ -1,0 +1,36 @@
+cmake_minimum_required(VERSION 3.16)
+project(locale_import)
+
+# Free of roscpp, like locale_core: logs are replayed through the same sensor models the nodes run.
+find_package(catkin REQUIRED COMPONENTS locale_core)
+
+catkin_package(INCLUDE_DIRS include LIBRARIES locale_import CATKIN_DEPENDS locale_core)
+
+set(CMAKE_CXX_STANDARD 17)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+if(NOT CMAKE_BUILD_TYPE)
+  set(CMAKE_BUILD_TYPE Release)
+endif()
+add_compile_options(-Wall -Wextra)
+
+add_library(locale_import src/carmen_log.cpp src/scan_replay.cpp)
+target_include_directories(locale_import PUBLIC include ${catkin_INCLUDE_DIRS})
+target_link_libraries(locale_import PUBLIC ${catkin_LIBRARIES})
+
+add_executable(carmen_to_maps src/carmen_to_maps.cpp)
+target_link_libraries(carmen_to_maps locale_import)
+
+install(TARGETS locale_import carmen_to_maps
+  ARCHIVE DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
+  LIBRARY DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
+  RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
+install(DIRECTORY include/${PROJECT_NAME}/ DESTINATION ${CATKIN_PACKAGE_INCLUDE_DESTINATION})
+
+if(CATKIN_ENABLE_TESTING)
+  catkin_add_gtest(locale_import_tests test/test_carmen_log.cpp test/test_scan_replay.cpp)
+  target_link_libraries(locale_import_tests locale_import ${GTEST_MAIN_LIBRARIES})
+  # The command end to end (ctest runs it with the gtests).
+  add_test(NAME carmen_to_maps_command
+    COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/test/test_carmen_to_maps.sh $<TARGET_FILE:carmen_to_maps>
+            ${CMAKE_CURRENT_SOURCE_DIR}/test/data)
+endif()

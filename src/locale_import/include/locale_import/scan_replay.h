@@ -1,0 +1,69 @@
+#pragma once
+/**
+ * @file scan_replay.h
+ * @brief A log's laser scans replayed into a HIMM grid with the same sensor model the mapper's laser
+ * plugin runs live (locale_core::SonarModel, one narrow range reading per beam).
+ */
+#include <cstddef>
+#include <limits>
+#include <optional>
+#include <utility>
+#include <vector>
+
+#include "locale_core/himm_grid.h"
+#include "locale_core/sensor_models.h"
+#include "locale_import/carmen_log.h"
+
+namespace locale_import
+{
+/// a * b: pose b given in frame a, in a's parent frame.
+Pose2D compose(const Pose2D& a, const Pose2D& b);
+/// The pose p of the parent frame, in frame `frame`.
+Pose2D relativeTo(const Pose2D& frame, const Pose2D& p);
+
+/// A time-ordered trajectory: (timestamp, pose).
+using Trajectory = std::vector<std::pair<double, Pose2D>>;
+/// The trajectory's pose at time t (linear between its neighbours, the heading the short way round);
+/// nullopt before its first or after its last pose.
+std::optional<Pose2D> poseAt(const Trajectory& trajectory, double t);
+
+enum class PoseSource
+{
+  kLaser,      ///< each scan's own laser pose (FLASER, RLASER, ROBOTLASER1)
+  kOdometry,   ///< the robot's odometry (the scan's own, else ODOM interpolated) and the laser's mount
+  kCorrected,  ///< POS interpolated, and the laser's mount
+};
+
+struct ReplayOptions
+{
+  PoseSource poses = PoseSource::kLaser;
+  int beam_step = 1;                 ///< every beam_step-th beam
+  double default_max_range = 8.0;    ///< m, for scans that do not say (FLASER, RLASER)
+  double start_time = -std::numeric_limits<double>::infinity();  ///< scans before are left out
+  double end_time = std::numeric_limits<double>::infinity();     ///< and after
+  /// The locale frame in the log's frame; unset: the pose of the first scan's laser.
+  std::optional<Pose2D> frame;
+};
+
+struct ReplayResult
+{
+  std::size_t scans_used = 0;
+  std::size_t scans_outside = 0;       ///< outside [start_time, end_time]
+  std::size_t scans_without_pose = 0;  ///< no pose of the chosen source at their time
+  Pose2D frame;                        ///< the locale frame used
+};
+
+/**
+ * @brief Where the laser of `scan` was, in the log's frame, by `source`. The mount on the robot:
+ * ROBOTLASER1's own two poses; else PARAM robot_frontlaser_offset (FLASER, RAWLASER1) or
+ * robot_rearlaser_offset facing backwards (RLASER) along the robot's x, 0 when absent.
+ */
+std::optional<Pose2D> laserPose(const CarmenLog& log, const CarmenScan& scan, PoseSource source,
+                                const Trajectory& odometry, const Trajectory& corrected);
+
+/// Inserts every scan of `log` within the options' window into `grid` (in the options' frame).
+/// @throws std::invalid_argument for beam_step < 1 or a non-positive default_max_range.
+ReplayResult replayScans(const CarmenLog& log, const ReplayOptions& options, const locale_core::SonarModel& model,
+                         locale_core::HimmGrid* grid);
+
+}  // namespace locale_import
