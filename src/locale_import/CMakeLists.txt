@@ -3,6 +3,7 @@ project(locale_import)
 
 # Free of roscpp, like locale_core: logs are replayed through the same sensor models the nodes run.
 find_package(catkin REQUIRED COMPONENTS locale_core)
+find_package(mrpt-obs REQUIRED)  # rawlogs: MRPT's own reader and observation classes
 
 catkin_package(INCLUDE_DIRS include LIBRARIES locale_import CATKIN_DEPENDS locale_core)
 
@@ -13,24 +14,25 @@ if(NOT CMAKE_BUILD_TYPE)
 endif()
 add_compile_options(-Wall -Wextra)
 
-add_library(locale_import src/carmen_log.cpp src/scan_replay.cpp)
+add_library(locale_import src/carmen_log.cpp src/scan_replay.cpp src/rawlog_replay.cpp)
 target_include_directories(locale_import PUBLIC include ${catkin_INCLUDE_DIRS})
-target_link_libraries(locale_import PUBLIC ${catkin_LIBRARIES})
+target_link_libraries(locale_import PUBLIC ${catkin_LIBRARIES} mrpt::obs)
 
-add_executable(carmen_to_maps src/carmen_to_maps.cpp)
-target_link_libraries(carmen_to_maps locale_import)
+add_executable(log_to_maps src/log_to_maps.cpp)
+target_link_libraries(log_to_maps locale_import)
 
-install(TARGETS locale_import carmen_to_maps
+install(TARGETS locale_import log_to_maps
   ARCHIVE DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
   LIBRARY DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
   RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
 install(DIRECTORY include/${PROJECT_NAME}/ DESTINATION ${CATKIN_PACKAGE_INCLUDE_DESTINATION})
 
 if(CATKIN_ENABLE_TESTING)
-  catkin_add_gtest(locale_import_tests test/test_carmen_log.cpp test/test_scan_replay.cpp)
+  catkin_add_gtest(locale_import_tests test/test_carmen_log.cpp test/test_scan_replay.cpp
+    test/test_rawlog_replay.cpp)
   target_link_libraries(locale_import_tests locale_import ${GTEST_MAIN_LIBRARIES})
   # The command end to end (ctest runs it with the gtests).
-  add_test(NAME carmen_to_maps_command
-    COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/test/test_carmen_to_maps.sh $<TARGET_FILE:carmen_to_maps>
+  add_test(NAME log_to_maps_command
+    COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/test/test_log_to_maps.sh $<TARGET_FILE:log_to_maps>
             ${CMAKE_CURRENT_SOURCE_DIR}/test/data)
 endif()

@@ -81,6 +81,21 @@ std::optional<Pose2D> laserPose(const CarmenLog& log, const CarmenScan& scan, Po
   return compose(*robot, mount);
 }
 
+void insertScan(const Pose2D& frame, const Scan2D& scan, int beam_step, const locale_core::SonarModel& model,
+                locale_core::HimmGrid* grid)
+{
+  const Pose2D in_frame = relativeTo(frame, scan.laser);
+  for (std::size_t i = 0; i < scan.ranges.size(); i += static_cast<std::size_t>(beam_step))
+  {
+    const double range = scan.ranges[i];
+    if (!(range >= 0))  // NaN or negative: nothing to insert
+      continue;
+    const Pose2D beam{ in_frame.x, in_frame.y,
+                       in_frame.theta + scan.start_angle + static_cast<double>(i) * scan.angular_resolution };
+    model.insert(locale_core::RangeReading{ beam, range, scan.max_range }, grid);
+  }
+}
+
 ReplayResult replayScans(const CarmenLog& log, const ReplayOptions& options, const locale_core::SonarModel& model,
                          locale_core::HimmGrid* grid)
 {
@@ -107,17 +122,9 @@ ReplayResult replayScans(const CarmenLog& log, const ReplayOptions& options, con
     }
     if (!frame)
       frame = *laser;
-    const Pose2D in_frame = relativeTo(*frame, *laser);
     const double max_range = scan.max_range > 0 ? scan.max_range : options.default_max_range;
-    for (std::size_t i = 0; i < scan.ranges.size(); i += static_cast<std::size_t>(options.beam_step))
-    {
-      const double range = scan.ranges[i];
-      if (!(range >= 0))  // NaN or negative: nothing to insert
-        continue;
-      const Pose2D beam{ in_frame.x, in_frame.y,
-                         in_frame.theta + scan.start_angle + static_cast<double>(i) * scan.angular_resolution };
-      model.insert(locale_core::RangeReading{ beam, range, max_range }, grid);
-    }
+    insertScan(*frame, Scan2D{ *laser, scan.start_angle, scan.angular_resolution, max_range, scan.ranges },
+               options.beam_step, model, grid);
     ++result.scans_used;
   }
   result.frame = frame.value_or(Pose2D{});

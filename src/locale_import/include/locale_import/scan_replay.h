@@ -27,6 +27,21 @@ using Trajectory = std::vector<std::pair<double, Pose2D>>;
 /// nullopt before its first or after its last pose.
 std::optional<Pose2D> poseAt(const Trajectory& trajectory, double t);
 
+/// One planar scan, wherever it came from: the laser's pose and its beams (beam i along
+/// start_angle + i * angular_resolution from the laser's axis; a NaN range is left out).
+struct Scan2D
+{
+  Pose2D laser;
+  double start_angle = 0.0;
+  double angular_resolution = 0.0;
+  double max_range = 0.0;
+  std::vector<float> ranges;
+};
+
+/// Inserts every beam_step-th beam of `scan` into `grid`, whose frame is `frame` (in the scan's frame).
+void insertScan(const Pose2D& frame, const Scan2D& scan, int beam_step, const locale_core::SonarModel& model,
+                locale_core::HimmGrid* grid);
+
 enum class PoseSource
 {
   kLaser,      ///< each scan's own laser pose (FLASER, RLASER, ROBOTLASER1)

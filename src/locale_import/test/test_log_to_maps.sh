@@ -1,5 +1,5 @@
 #!/bin/bash
-# The command end to end: a log with a truncated line gives a map set (the line reported by number and
+# log_to_maps end to end on a CARMEN log: a log with a truncated line gives a map set (the line reported by number and
 # skipped), a bad option or a log without scans gives exit 1 and nothing written.
 set -u
 exe=$1 data=$2 out=$(mktemp -d)
@@ -18,4 +18,14 @@ log=$("$exe" "$data/two_scans.clf" "$out" walk3 --end 1.0 2>&1) && fail "a windo
 [ -e "$out/walk3.yaml" ] && fail "walk3 written without scans"
 log=$("$exe" "$data/missing.clf" "$out" walk4 2>&1) && fail "a missing log was accepted"
 grep -q "missing.clf" <<<"$log" || fail "the missing log is not named: $log"
-echo "carmen_to_maps: all checks passed"
+log=$("$exe" "$data/two_scans.clf" "$out" walk5 --format mrpt 2>&1) && fail "a bad --format was accepted"
+grep -q "carmen or rawlog" <<<"$log" || fail "the bad format is not explained: $log"
+# An MRPT rawlog (observations only: odometry and a 181-beam scan, three times), whole and cut short.
+log=$("$exe" "$data/three_scans.rawlog" "$out" drive1 2>&1) || fail "exit $? on a good rawlog: $log"
+grep -q "6 records: 3 laser scans" <<<"$log" || fail "not 3 scans read: $log"
+[ -s "$out/drive1_laser.yaml" ] || fail "no drive1_laser.yaml"
+head -c 2000 "$data/three_scans.rawlog" > "$out/cut.rawlog"
+log=$("$exe" "$out/cut.rawlog" "$out" drive2 2>&1) || fail "exit $? on a cut rawlog: $log"
+grep -q "record 4: Exception while parsing" <<<"$log" || fail "the cut record is not named: $log"
+grep -q "3 records: 1 laser scans" <<<"$log" || fail "the records before the cut are not kept: $log"
+echo "log_to_maps: all checks passed"

@@ -1,0 +1,49 @@
+#pragma once
+/**
+ * @file rawlog_replay.h
+ * @brief MRPT rawlogs (both formats: actions and sensory frames, or observations only) replayed into
+ * HIMM grids with the sensor models the mapper's plugins run: 2-D laser scans
+ * (`CObservation2DRangeScan`) beam by beam like the laser plugin, range sensors (`CObservationRange`,
+ * sonar and IR rings) like the sonar plugin; the robot's pose from odometry (`CObservationOdometry`,
+ * or the odometry actions' increments, `CActionRobotMovement2D`).
+ */
+#include <cstddef>
+#include <limits>
+#include <optional>
+#include <string>
+
+#include "locale_core/himm_grid.h"
+#include "locale_core/sensor_models.h"
+#include "locale_import/scan_replay.h"
+
+namespace locale_import
+{
+struct RawlogReplayOptions
+{
+  int beam_step = 1;  ///< every beam_step-th beam of a laser scan
+  double start_time = -std::numeric_limits<double>::infinity();  ///< observations before are left out (s)
+  double end_time = std::numeric_limits<double>::infinity();
+  /// The locale frame in the odometry frame; unset: the first laser scan's pose (else the robot's first).
+  std::optional<Pose2D> frame;
+};
+
+struct RawlogReplay
+{
+  locale_core::HimmGrid laser;  ///< from CObservation2DRangeScan
+  locale_core::HimmGrid sonar;  ///< from CObservationRange
+  std::size_t records = 0;      ///< objects read (actions, sensory frames, observations)
+  std::size_t scans = 0, range_readings = 0, odometry = 0;
+  std::size_t outside = 0;      ///< observations outside [start_time, end_time]
+  std::size_t other = 0;        ///< observations and objects of other classes (images, IMU, ...), not mapped
+  /// Empty when the whole file was read; else where and why reading stopped (a truncated or corrupt
+  /// record cannot be skipped in a binary stream: what came before it is kept).
+  std::string problem;
+  Pose2D frame;
+};
+
+/// @throws std::runtime_error naming the file when it cannot be opened; std::invalid_argument for a
+/// beam_step below 1.
+RawlogReplay replayRawlog(const std::string& path, const RawlogReplayOptions& options,
+                          const locale_core::SonarModel& model);
+
+}  // namespace locale_import

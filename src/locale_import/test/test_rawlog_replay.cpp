@@ -1,0 +1,185 @@
+#include <gtest/gtest.h>
+
+#include <mrpt/core/Clock.h>
+#include <mrpt/io/CFileGZOutputStream.h>
+#include <mrpt/io/CFileOutputStream.h>
+#include <mrpt/obs/CActionCollection.h>
+#include <mrpt/obs/CActionRobotMovement2D.h>
+#include <mrpt/obs/CObservation2DRangeScan.h>
+#include <mrpt/obs/CObservationOdometry.h>
+#include <mrpt/obs/CObservationRange.h>
+#include <mrpt/obs/CSensoryFrame.h>
+#include <mrpt/serialization/CArchive.h>
+
+#include <cstdio>
+#include <filesystem>
+#include <sstream>
+#include <vector>
+
+#include "locale_import/rawlog_replay.h"
+
+using locale_core::HimmGrid;
+using locale_core::Pose2D;
+using locale_core::SonarModel;
+using namespace locale_import;
+
+namespace
+{
+// One drive: three odometry poses, a front laser 0.25 m ahead of the centre with three beams over 180
+// degrees at each.
+const std::vector<mrpt::poses::CPose2D> kPoses{ { 0.0, 0.0, 0.0 }, { 0.83, 0.41, 0.3 }, { 1.37, 1.12, 0.9 } };
+const std::vector<std::vector<float>> kRanges{ { 1.05f, 2.13f, 1.57f }, { 0.93f, 1.71f, 1.29f },
+                                               { 1.44f, 0.87f, 2.61f } };
+
+mrpt::obs::CObservation2DRangeScan::Ptr scanAt(std::size_t k)
+{
+  auto scan = mrpt::obs::CObservation2DRangeScan::Create();
+  scan->aperture = static_cast<float>(M_PI);
+  scan->rightToLeft = true;
+  scan->maxRange = 8.0f;
+  scan->sensorPose = mrpt::poses::CPose3D(0.25, 0.0, 0.0, 0.0, 0.0, 0.0);
+  scan->resizeScan(kRanges[k].size());
+  for (std::size_t i = 0; i < kRanges[k].size(); ++i)
+  {
+    scan->setScanRange(i, kRanges[k][i]);
+    scan->setScanRangeValidity(i, true);
+  }
+  scan->timestamp = mrpt::Clock::fromDouble(100.0 + static_cast<double>(k));
+  return scan;
+}
+
+std::string tempPath(const std::string& name)
+{
+  return (std::filesystem::temp_directory_path() / ("locale_import_test_" + name)).string();
+}
+
+/// The drive as an observations-only rawlog: odometry, then the scan, at each pose.
+void writeObservationsOnly(const std::string& path)
+{
+  mrpt::io::CFileOutputStream file(path);
+  auto out = mrpt::serialization::archiveFrom(file);
+  for (std::size_t k = 0; k < kPoses.size(); ++k)
+  {
+    auto odo = mrpt::obs::CObservationOdometry::Create();
+    odo->odometry = kPoses[k];
+    odo->timestamp = mrpt::Clock::fromDouble(100.0 + static_cast<double>(k));
+    out << *odo << *scanAt(k);
+  }
+}
+
+/// The drive as actions and sensory frames: the odometry increment, then a frame with the scan.
+void writeActionsAndFrames(const std::string& path)
+{
+  mrpt::io::CFileGZOutputStream file(path);
+  auto out = mrpt::serialization::archiveFrom(file);
+  for (std::size_t k = 0; k < kPoses.size(); ++k)
+  {
+    mrpt::obs::CActionCollection actions;
+    mrpt::obs::CActionRobotMovement2D motion;
+    motion.computeFromOdometry(k == 0 ? kPoses[0] : kPoses[k] - kPoses[k - 1],
+                               mrpt::obs::CActionRobotMovement2D::TMotionModelOptions());
+    actions.insert(motion);
+    mrpt::obs::CSensoryFrame frame;
+    frame.insert(scanAt(k));
+    out << actions << frame;
+  }
+}
+
+/// The drive as a CARMEN log, replayed by odometry and the laser's mount.
+HimmGrid carmenMap(const Pose2D& frame)
+{
+  std::ostringstream text;
+  text.precision(17);
+  text << "PARAM robot_frontlaser_offset 0.25\n";
+  for (std::size_t k = 0; k < kPoses.size(); ++k)
+  {
+    const auto& p = kPoses[k];
+    const double t = 100.0 + static_cast<double>(k);
+    text << "ODOM " << p.x() << " " << p.y() << " " << p.phi() << " 0 0 0 " << t << " host " << t << "\n";
+    text << "RAWLASER1 0 " << -M_PI / 2 << " " << M_PI << " " << M_PI / 2 << " 8 0.01 0 3";
+    for (float r : kRanges[k])
+      text << " " << r;
+    text << " 0 " << t << " host " << t << "\n";
+  }
+  std::istringstream in(text.str());
+  const CarmenLog log = readCarmenLog(in);
+  EXPECT_EQ(log.skipped, 0u);
+  ReplayOptions options;
+  options.poses = PoseSource::kOdometry;
+  options.frame = frame;
+  HimmGrid grid;
+  EXPECT_EQ(replayScans(log, options, SonarModel(), &grid).scans_used, 3u);
+  return grid;
+}
+
+int differingCells(const HimmGrid& a, const HimmGrid& b)
+{
+  int n = 0;
+  for (int y = 0; y < a.height(); ++y)
+    for (int x = 0; x < a.width(); ++x)
+      n += a.at(x, y) != b.at(x, y);
+  return n;
+}
+}  // namespace
+
+TEST(RawlogReplay, BothFormatsAndTheCarmenLogOfOneDriveGiveTheSameMap)
+{
+  const std::string observations = tempPath("observations.rawlog"), actions = tempPath("actions.rawlog");
+  writeObservationsOnly(observations);
+  writeActionsAndFrames(actions);
+  RawlogReplayOptions options;
+  options.frame = Pose2D{ 0.2, -0.1, 0.1 };
+  const RawlogReplay a = replayRawlog(observations, options, SonarModel());
+  const RawlogReplay b = replayRawlog(actions, options, SonarModel());
+  EXPECT_TRUE(a.problem.empty()) << a.problem;
+  EXPECT_TRUE(b.problem.empty()) << b.problem;
+  EXPECT_EQ(a.records, 6u);  // an odometry and a scan per pose
+  EXPECT_EQ(b.records, 6u);  // an action and a sensory frame per pose
+  EXPECT_EQ(a.scans, 3u);
+  EXPECT_EQ(b.scans, 3u);
+  EXPECT_EQ(a.odometry, 3u);
+  EXPECT_GT(a.laser.countSensed(), 20);
+  EXPECT_EQ(differingCells(a.laser, b.laser), 0);
+  EXPECT_EQ(differingCells(a.laser, carmenMap(*options.frame)), 0);
+  std::remove(observations.c_str());
+  std::remove(actions.c_str());
+}
+
+TEST(RawlogReplay, RangeSensorsGoToTheSonarGrid)
+{
+  const std::string path = tempPath("ranges.rawlog");
+  {
+    mrpt::io::CFileOutputStream file(path);
+    auto out = mrpt::serialization::archiveFrom(file);
+    mrpt::obs::CObservationRange ranges;
+    ranges.maxSensorDistance = 5.0f;
+    mrpt::obs::CObservationRange::TMeasurement m;
+    m.sensorPose = mrpt::math::TPose3D(0.3, 0.0, 0.0, 0.0, 0.0, 0.0);
+    m.sensedDistance = 1.1f;  // from (0.3, 0) along +x: the hit at (1.4, 0), cell (57, 50)
+    ranges.sensedData.push_back(m);
+    ranges.timestamp = mrpt::Clock::fromDouble(5.0);
+    out << ranges;
+  }
+  RawlogReplayOptions options;
+  options.frame = Pose2D{ 0, 0, 0 };
+  const RawlogReplay r = replayRawlog(path, options, SonarModel());
+  EXPECT_EQ(r.range_readings, 1u);
+  EXPECT_EQ(r.sonar.at(57, 50), 3);
+  EXPECT_EQ(r.laser.countSensed(), 0);
+  std::remove(path.c_str());
+}
+
+TEST(RawlogReplay, ATruncatedRecordStopsTheReadingAndKeepsWhatCameBefore)
+{
+  const std::string path = tempPath("truncated.rawlog");
+  writeObservationsOnly(path);
+  std::filesystem::resize_file(path, std::filesystem::file_size(path) - 30);  // into the last scan
+  RawlogReplayOptions options;
+  options.frame = Pose2D{ 0, 0, 0 };
+  const RawlogReplay r = replayRawlog(path, options, SonarModel());
+  EXPECT_EQ(r.records, 5u);
+  EXPECT_EQ(r.scans, 2u);
+  EXPECT_NE(r.problem.find("record 6"), std::string::npos) << r.problem;
+  std::remove(path.c_str());
+  EXPECT_THROW(replayRawlog(tempPath("missing.rawlog"), options, SonarModel()), std::runtime_error);
+}
