@@ -19,6 +19,8 @@
   <test_depend>locale_manager</test_depend>
   <test_depend>locale_localization</test_depend>
   <test_depend>locale_delivery</test_depend>
+  <test_depend>locale_import</test_depend>
+  <test_depend>rosbag</test_depend>
   <test_depend>python3-actionlib</test_depend>
   <test_depend>tf2_ros</test_depend>
   <test_depend>python3-yaml</test_depend>

@@ -1,0 +1,135 @@
+#!/usr/bin/python3
+"""rostest: one drive through a box-shaped room, written as a bag (tf, tf_static, LaserScan) and as a
+CARMEN log (ODOM, FLASER): `rosbag play --clock` into himm_mapper's LaserPlugin (the live path) and
+log_to_maps (the offline path) give the same laser map, file for file."""
+
+import math
+import os
+import shutil
+import subprocess
+import tempfile
+import time
+import unittest
+
+import roslib.packages
+import rosbag
+import rospy
+import rostest
+from geometry_msgs.msg import TransformStamped
+from locale_msgs.msg import MapperStatus
+from locale_msgs.srv import SaveLocaleMaps
+from sensor_msgs.msg import LaserScan
+from tf2_msgs.msg import TFMessage
+
+ROOM = (-1.5, -1.5, 2.5, 1.5)  # the walls: x0, y0, x1, y1 (m, in odom)
+POSES = [(0.0, 0.0, 0.0), (0.4, 0.1, 0.2), (0.8, -0.2, -0.3), (1.1, 0.3, 0.6), (0.5, 0.5, 2.4)]
+MOUNT = 0.25  # the laser, ahead of the robot's centre
+BEAMS = 181
+MAX_RANGE = 8.0
+
+
+def box_range(x, y, heading):
+    """The distance from (x, y) along `heading` to the room's walls."""
+    dx, dy = math.cos(heading), math.sin(heading)
+    best = math.inf
+    for wall, d, origin in ((ROOM[0], dx, x), (ROOM[2], dx, x), (ROOM[1], dy, y), (ROOM[3], dy, y)):
+        if abs(d) > 1e-12:
+            t = (wall - origin) / d
+            if t > 0:
+                best = min(best, t)
+    return best
+
+
+def transform(stamp, parent, child, pose):
+    t = TransformStamped()
+    t.header.stamp, t.header.frame_id, t.child_frame_id = stamp, parent, child
+    t.transform.translation.x, t.transform.translation.y = pose[0], pose[1]
+    t.transform.rotation.z, t.transform.rotation.w = math.sin(pose[2] / 2), math.cos(pose[2] / 2)
+    return t
+
+
+def drive():
+    """Per pose: its time, the robot's pose, the laser's pose and the scan's ranges (float32 values)."""
+    import numpy as np
+    out = []
+    for k, (x, y, th) in enumerate(POSES):
+        lx, ly = x + MOUNT * math.cos(th), y + MOUNT * math.sin(th)
+        ranges = [float(np.float32(box_range(lx, ly, th - math.pi / 2 + i * math.pi / (BEAMS - 1))))
+                  for i in range(BEAMS)]
+        out.append((10.0 + k, (x, y, th), (lx, ly, th), ranges))
+    return out
+
+
+class ImportBagMatchesLog(unittest.TestCase):
+    @classmethod
+    def setUpClass(cls):
+        rospy.init_node("import_bag_matches_log_check")
+        cls.tmp = tempfile.mkdtemp(prefix="import_bag_")
+        cls.status = None
+        rospy.Subscriber("/himm_mapper/status", MapperStatus, lambda m: setattr(cls, "status", m))
+
+    @classmethod
+    def tearDownClass(cls):
+        shutil.rmtree(cls.tmp, ignore_errors=True)
+
+    def write_bag(self, path, scans):
+        with rosbag.Bag(path, "w") as bag:
+            start = rospy.Time(9.0)
+            bag.write("/tf_static", TFMessage([transform(start, "base_link", "laser", (MOUNT, 0.0, 0.0))]), start)
+            for t, robot, _, ranges in scans:
+                for dt in (-0.1, 0.0, 0.1):  # the robot stands at each pose a moment
+                    stamp = rospy.Time.from_sec(t + dt)
+                    bag.write("/tf", TFMessage([transform(stamp, "odom", "base_link", robot)]), stamp)
+                stamp = rospy.Time.from_sec(t)
+                scan = LaserScan(angle_min=-math.pi / 2, angle_max=math.pi / 2, angle_increment=math.pi / (BEAMS - 1),
+                                 range_min=0.05, range_max=MAX_RANGE, ranges=ranges)
+                scan.header.stamp, scan.header.frame_id = stamp, "laser"
+                bag.write("/scan", scan, stamp)
+            end = rospy.Time.from_sec(scans[-1][0] + 1.0)  # a last tf, so that the clock runs past the last scan
+            bag.write("/tf", TFMessage([transform(end, "odom", "base_link", scans[-1][1])]), end)
+
+    def write_carmen(self, path, scans):
+        with open(path, "w") as f:
+            f.write("# CARMEN Logfile\nPARAM robot_frontlaser_offset %r\n" % MOUNT)
+            for t, robot, laser, ranges in scans:
+                f.write("ODOM %r %r %r 0 0 0 %r host %r\n" % (robot + (t, t)))
+                f.write("FLASER %d %s %r %r %r %r %r %r %r host %r\n" % (
+                    (BEAMS, " ".join("%.9g" % r for r in ranges)) + laser + robot + (t, t)))
+
+    def test_a_bag_played_into_the_mapper_and_the_carmen_log_give_one_map(self):
+        scans = drive()
+        bag, log = os.path.join(self.tmp, "drive.bag"), os.path.join(self.tmp, "drive.clf")
+        self.write_bag(bag, scans)
+        self.write_carmen(log, scans)
+
+        deadline = time.time() + 30.0
+        while self.status is None and time.time() < deadline:
+            time.sleep(0.1)
+        self.assertIsNotNone(self.status, "no mapper status")
+        play = subprocess.run(["rosbag", "play", "--clock", "-q", bag], capture_output=True, text=True, timeout=60)
+        self.assertEqual(play.returncode, 0, play.stderr)
+        laser = lambda: next((s for s in self.status.sensors if s.name == "laser"), None)
+        deadline = time.time() + 10.0
+        while (laser() is None or laser().readings_used < BEAMS * len(scans)) and time.time() < deadline:
+            time.sleep(0.1)
+        self.assertEqual(laser().readings_used, BEAMS * len(scans), "status %s" % laser())
+        saved = rospy.ServiceProxy("/himm_mapper/save_locale_maps", SaveLocaleMaps)(name="bag_drive")
+        self.assertTrue(saved.success, saved.message)
+
+        tool = roslib.packages.find_node("locale_import", "log_to_maps")[0]
+        offline = subprocess.run([tool, log, self.tmp, "log_drive", "--frame", "0,0,0"], capture_output=True,
+                                 text=True, timeout=60)
+        self.assertEqual(offline.returncode, 0, offline.stdout + offline.stderr)
+        self.assertIn("inserted %d scans" % len(scans), offline.stdout)
+
+        bag_pgm = next(p for p in saved.files if p.endswith("bag_drive_laser.pgm"))
+        with open(bag_pgm, "rb") as a, open(os.path.join(self.tmp, "log_drive_laser.pgm"), "rb") as b:
+            live, replayed = a.read(), b.read()
+        self.assertGreater(sum(1 for v in live[-10000:] if v != 255), 200, "the map is nearly empty")
+        differing = sum(1 for u, v in zip(live, replayed) if u != v)
+        self.assertEqual(differing, 0, "%d of %d bytes differ between the bag's and the log's maps" %
+                         (differing, len(live)))
+
+
+if __name__ == "__main__":
+    rostest.rosrun("locale_integration_tests", "import_bag_matches_log", ImportBagMatchesLog)
