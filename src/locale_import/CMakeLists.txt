@@ -4,6 +4,7 @@ project(locale_import)
 # Free of roscpp, like locale_core: logs are replayed through the same sensor models the nodes run.
 find_package(catkin REQUIRED COMPONENTS locale_core)
 find_package(mrpt-obs REQUIRED)  # rawlogs: MRPT's own reader and observation classes
+find_package(yaml-cpp REQUIRED)  # the locales of a drive
 
 catkin_package(INCLUDE_DIRS include LIBRARIES locale_import CATKIN_DEPENDS locale_core)
 
@@ -14,9 +15,9 @@ if(NOT CMAKE_BUILD_TYPE)
 endif()
 add_compile_options(-Wall -Wextra)
 
-add_library(locale_import src/carmen_log.cpp src/scan_replay.cpp src/rawlog_replay.cpp)
+add_library(locale_import src/carmen_log.cpp src/scan_replay.cpp src/rawlog_replay.cpp src/visits.cpp)
 target_include_directories(locale_import PUBLIC include ${catkin_INCLUDE_DIRS})
-target_link_libraries(locale_import PUBLIC ${catkin_LIBRARIES} mrpt::obs)
+target_link_libraries(locale_import PUBLIC ${catkin_LIBRARIES} mrpt::obs yaml-cpp)
 
 add_executable(log_to_maps src/log_to_maps.cpp)
 target_link_libraries(log_to_maps locale_import)
@@ -29,7 +30,7 @@ install(DIRECTORY include/${PROJECT_NAME}/ DESTINATION ${CATKIN_PACKAGE_INCLUDE_
 
 if(CATKIN_ENABLE_TESTING)
   catkin_add_gtest(locale_import_tests test/test_carmen_log.cpp test/test_scan_replay.cpp
-    test/test_rawlog_replay.cpp)
+    test/test_rawlog_replay.cpp test/test_visits.cpp)
   target_link_libraries(locale_import_tests locale_import ${GTEST_MAIN_LIBRARIES})
   # The command end to end (ctest runs it with the gtests).
   add_test(NAME log_to_maps_command

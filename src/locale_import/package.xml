@@ -12,5 +12,6 @@
   <buildtool_depend>catkin</buildtool_depend>
   <depend>locale_core</depend>
   <depend>mrpt2</depend>
+  <depend>yaml-cpp</depend>
   <test_depend>gtest</test_depend>
 </package>

@@ -1,26 +1,36 @@
-// log_to_maps LOG OUT_DIR NAME [options]: a CARMEN log or an MRPT rawlog replayed through the sensor
-// models the mapper's plugins run (laser scans beam by beam like the LaserPlugin, range sensors like the
-// SonarPlugin) into one locale map set NAME, written atomically with locale_core's map files. A CARMEN
-// log's malformed lines are reported with their number and skipped; a rawlog's corrupt record ends it.
+// log_to_maps: a CARMEN log or an MRPT rawlog replayed through the sensor models the mapper's plugins
+// run (laser scans beam by beam like the LaserPlugin, range sensors like the SonarPlugin):
+//  - LOG OUT_DIR NAME: one locale map set NAME;
+//  - LOG OUT_DIR --locales LOCALES.yaml: the drive cut into visits of the given locales, one map set
+//    per visit in its locale's frame, and the dataset's index.csv (written last, atomically).
+// A CARMEN log's malformed lines are reported with their number and skipped; a rawlog's corrupt record
+// ends the reading there.
+#include <cstdio>
 #include <cstdlib>
 #include <fstream>
 #include <iostream>
+#include <map>
 #include <sstream>
 #include <stdexcept>
 #include <string>
 #include <vector>
 
+#include "locale_core/atomic_file.h"
 #include "locale_core/himm_grid.h"
 #include "locale_core/locale_map_io.h"
 #include "locale_import/carmen_log.h"
 #include "locale_import/rawlog_replay.h"
-#include "locale_import/scan_replay.h"
+#include "locale_import/visits.h"
 
 namespace
 {
 const char* kUsage =
-    "usage: log_to_maps LOG OUT_DIR NAME [--format carmen|rawlog] [--poses laser|odom|pos] [--beam-step N]\n"
-    "                   [--max-range M] [--start T] [--end T] [--frame X,Y,THETA]\n"
+    "usage: log_to_maps LOG OUT_DIR (NAME | --locales LOCALES.yaml [--min-visit S]) [--format carmen|rawlog]\n"
+    "                   [--poses laser|odom|pos] [--beam-step N] [--max-range M] [--start T] [--end T]\n"
+    "                   [--frame X,Y,THETA]\n"
+    "  NAME         one map set NAME of the whole log (or of --start..--end) in --frame\n"
+    "  --locales    a dataset instead: every stay of at least --min-visit s (default 20) inside a\n"
+    "               locale's polygon, mapped in that locale's frame; OUT_DIR/index.csv lists them\n"
     "  --format     carmen or rawlog (default: rawlog for *.rawlog, else carmen)\n"
     "  --poses      CARMEN: where each scan was: its own laser pose (default), odometry and the laser's\n"
     "               mount (PARAM robot_frontlaser_offset / robot_rearlaser_offset), or the POS lines;\n"
@@ -29,7 +39,8 @@ const char* kUsage =
     "  --max-range  m, for FLASER/RLASER scans, which do not say (default 8)\n"
     "  --start/--end  the scans' timestamps to keep\n"
     "  --frame      the locale frame in the log's frame (default: the first scan's laser pose);\n"
-    "               the grid is 100 x 100 cells of 0.2 m from (-10, -10) in it\n";
+    "               the grid is 100 x 100 cells of 0.2 m from (-10, -10) in it (rooms of a dataset:\n"
+    "               from (-10, -2), 18 m into the room, as the simulator's datasets)\n";
 
 double number(const std::string& option, const std::string& text)
 {
@@ -38,6 +49,141 @@ double number(const std::string& option, const std::string& text)
   if (end == text.c_str() || *end != '\0')
     throw std::invalid_argument(option + ": '" + text + "' is not a number");
   return value;
+}
+
+/// The log, read once; grids of any window and frame from it.
+class Log
+{
+public:
+  Log(const std::string& path, bool rawlog, const locale_import::ReplayOptions& options)
+    : path_(path), rawlog_(rawlog), options_(options)
+  {
+    if (rawlog_)
+    {
+      locale_import::RawlogReplayOptions all;
+      all.frame = locale_core::Pose2D{};
+      const locale_import::RawlogReplay r = locale_import::replayRawlog(path_, all, model_);
+      trajectory_ = r.trajectory;
+      std::cout << path_ << ": " << r.records << " records: " << r.scans << " laser scans, " << r.range_readings
+                << " range readings, " << r.odometry << " odometry observations, " << r.other << " other objects\n";
+      if (!r.problem.empty())
+        std::cerr << "  " << r.problem << "\n";
+      return;
+    }
+    std::ifstream in(path_);
+    if (!in)
+      throw std::runtime_error("cannot read the log " + path_);
+    carmen_ = locale_import::readCarmenLog(in);
+    trajectory_ = locale_import::carmenTrajectory(carmen_, options_.poses);
+    std::cout << path_ << ": " << carmen_.lines << " lines, " << carmen_.scans.size() << " laser scans, "
+              << carmen_.odometry.size() << " odometry and " << carmen_.positions.size() << " POS records; "
+              << carmen_.skipped << " malformed lines skipped\n";
+    for (const std::string& problem : carmen_.problems)
+      std::cerr << "  skipped " << problem << "\n";
+  }
+
+  const locale_import::Trajectory& trajectory() const { return trajectory_; }
+
+  /// The grids of the scans within [start, end], in `frame` (unset: the first scan's laser pose).
+  std::vector<locale_core::SensorGrid> grids(double start, double end, const std::optional<locale_core::Pose2D>& frame,
+                                             const locale_core::GridGeometry& geometry) const
+  {
+    std::vector<locale_core::SensorGrid> out;
+    if (rawlog_)
+    {
+      locale_import::RawlogReplayOptions o;
+      o.beam_step = options_.beam_step;
+      o.start_time = start;
+      o.end_time = end;
+      o.frame = frame;
+      o.geometry = geometry;
+      const locale_import::RawlogReplay r = locale_import::replayRawlog(path_, o, model_);
+      report(r.scans, r.outside, 0, r.frame, r.laser.countSensed() + r.sonar.countSensed());
+      if (r.scans > 0)
+        out.push_back({ "laser", r.laser });
+      if (r.range_readings > 0)
+        out.push_back({ "sonar", r.sonar });
+      return out;
+    }
+    locale_import::ReplayOptions o = options_;
+    o.start_time = start;
+    o.end_time = end;
+    o.frame = frame;
+    locale_core::HimmGrid grid(geometry);
+    const locale_import::ReplayResult r = locale_import::replayScans(carmen_, o, model_, &grid);
+    report(r.scans_used, r.scans_outside, r.scans_without_pose, r.frame, grid.countSensed());
+    if (r.scans_used > 0)
+      out.push_back({ "laser", grid });
+    return out;
+  }
+
+private:
+  static void report(std::size_t used, std::size_t outside, std::size_t without_pose, const locale_core::Pose2D& f,
+                     int sensed)
+  {
+    std::cout << "inserted " << used << " scans (" << outside << " outside the time window, " << without_pose
+              << " without a pose) in the frame (" << f.x << ", " << f.y << ", " << f.theta << "); " << sensed
+              << " cells sensed\n";
+  }
+
+  std::string path_;
+  bool rawlog_;
+  locale_import::ReplayOptions options_;
+  locale_core::SonarModel model_;
+  locale_import::CarmenLog carmen_;
+  locale_import::Trajectory trajectory_;
+};
+
+std::string csvField(const std::string& s)
+{
+  return s.find(',') == std::string::npos ? s : "\"" + s + "\"";
+}
+
+void writeDataset(const Log& log, const std::string& out_dir, const std::string& locales_path, double min_visit,
+                  double start, double end)
+{
+  std::ifstream in(locales_path);
+  if (!in)
+    throw std::runtime_error("cannot read the locales " + locales_path);
+  const std::vector<locale_import::LocaleRegion> regions = locale_import::readLocaleRegions(in, locales_path);
+  locale_import::Trajectory window;
+  for (const auto& sample : log.trajectory())
+    if (sample.first >= start && sample.first <= end)
+      window.push_back(sample);
+  const std::vector<locale_import::Visit> visits = locale_import::findVisits(window, regions, min_visit);
+  std::cout << visits.size() << " visits of " << min_visit << " s or more to " << regions.size() << " locales\n";
+  std::ostringstream csv;
+  csv << "locale_id,locale_name,locale_type,run,seed,path_length_m,duration_s,map_error_x_m,map_error_y_m,"
+         "map_error_yaw_deg,map_name,cells_laser,cells_sonar,route\n";
+  std::map<std::size_t, int> runs;
+  std::size_t written = 0;
+  for (const locale_import::Visit& v : visits)
+  {
+    const locale_import::LocaleRegion& region = regions[v.locale];
+    const int run = ++runs[v.locale];
+    locale_core::GridGeometry geometry;
+    if (region.type == "room")
+      geometry.origin_y = -2.0;
+    std::cout << region.id << " visit " << run << ": " << v.start << " to " << v.end << " s, " << v.path_length
+              << " m; ";
+    const std::vector<locale_core::SensorGrid> grids = log.grids(v.start, v.end, region.frame, geometry);
+    if (grids.empty())
+      continue;
+    const std::string name = region.id + "_visit" + std::to_string(run);
+    locale_core::saveLocaleMaps(out_dir + "/" + region.id, name, grids);
+    std::map<std::string, int> cells;
+    for (const auto& g : grids)
+      cells[g.sensor] = g.grid.countSensed();
+    char numbers[128];
+    std::snprintf(numbers, sizeof(numbers), "%d,,%.3f,%.3f,,,", run, v.path_length, v.end - v.start);
+    csv << csvField(region.id) << "," << csvField(region.name) << "," << region.type << "," << numbers << ","
+        << region.id << "/" << name << "," << cells["laser"] << "," << cells["sonar"] << ",\n";
+    ++written;
+  }
+  if (written == 0)
+    throw std::runtime_error("no visit with anything to map: no index written");
+  locale_core::writeTextFileAtomically(out_dir + "/index.csv", csv.str());
+  std::cout << "wrote " << written << " map sets and " << out_dir << "/index.csv\n";
 }
 }  // namespace
 
@@ -48,12 +194,17 @@ int main(int argc, char** argv)
     std::cerr << kUsage;
     return 2;
   }
-  const std::string log_path = argv[1], out_dir = argv[2], name = argv[3];
+  const std::string log_path = argv[1], out_dir = argv[2];
   locale_import::ReplayOptions options;
   bool rawlog = log_path.size() > 7 && log_path.compare(log_path.size() - 7, 7, ".rawlog") == 0;
+  std::string name, locales;
+  double min_visit = 20.0;
   try
   {
-    for (int i = 4; i < argc; i += 2)
+    int i = 3;
+    if (std::string(argv[3]).rfind("--", 0) != 0)
+      name = argv[i++];
+    for (; i < argc; i += 2)
     {
       const std::string option = argv[i];
       if (i + 1 >= argc)
@@ -76,6 +227,10 @@ int main(int argc, char** argv)
         else
           throw std::invalid_argument("--poses must be laser, odom or pos, got '" + value + "'");
       }
+      else if (option == "--locales")
+        locales = value;
+      else if (option == "--min-visit")
+        min_visit = number(option, value);
       else if (option == "--beam-step")
         options.beam_step = static_cast<int>(number(option, value));
       else if (option == "--max-range")
@@ -95,49 +250,21 @@ int main(int argc, char** argv)
       else
         throw std::invalid_argument("unknown option " + option);
     }
-    locale_core::validateMapName(name, "map set name");
+    if (name.empty() == locales.empty())
+      throw std::invalid_argument("give either a map set NAME or --locales LOCALES.yaml");
+    if (!name.empty())
+      locale_core::validateMapName(name, "map set name");
+    if (options.beam_step < 1)
+      throw std::invalid_argument("--beam-step must be >= 1");
 
-    std::vector<locale_core::SensorGrid> grids;
-    const locale_core::SonarModel model;
-    if (rawlog)
+    const Log log(log_path, rawlog, options);
+    if (!locales.empty())
     {
-      locale_import::RawlogReplayOptions r_options;
-      r_options.beam_step = options.beam_step;
-      r_options.start_time = options.start_time;
-      r_options.end_time = options.end_time;
-      r_options.frame = options.frame;
-      const locale_import::RawlogReplay r = locale_import::replayRawlog(log_path, r_options, model);
-      std::cout << log_path << ": " << r.records << " records: " << r.scans << " laser scans, " << r.range_readings
-                << " range readings, " << r.odometry << " odometry observations, " << r.other
-                << " other objects; " << r.outside << " observations outside the time window\n";
-      if (!r.problem.empty())
-        std::cerr << "  " << r.problem << "\n";
-      std::cout << "frame (" << r.frame.x << ", " << r.frame.y << ", " << r.frame.theta << "); cells sensed: laser "
-                << r.laser.countSensed() << ", sonar " << r.sonar.countSensed() << "\n";
-      if (r.scans > 0)
-        grids.push_back({ "laser", r.laser });
-      if (r.range_readings > 0)
-        grids.push_back({ "sonar", r.sonar });
+      writeDataset(log, out_dir, locales, min_visit, options.start_time, options.end_time);
+      return 0;
     }
-    else
-    {
-      std::ifstream in(log_path);
-      if (!in)
-        throw std::runtime_error("cannot read the log " + log_path);
-      const locale_import::CarmenLog log = locale_import::readCarmenLog(in);
-      std::cout << log_path << ": " << log.lines << " lines, " << log.scans.size() << " laser scans, "
-                << log.odometry.size() << " odometry and " << log.positions.size() << " POS records; "
-                << log.skipped << " malformed lines skipped\n";
-      for (const std::string& problem : log.problems)
-        std::cerr << "  skipped " << problem << "\n";
-      locale_core::HimmGrid grid{ locale_core::GridGeometry() };
-      const locale_import::ReplayResult r = locale_import::replayScans(log, options, model, &grid);
-      std::cout << "inserted " << r.scans_used << " scans (" << r.scans_outside << " outside the time window, "
-                << r.scans_without_pose << " without a pose) in the frame (" << r.frame.x << ", " << r.frame.y
-                << ", " << r.frame.theta << "); " << grid.countSensed() << " cells sensed\n";
-      if (r.scans_used > 0)
-        grids.push_back({ "laser", grid });
-    }
+    const std::vector<locale_core::SensorGrid> grids =
+        log.grids(options.start_time, options.end_time, options.frame, locale_core::GridGeometry());
     if (grids.empty())
       throw std::runtime_error("nothing to map: nothing written");
     for (const std::string& path : locale_core::saveLocaleMaps(out_dir, name, grids))

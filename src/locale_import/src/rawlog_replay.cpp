@@ -42,6 +42,7 @@ public:
     if (const auto* odo = dynamic_cast<const CObservationOdometry*>(&obs))
     {
       odometry_ = odo->odometry;
+      out_->trajectory.emplace_back(mrpt::Clock::toDouble(obs.timestamp), planar(odometry_));
       ++out_->odometry;
       return;
     }
@@ -53,6 +54,7 @@ public:
       return;
     }
     const double t = mrpt::Clock::toDouble(obs.timestamp);
+    out_->trajectory.emplace_back(t, planar(odometry_));
     if (t < options_.start_time || t > options_.end_time)
     {
       ++out_->outside;
@@ -126,7 +128,7 @@ RawlogReplay replayRawlog(const std::string& path, const RawlogReplayOptions& op
   if (!file.open(path))
     throw std::runtime_error("cannot open the rawlog " + path);
   auto archive = mrpt::serialization::archiveFrom(file);
-  RawlogReplay out;
+  RawlogReplay out{ locale_core::HimmGrid(options.geometry), locale_core::HimmGrid(options.geometry) };
   Replayer replayer(options, model, &out);
   for (;;)
   {

@@ -81,6 +81,19 @@ std::optional<Pose2D> laserPose(const CarmenLog& log, const CarmenScan& scan, Po
   return compose(*robot, mount);
 }
 
+Trajectory carmenTrajectory(const CarmenLog& log, PoseSource source)
+{
+  if (source == PoseSource::kOdometry)
+    return trajectoryOf(log.odometry);
+  if (source == PoseSource::kCorrected)
+    return trajectoryOf(log.positions);
+  Trajectory t;
+  for (const CarmenScan& scan : log.scans)
+    if (scan.has_poses)
+      t.emplace_back(scan.timestamp, scan.laser_pose);
+  return t;
+}
+
 void insertScan(const Pose2D& frame, const Scan2D& scan, int beam_step, const locale_core::SonarModel& model,
                 locale_core::HimmGrid* grid)
 {

@@ -28,4 +28,25 @@ head -c 2000 "$data/three_scans.rawlog" > "$out/cut.rawlog"
 log=$("$exe" "$out/cut.rawlog" "$out" drive2 2>&1) || fail "exit $? on a cut rawlog: $log"
 grep -q "record 4: Exception while parsing" <<<"$log" || fail "the cut record is not named: $log"
 grep -q "3 records: 1 laser scans" <<<"$log" || fail "the records before the cut are not kept: $log"
+# A dataset from a drive: 10 s in the corridor, 30 s in room A, 10 s back in the corridor, one scan a
+# second; the room is visited once (its door region only in passing, under --min-visit).
+cat > "$out/locales.yaml" <<'YAML'
+locales:
+  - {id: room_a, name: Room A, type: room, frame: [0, 2, 1.5707963], polygon: [[-2, 2], [2, 2], [2, 6], [-2, 6]]}
+  - {id: door_a, type: door, frame: [0, 2, 1.5707963], polygon: [[-1, 0], [1, 0], [1, 2], [-1, 2]]}
+YAML
+awk 'BEGIN { for (t = 0; t < 50; ++t) { y = (t < 10 || t >= 40) ? -1 : 3 + 0.02 * (t - 10);
+  printf "ODOM 0 %.3f 1.5707963 0 0 0 %d host %d\n", y, t, t;
+  printf "FLASER 181"; for (i = 0; i < 181; ++i) printf " 2.0"; printf " 0 %.3f 1.5707963 0 %.3f 1.5707963 %d host %d\n", y, y, t, t } }' \
+  > "$out/drive.clf"
+log=$("$exe" "$out/drive.clf" "$out/dataset" --locales "$out/locales.yaml" 2>&1) || fail "exit $? on a dataset: $log"
+grep -q "1 visits of 20 s or more to 2 locales" <<<"$log" || fail "not one visit: $log"
+[ "$(wc -l < "$out/dataset/index.csv")" = 2 ] || fail "index.csv: $(cat "$out/dataset/index.csv")"
+grep -q "^room_a,Room A,room,1,,0.580,29.000,,,,room_a/room_a_visit1," "$out/dataset/index.csv" ||
+  fail "the visit's row: $(cat "$out/dataset/index.csv")"
+[ -s "$out/dataset/room_a/room_a_visit1.yaml" ] || fail "no room_a_visit1 map set"
+log=$("$exe" "$out/drive.clf" "$out/dataset2" --locales "$out/locales.yaml" --min-visit 60 2>&1) &&
+  fail "a dataset without visits was accepted"
+[ -e "$out/dataset2/index.csv" ] && fail "an index without visits was written"
+log=$("$exe" "$out/drive.clf" "$out/dataset3" walk --locales "$out/locales.yaml" 2>&1) && fail "NAME and --locales"
 echo "log_to_maps: all checks passed"

@@ -25,6 +25,7 @@ struct RawlogReplayOptions
   double end_time = std::numeric_limits<double>::infinity();
   /// The locale frame in the odometry frame; unset: the first laser scan's pose (else the robot's first).
   std::optional<Pose2D> frame;
+  locale_core::GridGeometry geometry;  ///< of both grids, in the locale frame
 };
 
 struct RawlogReplay
@@ -39,6 +40,7 @@ struct RawlogReplay
   /// record cannot be skipped in a binary stream: what came before it is kept).
   std::string problem;
   Pose2D frame;
+  Trajectory trajectory;  ///< the robot's odometry pose at each observation's time (in the window or not)
 };
 
 /// @throws std::runtime_error naming the file when it cannot be opened; std::invalid_argument for a

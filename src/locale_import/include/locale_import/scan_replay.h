@@ -76,6 +76,9 @@ struct ReplayResult
 std::optional<Pose2D> laserPose(const CarmenLog& log, const CarmenScan& scan, PoseSource source,
                                 const Trajectory& odometry, const Trajectory& corrected);
 
+/// The robot's (kOdometry: ODOM; kCorrected: POS) or the laser's (kLaser: each scan's) poses in time order.
+Trajectory carmenTrajectory(const CarmenLog& log, PoseSource source);
+
 /// Inserts every scan of `log` within the options' window into `grid` (in the options' frame).
 /// @throws std::invalid_argument for beam_step < 1 or a non-positive default_max_range.
 ReplayResult replayScans(const CarmenLog& log, const ReplayOptions& options, const locale_core::SonarModel& model,
