@@ -18,5 +18,6 @@
   <exec_depend>python3-matplotlib</exec_depend>
   <test_depend>python3-sklearn</test_depend>
   <test_depend>locale_sim</test_depend>
+  <test_depend>locale_import</test_depend>
   <test_depend>python3-roslib</test_depend>
 </package>

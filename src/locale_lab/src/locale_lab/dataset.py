@@ -1,7 +1,9 @@
 """A dataset of locale map sets: the index.csv that build_dataset writes, and the maps it names.
 
 Index columns used: locale_id, locale_name, locale_type (room or door), run, map_name (the map set's
-path under the dataset directory, without extension). Other columns are kept but not needed.
+path under the dataset directory, without extension). Other columns are kept but not needed. A map set
+with a laser map and no sonar map (locale_import's log_to_maps of a laser-only log) has its laser map
+stand in for the sonar's: the laser plugin builds it with the sonar's HIMM rule, beam by beam.
 """
 
 import csv
@@ -41,7 +43,7 @@ def load_dataset(directory, warn=lambda message: print(message, file=sys.stderr)
         if missing:
             raise DatasetError("%s lacks the column(s) %s" % (index, ", ".join(missing)))
         rows = list(reader)
-    sets, skipped = [], 0
+    sets, skipped, laser = [], 0, 0
     for line, row in enumerate(rows, start=2):
         if row["locale_type"] not in ("room", "door"):
             warn("%s line %d: locale_type '%s' is neither room nor door: skipped" % (index, line, row["locale_type"]))
@@ -55,9 +57,15 @@ def load_dataset(directory, warn=lambda message: print(message, file=sys.stderr)
             warn("%s line %d: map set '%s' unreadable (%s): skipped" % (index, line, row["map_name"], error))
             skipped += 1
             continue
+        if "sonar" not in maps and "laser" in maps:
+            maps["sonar"] = maps.pop("laser")
+            laser += 1
         sets.append(MapSet(row, maps))
     if not sets:
         raise DatasetError("%s names no readable map set" % index)
+    if laser:
+        warn("%s: %d map sets have a laser map and no sonar map: the laser map stands in for the sonar's" %
+             (index, laser))
     return sets, skipped
 
 

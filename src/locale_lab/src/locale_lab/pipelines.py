@@ -29,10 +29,17 @@ class LocaleTable:
         self.class_names = [next(s.locale_name for s in self.sets if s.locale_id == c) for c in self.class_ids]
         self.y = [self.class_ids.index(s.locale_id) for s in self.sets]
         self.classes = len(self.class_ids)
+        # The sensors every map set has: a laser-only dataset (locale_import's log_to_maps) has one map,
+        # standing in for the sonar's (dataset.load_dataset), and no vision or IR map.
+        self.sensors = set.intersection(*(set(s.maps) for s in self.sets)) if self.sets else set()
         self._tables = {}
 
     def __len__(self):
         return len(self.sets)
+
+    def present(self, sensors):
+        """Those of `sensors` every map set of the table has, in their order."""
+        return [s for s in sensors if s in self.sensors]
 
     def features(self, sensors, log_scale=False, extras=False):
         """The Table 4.1 feature table (optionally log-scaled, with standard moments and Fourier descriptors)."""
@@ -75,7 +82,7 @@ def estimates(trainer, y, classes, samples, seed):
 def thesis_pipeline(table, classifier, samples, seed, progress=None):
     """Normalised Table 4.1 features, Whitney's forward selection by leave-one-out error over all of them
     (the table of Tables 5.1 and 5.4), the first five kept, classified by `classifier`."""
-    X, names = table.features(THESIS_SENSORS[table.locale_type])
+    X, names = table.features(table.present(THESIS_SENSORS[table.locale_type]))
     steps = lf.forward_selection(X, table.y, table.classes, classifier, X.shape[1], True, progress)
     chosen = [s["feature"] for s in steps[:THESIS_FEATURES]]
     trainer = lf.feature_trainer(X, table.y, table.classes, classifier, chosen, True)
@@ -88,7 +95,7 @@ def thesis_pipeline(table, classifier, samples, seed, progress=None):
 def log_bayes_pipeline(table, samples, seed):
     """All log-scaled Table 4.1 features of the three maps, with standard moments and Fourier descriptors:
     no selection, the Gaussian Bayes classifier of equation 5.2 with shrinkage covariance."""
-    X, names = table.features(["sonar", "vision", "infrared"], log_scale=True, extras=True)
+    X, names = table.features(table.present(["sonar", "vision", "infrared"]), log_scale=True, extras=True)
     spec = "bayes:shrinkage:0.2"
     trainer = lf.feature_trainer(X, table.y, table.classes, spec, [], True)
     result = estimates(trainer, table.y, table.classes, samples, seed)
@@ -98,7 +105,7 @@ def log_bayes_pipeline(table, samples, seed):
 
 def match_distances(table, progress=None):
     """Aligned map-matching distances between all map sets of the table (sonar aligns, vision compared)."""
-    return np.asarray(lf.match_distance_matrix([s.maps for s in table.sets], sensors=MATCH_SENSORS,
+    return np.asarray(lf.match_distance_matrix([s.maps for s in table.sets], sensors=table.present(MATCH_SENSORS),
                                                progress=progress))
 
 
