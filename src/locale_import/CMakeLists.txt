@@ -2,11 +2,11 @@ cmake_minimum_required(VERSION 3.16)
 project(locale_import)
 
 # Free of roscpp, like locale_core: logs are replayed through the same sensor models the nodes run.
-find_package(catkin REQUIRED COMPONENTS locale_core)
+find_package(catkin REQUIRED COMPONENTS locale_core locale_sim)
 find_package(mrpt-obs REQUIRED)  # rawlogs: MRPT's own reader and observation classes
 find_package(yaml-cpp REQUIRED)  # the locales of a drive
 
-catkin_package(INCLUDE_DIRS include LIBRARIES locale_import CATKIN_DEPENDS locale_core)
+catkin_package(INCLUDE_DIRS include LIBRARIES locale_import CATKIN_DEPENDS locale_core locale_sim)
 
 set(CMAKE_CXX_STANDARD 17)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
@@ -32,6 +32,8 @@ if(CATKIN_ENABLE_TESTING)
   catkin_add_gtest(locale_import_tests test/test_carmen_log.cpp test/test_scan_replay.cpp
     test/test_rawlog_replay.cpp test/test_visits.cpp)
   target_link_libraries(locale_import_tests locale_import ${GTEST_MAIN_LIBRARIES})
+  target_compile_definitions(locale_import_tests PRIVATE
+    LOCALE_IMPORT_TEST_WORLD="${CMAKE_CURRENT_SOURCE_DIR}/../../maps/eb_floor3.world.yaml")
   # The command end to end (ctest runs it with the gtests).
   add_test(NAME log_to_maps_command
     COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/test/test_log_to_maps.sh $<TARGET_FILE:log_to_maps>

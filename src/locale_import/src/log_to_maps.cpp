@@ -25,12 +25,15 @@
 namespace
 {
 const char* kUsage =
-    "usage: log_to_maps LOG OUT_DIR (NAME | --locales LOCALES.yaml [--min-visit S]) [--format carmen|rawlog]\n"
+    "usage: log_to_maps LOG OUT_DIR (NAME | LOCALES [--min-visit S]) [--format carmen|rawlog]\n"
     "                   [--poses laser|odom|pos] [--beam-step N] [--max-range M] [--start T] [--end T]\n"
     "                   [--frame X,Y,THETA]\n"
     "  NAME         one map set NAME of the whole log (or of --start..--end) in --frame\n"
-    "  --locales    a dataset instead: every stay of at least --min-visit s (default 20) inside a\n"
-    "               locale's polygon, mapped in that locale's frame; OUT_DIR/index.csv lists them\n"
+    "  LOCALES      a dataset instead: every stay of at least --min-visit s (default 20) inside a locale,\n"
+    "               mapped in that locale's frame; OUT_DIR/index.csv lists them. The locales from\n"
+    "               --locales LOCALES.yaml (polygons and frames), --world WORLD.yaml (a world file), or\n"
+    "               --plan PLAN.png --labels ROOMS.png [--resolution 0.05] [--origin X,Y] (a floor plan\n"
+    "               and its ground-truth room label image, in the log's frame)\n"
     "  --format     carmen or rawlog (default: rawlog for *.rawlog, else carmen)\n"
     "  --poses      CARMEN: where each scan was: its own laser pose (default), odometry and the laser's\n"
     "               mount (PARAM robot_frontlaser_offset / robot_rearlaser_offset), or the POS lines;\n"
@@ -139,13 +142,9 @@ std::string csvField(const std::string& s)
   return s.find(',') == std::string::npos ? s : "\"" + s + "\"";
 }
 
-void writeDataset(const Log& log, const std::string& out_dir, const std::string& locales_path, double min_visit,
-                  double start, double end)
+void writeDataset(const Log& log, const std::string& out_dir, const std::vector<locale_import::LocaleRegion>& regions,
+                  double min_visit, double start, double end)
 {
-  std::ifstream in(locales_path);
-  if (!in)
-    throw std::runtime_error("cannot read the locales " + locales_path);
-  const std::vector<locale_import::LocaleRegion> regions = locale_import::readLocaleRegions(in, locales_path);
   locale_import::Trajectory window;
   for (const auto& sample : log.trajectory())
     if (sample.first >= start && sample.first <= end)
@@ -197,8 +196,8 @@ int main(int argc, char** argv)
   const std::string log_path = argv[1], out_dir = argv[2];
   locale_import::ReplayOptions options;
   bool rawlog = log_path.size() > 7 && log_path.compare(log_path.size() - 7, 7, ".rawlog") == 0;
-  std::string name, locales;
-  double min_visit = 20.0;
+  std::string name, locales, world, plan, labels;
+  double min_visit = 20.0, resolution = 0.05, origin_x = 0.0, origin_y = 0.0;
   try
   {
     int i = 3;
@@ -229,6 +228,22 @@ int main(int argc, char** argv)
       }
       else if (option == "--locales")
         locales = value;
+      else if (option == "--world")
+        world = value;
+      else if (option == "--plan")
+        plan = value;
+      else if (option == "--labels")
+        labels = value;
+      else if (option == "--resolution")
+        resolution = number(option, value);
+      else if (option == "--origin")
+      {
+        const std::size_t comma = value.find(',');
+        if (comma == std::string::npos)
+          throw std::invalid_argument("--origin must be X,Y, got '" + value + "'");
+        origin_x = number(option, value.substr(0, comma));
+        origin_y = number(option, value.substr(comma + 1));
+      }
       else if (option == "--min-visit")
         min_visit = number(option, value);
       else if (option == "--beam-step")
@@ -250,17 +265,34 @@ int main(int argc, char** argv)
       else
         throw std::invalid_argument("unknown option " + option);
     }
-    if (name.empty() == locales.empty())
-      throw std::invalid_argument("give either a map set NAME or --locales LOCALES.yaml");
+    if (!world.empty() + !plan.empty() + !locales.empty() > 1)
+      throw std::invalid_argument("give one of --locales, --world, --plan with --labels");
+    if (plan.empty() != labels.empty())
+      throw std::invalid_argument("--plan and --labels go together");
+    const bool dataset = !locales.empty() || !world.empty() || !plan.empty();
+    if (name.empty() == !dataset)
+      throw std::invalid_argument("give either a map set NAME or the locales (--locales, --world, --plan/--labels)");
     if (!name.empty())
       locale_core::validateMapName(name, "map set name");
     if (options.beam_step < 1)
       throw std::invalid_argument("--beam-step must be >= 1");
 
-    const Log log(log_path, rawlog, options);
+    std::vector<locale_import::LocaleRegion> regions;
     if (!locales.empty())
     {
-      writeDataset(log, out_dir, locales, min_visit, options.start_time, options.end_time);
+      std::ifstream in(locales);
+      if (!in)
+        throw std::runtime_error("cannot read the locales " + locales);
+      regions = locale_import::readLocaleRegions(in, locales);
+    }
+    else if (!world.empty())
+      regions = locale_import::regionsOfWorld(world);
+    else if (!plan.empty())
+      regions = locale_import::regionsOfImages(plan, labels, resolution, origin_x, origin_y);
+    const Log log(log_path, rawlog, options);
+    if (dataset)
+    {
+      writeDataset(log, out_dir, regions, min_visit, options.start_time, options.end_time);
       return 0;
     }
     const std::vector<locale_core::SensorGrid> grids =

@@ -2,8 +2,11 @@
 
 #include <yaml-cpp/yaml.h>
 
+#include <algorithm>
 #include <cmath>
 #include <stdexcept>
+
+#include "locale_sim/world_io.h"
 
 namespace locale_import
 {
@@ -59,6 +62,49 @@ std::vector<LocaleRegion> readLocaleRegions(std::istream& in, const std::string&
   return regions;
 }
 
+bool LocaleRegion::contains(double x, double y) const
+{
+  if (radius > 0)
+    return std::hypot(x - frame.x, y - frame.y) <= radius;
+  return insidePolygon(polygon, x, y);
+}
+
+namespace
+{
+std::vector<LocaleRegion> regionsOf(const locale_sim::World& world)
+{
+  std::vector<LocaleRegion> regions;
+  for (const locale_sim::Locale& l : world.locales())
+  {
+    LocaleRegion r;
+    r.id = l.id;
+    r.name = l.name;
+    r.type = l.type == locale_sim::LocaleType::kRoom ? "room" : "door";
+    r.frame = Pose2D{ l.frame.x, l.frame.y, l.frame.theta };
+    for (const auto& p : l.region)
+      r.polygon.emplace_back(p.x, p.y);
+    r.radius = l.type == locale_sim::LocaleType::kDoor ? l.radius : 0.0;
+    regions.push_back(r);
+  }
+  return regions;
+}
+}  // namespace
+
+std::vector<LocaleRegion> regionsOfWorld(const std::string& world_path)
+{
+  return regionsOf(locale_sim::loadWorld(world_path));
+}
+
+std::vector<LocaleRegion> regionsOfImages(const std::string& plan_path, const std::string& labels_path,
+                                          double resolution, double origin_x, double origin_y)
+{
+  locale_sim::ImageWorldOptions options;
+  options.resolution = resolution;
+  options.origin_x = origin_x;
+  options.origin_y = origin_y;
+  return regionsOf(locale_sim::loadWorldFromImages(plan_path, labels_path, options));
+}
+
 bool insidePolygon(const std::vector<std::pair<double, double>>& polygon, double x, double y)
 {
   bool inside = false;
@@ -76,37 +122,33 @@ std::vector<Visit> findVisits(const Trajectory& trajectory, const std::vector<Lo
                               double min_duration)
 {
   std::vector<Visit> visits;
-  const auto regionOf = [&](const Pose2D& p) -> long {
-    for (std::size_t k = 0; k < regions.size(); ++k)
-      if (insidePolygon(regions[k].polygon, p.x, p.y))
-        return static_cast<long>(k);
-    return -1;
-  };
-  long current = -1;
-  Visit visit;
-  const auto close = [&]() {
-    if (current >= 0 && visit.end - visit.start >= min_duration)
-      visits.push_back(visit);
-  };
-  for (std::size_t i = 0; i < trajectory.size(); ++i)
+  const std::size_t n = trajectory.size();
+  for (std::size_t k = 0; k < regions.size(); ++k)
   {
-    const auto& [t, pose] = trajectory[i];
-    const long region = regionOf(pose);
-    if (region != current)
+    const auto inside = [&](std::size_t i) {
+      return regions[k].contains(trajectory[i].second.x, trajectory[i].second.y);
+    };
+    for (std::size_t i = 0; i < n;)
     {
-      close();
-      current = region;
-      visit = Visit{ static_cast<std::size_t>(std::max(region, 0L)), t, t, 0.0 };
-      continue;
-    }
-    if (current >= 0)
-    {
-      const Pose2D& last = trajectory[i - 1].second;
-      visit.path_length += std::hypot(pose.x - last.x, pose.y - last.y);
-      visit.end = t;
+      if (!inside(i))
+      {
+        ++i;
+        continue;
+      }
+      Visit visit{ k, trajectory[i].first, trajectory[i].first, 0.0 };
+      std::size_t j = i + 1;
+      for (; j < n && inside(j); ++j)
+      {
+        const Pose2D &a = trajectory[j - 1].second, &b = trajectory[j].second;
+        visit.path_length += std::hypot(b.x - a.x, b.y - a.y);
+        visit.end = trajectory[j].first;
+      }
+      if (visit.end - visit.start >= min_duration)
+        visits.push_back(visit);
+      i = j;
     }
   }
-  close();
+  std::stable_sort(visits.begin(), visits.end(), [](const Visit& a, const Visit& b) { return a.start < b.start; });
   return visits;
 }
 

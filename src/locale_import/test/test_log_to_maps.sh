@@ -49,4 +49,8 @@ log=$("$exe" "$out/drive.clf" "$out/dataset2" --locales "$out/locales.yaml" --mi
   fail "a dataset without visits was accepted"
 [ -e "$out/dataset2/index.csv" ] && fail "an index without visits was written"
 log=$("$exe" "$out/drive.clf" "$out/dataset3" walk --locales "$out/locales.yaml" 2>&1) && fail "NAME and --locales"
+log=$("$exe" "$out/drive.clf" "$out/dataset4" --plan plan.png 2>&1) && fail "--plan without --labels"
+grep -q "go together" <<<"$log" || fail "--plan alone is not explained: $log"
+log=$("$exe" "$out/drive.clf" "$out/dataset5" --world "$out/missing.world.yaml" 2>&1) && fail "a missing world"
+grep -q "missing.world.yaml" <<<"$log" || fail "the missing world is not named: $log"
 echo "log_to_maps: all checks passed"

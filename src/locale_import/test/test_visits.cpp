@@ -1,5 +1,7 @@
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <cmath>
 #include <sstream>
 
 #include "locale_import/visits.h"
@@ -92,4 +94,35 @@ TEST(Visits, EveryStayLongEnoughIsOneVisit)
   EXPECT_NEAR(visits[0].path_length, 0.30, 1e-9);
   EXPECT_DOUBLE_EQ(visits[1].start, 51.0);
   EXPECT_EQ(findVisits(t, regions(), 4.0).size(), 4u) << "the door's 5 s stays too";
+}
+
+TEST(Visits, AWorldsLocalesAreRoomsByPolygonAndDoorsByDisc)
+{
+  const auto r = regionsOfWorld(LOCALE_IMPORT_TEST_WORLD);
+  ASSERT_EQ(r.size(), 20u);  // EB floor 3: 10 rooms, 10 doors
+  const auto find = [&](const std::string& id) {
+    return *std::find_if(r.begin(), r.end(), [&](const LocaleRegion& x) { return x.id == id; });
+  };
+  const LocaleRegion door = find("door_d312"), room = find("room_eb312");
+  EXPECT_EQ(door.type, "door");
+  EXPECT_DOUBLE_EQ(door.radius, 3.0);
+  EXPECT_NEAR(door.frame.x, 1.85, 1e-9);  // the doorway's midpoint, y into the room (north)
+  EXPECT_NEAR(door.frame.y, 2.4, 1e-9);
+  EXPECT_NEAR(door.frame.theta, 0.0, 1e-9);
+  EXPECT_TRUE(door.contains(1.85, 0.0));
+  EXPECT_EQ(room.type, "room");
+  EXPECT_NEAR(room.frame.x, door.frame.x, 1e-9);
+  EXPECT_TRUE(room.contains(2.5, 4.0));
+  EXPECT_FALSE(room.contains(2.5, 1.0));
+  // A drive from the corridor into EB 312: the door's visit and the room's overlap in time; it starts
+  // within 3 m of EB 315's doorway across the corridor too.
+  Trajectory t;
+  for (int k = 0; k <= 40; ++k)
+    t.emplace_back(k, Pose2D{ 1.85, 0.5 + 0.1 * k, M_PI / 2 });
+  const auto visits = findVisits(t, r, 5.0);
+  ASSERT_EQ(visits.size(), 3u);
+  EXPECT_EQ(r[visits[0].locale].id, "door_d312");
+  EXPECT_EQ(r[visits[1].locale].id, "door_d315");
+  EXPECT_EQ(r[visits[2].locale].id, "room_eb312");
+  EXPECT_LT(visits[2].start, visits[0].end);
 }

@@ -19,6 +19,9 @@ struct LocaleRegion
   std::string id, name, type;  ///< type: room or door
   Pose2D frame;                ///< the locale frame in the log's frame (a door's: its midpoint, y into the room)
   std::vector<std::pair<double, double>> polygon;  ///< in the log's frame
+  double radius = 0.0;  ///< > 0: the region is the disc of this radius round the frame's origin instead
+
+  bool contains(double x, double y) const;
 };
 
 /**
@@ -29,6 +32,16 @@ std::vector<LocaleRegion> readLocaleRegions(std::istream& in, const std::string&
 
 bool insidePolygon(const std::vector<std::pair<double, double>>& polygon, double x, double y);
 
+/**
+ * @brief The locales of a world file (locale_sim's format; also what `image_to_world` makes of a floor
+ * plan and its ground-truth room label image): rooms by their polygons in their first door's frame,
+ * doors as the disc of the world's door locale radius round the doorway.
+ */
+std::vector<LocaleRegion> regionsOfWorld(const std::string& world_path);
+/// The same from a plan and its room label image (`locale_sim::loadWorldFromImages`).
+std::vector<LocaleRegion> regionsOfImages(const std::string& plan_path, const std::string& labels_path,
+                                          double resolution, double origin_x, double origin_y);
+
 struct Visit
 {
   std::size_t locale = 0;  ///< index into the regions
@@ -36,8 +49,9 @@ struct Visit
   double path_length = 0.0;       ///< m driven inside
 };
 
-/// Every maximal stretch of the trajectory inside one region lasting at least min_duration seconds, in
-/// time order (a pose inside two overlapping regions counts for the first).
+/// Per region on its own, every maximal stretch of the trajectory inside it lasting at least min_duration
+/// seconds; all in order of their start (a door's and its room's regions overlap: a pose inside both
+/// counts for both, and each visit is mapped in its own locale's frame).
 std::vector<Visit> findVisits(const Trajectory& trajectory, const std::vector<LocaleRegion>& regions,
                               double min_duration);
 
