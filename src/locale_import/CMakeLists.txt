@@ -21,8 +21,10 @@ target_link_libraries(locale_import PUBLIC ${catkin_LIBRARIES} mrpt::obs yaml-cp
 
 add_executable(log_to_maps src/log_to_maps.cpp)
 target_link_libraries(log_to_maps locale_import)
+add_executable(sim_drive_logs src/sim_drive_logs.cpp)
+target_link_libraries(sim_drive_logs locale_import)
 
-install(TARGETS locale_import log_to_maps
+install(TARGETS locale_import log_to_maps sim_drive_logs
   ARCHIVE DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
   LIBRARY DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
   RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})

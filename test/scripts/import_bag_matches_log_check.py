@@ -1,7 +1,9 @@
 #!/usr/bin/python3
-"""rostest: one drive through a box-shaped room, written as a bag (tf, tf_static, LaserScan) and as a
-CARMEN log (ODOM, FLASER): `rosbag play --clock` into himm_mapper's LaserPlugin (the live path) and
-log_to_maps (the offline path) give the same laser map, file for file."""
+"""rostest: the same drive as a bag (tf, tf_static, LaserScan), a CARMEN log (ODOM, FLASER) and an MRPT
+rawlog: `rosbag play --clock` into himm_mapper's LaserPlugin (the live path) and log_to_maps (the offline
+path) give the same laser map, file for file. Two drives: a box-shaped room written here, and a run of
+EB 312's exploration driven in our simulator (sim_drive_logs: drifting odometry, a laser ray-cast in
+the building), whose bag is made from its CARMEN log."""
 
 import math
 import os
@@ -18,9 +20,11 @@ import rostest
 from geometry_msgs.msg import TransformStamped
 from locale_msgs.msg import MapperStatus
 from locale_msgs.srv import SaveLocaleMaps
+from std_srvs.srv import Trigger
 from sensor_msgs.msg import LaserScan
 from tf2_msgs.msg import TFMessage
 
+ROOT = os.path.abspath(os.path.join(os.path.dirname(os.path.realpath(__file__)), "..", ".."))
 ROOM = (-1.5, -1.5, 2.5, 1.5)  # the walls: x0, y0, x1, y1 (m, in odom)
 POSES = [(0.0, 0.0, 0.0), (0.4, 0.1, 0.2), (0.8, -0.2, -0.3), (1.1, 0.3, 0.6), (0.5, 0.5, 2.4)]
 MOUNT = 0.25  # the laser, ahead of the robot's centre
@@ -60,7 +64,7 @@ def drive():
     return out
 
 
-class ImportBagMatchesLog(unittest.TestCase):
+class ImportBagMatchesLogs(unittest.TestCase):
     @classmethod
     def setUpClass(cls):
         rospy.init_node("import_bag_matches_log_check")
@@ -72,16 +76,16 @@ class ImportBagMatchesLog(unittest.TestCase):
     def tearDownClass(cls):
         shutil.rmtree(cls.tmp, ignore_errors=True)
 
-    def write_bag(self, path, scans):
+    def write_bag(self, path, scans, beams=BEAMS, stand=True):
         with rosbag.Bag(path, "w") as bag:
-            start = rospy.Time(9.0)
+            start = rospy.Time.from_sec(scans[0][0] - 1.0)
             bag.write("/tf_static", TFMessage([transform(start, "base_link", "laser", (MOUNT, 0.0, 0.0))]), start)
             for t, robot, _, ranges in scans:
-                for dt in (-0.1, 0.0, 0.1):  # the robot stands at each pose a moment
+                for dt in (-0.1, 0.0, 0.1) if stand else (0.0,):  # the box drive stands at each pose a moment
                     stamp = rospy.Time.from_sec(t + dt)
                     bag.write("/tf", TFMessage([transform(stamp, "odom", "base_link", robot)]), stamp)
                 stamp = rospy.Time.from_sec(t)
-                scan = LaserScan(angle_min=-math.pi / 2, angle_max=math.pi / 2, angle_increment=math.pi / (BEAMS - 1),
+                scan = LaserScan(angle_min=-math.pi / 2, angle_max=math.pi / 2, angle_increment=math.pi / (beams - 1),
                                  range_min=0.05, range_max=MAX_RANGE, ranges=ranges)
                 scan.header.stamp, scan.header.frame_id = stamp, "laser"
                 bag.write("/scan", scan, stamp)
@@ -96,40 +100,73 @@ class ImportBagMatchesLog(unittest.TestCase):
                 f.write("FLASER %d %s %r %r %r %r %r %r %r host %r\n" % (
                     (BEAMS, " ".join("%.9g" % r for r in ranges)) + laser + robot + (t, t)))
 
-    def test_a_bag_played_into_the_mapper_and_the_carmen_log_give_one_map(self):
-        scans = drive()
-        bag, log = os.path.join(self.tmp, "drive.bag"), os.path.join(self.tmp, "drive.clf")
-        self.write_bag(bag, scans)
-        self.write_carmen(log, scans)
-
+    def play_and_save(self, bag, name, readings):
+        """The bag played into a cleared mapper; the saved laser map's bytes."""
         deadline = time.time() + 30.0
         while self.status is None and time.time() < deadline:
             time.sleep(0.1)
         self.assertIsNotNone(self.status, "no mapper status")
-        play = subprocess.run(["rosbag", "play", "--clock", "-q", bag], capture_output=True, text=True, timeout=60)
+        rospy.ServiceProxy("/himm_mapper/reset", Trigger)()
+        play = subprocess.run(["rosbag", "play", "--clock", "-q", "-r", "4", bag], capture_output=True, text=True,
+                              timeout=120)
         self.assertEqual(play.returncode, 0, play.stderr)
         laser = lambda: next((s for s in self.status.sensors if s.name == "laser"), None)
         deadline = time.time() + 10.0
-        while (laser() is None or laser().readings_used < BEAMS * len(scans)) and time.time() < deadline:
+        while (laser() is None or laser().readings_used < readings) and time.time() < deadline:
             time.sleep(0.1)
-        self.assertEqual(laser().readings_used, BEAMS * len(scans), "status %s" % laser())
-        saved = rospy.ServiceProxy("/himm_mapper/save_locale_maps", SaveLocaleMaps)(name="bag_drive")
+        self.assertEqual(laser().readings_used, readings, "status %s" % laser())
+        saved = rospy.ServiceProxy("/himm_mapper/save_locale_maps", SaveLocaleMaps)(name=name)
         self.assertTrue(saved.success, saved.message)
+        with open(next(p for p in saved.files if p.endswith(name + "_laser.pgm")), "rb") as f:
+            return f.read()
 
+    def offline(self, log, name, scans):
         tool = roslib.packages.find_node("locale_import", "log_to_maps")[0]
-        offline = subprocess.run([tool, log, self.tmp, "log_drive", "--frame", "0,0,0"], capture_output=True,
-                                 text=True, timeout=60)
-        self.assertEqual(offline.returncode, 0, offline.stdout + offline.stderr)
-        self.assertIn("inserted %d scans" % len(scans), offline.stdout)
+        run = subprocess.run([tool, log, self.tmp, name, "--frame", "0,0,0"], capture_output=True, text=True,
+                             timeout=60)
+        self.assertEqual(run.returncode, 0, run.stdout + run.stderr)
+        self.assertIn("inserted %d scans" % scans, run.stdout)
+        with open(os.path.join(self.tmp, name + "_laser.pgm"), "rb") as f:
+            return f.read()
 
-        bag_pgm = next(p for p in saved.files if p.endswith("bag_drive_laser.pgm"))
-        with open(bag_pgm, "rb") as a, open(os.path.join(self.tmp, "log_drive_laser.pgm"), "rb") as b:
-            live, replayed = a.read(), b.read()
+    def assert_same(self, live, replayed, what):
         self.assertGreater(sum(1 for v in live[-10000:] if v != 255), 200, "the map is nearly empty")
         differing = sum(1 for u, v in zip(live, replayed) if u != v)
-        self.assertEqual(differing, 0, "%d of %d bytes differ between the bag's and the log's maps" %
-                         (differing, len(live)))
+        self.assertEqual(differing, 0, "%d of %d bytes differ between the bag's and the %s's maps" %
+                         (differing, len(live), what))
 
+    def test_1_a_box_room_as_a_bag_and_a_carmen_log(self):
+        scans = drive()
+        bag, log = os.path.join(self.tmp, "drive.bag"), os.path.join(self.tmp, "drive.clf")
+        self.write_bag(bag, scans)
+        self.write_carmen(log, scans)
+        live = self.play_and_save(bag, "bag_drive", BEAMS * len(scans))
+        self.assert_same(live, self.offline(log, "log_drive", len(scans)), "CARMEN log")
+
+    def test_2_a_simulated_drive_as_a_bag_a_carmen_log_and_a_rawlog(self):
+        prefix = os.path.join(self.tmp, "eb312")
+        tool = roslib.packages.find_node("locale_import", "sim_drive_logs")[0]
+        run = subprocess.run([tool, "--world", os.path.join(ROOT, "maps", "eb_floor3.world.yaml"), "--robot",
+                              os.path.join(ROOT, "src", "locale_sim", "config", "rome.yaml"), "--locale", "room_eb312",
+                              "--seed", "5", "--out", prefix], capture_output=True, text=True, timeout=120)
+        self.assertEqual(run.returncode, 0, run.stdout + run.stderr)
+        # The bag from the CARMEN log's lines: ODOM as odom -> base_link, FLASER as the scan; its clock
+        # 100 s on, after the first test's bag (the mapper's tf buffer would clear on a jump back).
+        scans = []
+        with open(prefix + ".clf") as f:
+            for line in f:
+                fields = line.split()
+                if fields and fields[0] == "ODOM":
+                    robot = tuple(float(v) for v in fields[1:4])
+                elif fields and fields[0] == "FLASER":
+                    n = int(fields[1])
+                    scans.append((100.0 + float(fields[-3]), robot, None, [float(v) for v in fields[2:2 + n]]))
+        self.assertGreater(len(scans), 100)
+        bag = prefix + ".bag"
+        self.write_bag(bag, scans, beams=len(scans[0][3]), stand=False)
+        live = self.play_and_save(bag, "bag_eb312", len(scans[0][3]) * len(scans))
+        self.assert_same(live, self.offline(prefix + ".clf", "clf_eb312", len(scans)), "CARMEN log")
+        self.assert_same(live, self.offline(prefix + ".rawlog", "rawlog_eb312", len(scans)), "rawlog")
 
 if __name__ == "__main__":
-    rostest.rosrun("locale_integration_tests", "import_bag_matches_log", ImportBagMatchesLog)
+    rostest.rosrun("locale_integration_tests", "import_bag_matches_log", ImportBagMatchesLogs)
