@@ -10,7 +10,7 @@ CMAKE_ARGS := -DCMAKE_BUILD_TYPE=Release -DPYTHON_EXECUTABLE=/usr/bin/python3
 # devel/setup.bash is not `set -u` safe; source it in a plain shell.
 IN_WS     := cd $(WS) && source devel/setup.bash &&
 
-.PHONY: all deps build tests test demo demo-mapping dataset features locales report bench bench-delivery clean
+.PHONY: all deps build tests test demo demo-mapping dataset features locales report bench bench-delivery floorplans clean
 
 all: build
 
@@ -84,6 +84,17 @@ bench: locales
 # The delivery benchmark alone (part of `make bench`): DELIVERY_RUNS=50 randomised deliveries.
 bench-delivery: locales
 	@$(IN_WS) bash $(CURDIR)/scripts/run_delivery_bench.sh
+
+# The experiment on real floor plans: FLOORPLANS=folder, laid out like the floor-plan collection (per
+# building NAME.png, NAME_furnitures.png, NAME_gt_segmentation.png); both variants of each become a world,
+# every explorable locale is mapped FLOORPLAN_RUNS times and the lab classifies each building. Writes
+# out/floorplans/ (floorplans.md, floorplans.json, per building its world, dataset and report) and the
+# table into out/report.md.
+FLOORPLAN_RUNS ?= 10
+floorplans: build
+	@if [ -z "$(FLOORPLANS)" ]; then echo "floorplans: give the folder, FLOORPLANS=dir"; exit 2; fi
+	@$(IN_WS) /usr/bin/python3 $(CURDIR)/scripts/run_floorplans.py $(FLOORPLANS) $(OUT)/floorplans \
+	  --runs $(FLOORPLAN_RUNS) --jobs $(JOBS) --seed $(SEED) --bootstrap $(BOOTSTRAP) --report $(OUT)/report.md
 
 clean:
 	rm -rf $(WS)/build $(WS)/devel $(OUT)

@@ -1,0 +1,171 @@
+#!/usr/bin/python3
+"""The experiment on real floor plans (issue 8): every plan of a folder laid out like the floor-plan
+collection (NAME.png, NAME_furnitures.png, NAME_gt_segmentation.png) becomes two worlds, empty and
+furnished (image_to_world: rooms from the ground-truth label image, their doorways where its thin lines
+cut free space); each locale the exploration planner can drive (build_dataset --skip-unexplorable) is
+mapped RUNS times; the lab classifies each building's rooms and doors. Writes OUT/<plan>_<variant>/
+(world, dataset, the lab's report and results.json), OUT/floorplans.json and OUT/floorplans.md: per
+building and overall, the E632 error of rooms and doors for the thesis's pipelines and the best one.
+
+usage: run_floorplans.py FOLDER OUT [--runs 10] [--jobs 2] [--seed 1] [--bootstrap 200] [--plans a,b]
+                         [--report REPORT.md]
+With --report, the table also goes into that report (the lab's out/report.md), as a section of its own
+that a later run replaces.
+"""
+
+import argparse
+import json
+import math
+import os
+import subprocess
+import sys
+import time
+
+import roslib.packages
+
+ROOT = os.path.abspath(os.path.join(os.path.dirname(os.path.realpath(__file__)), ".."))
+ROBOT = os.path.join(ROOT, "src", "locale_sim", "config", "rome.yaml")
+PIPELINES = ("thesis_mmd", "thesis_3nn")
+
+
+def tool(package, name):
+    return roslib.packages.find_node(package, name)[0]
+
+
+def run(args, log):
+    with open(log, "a") as f:
+        f.write("$ %s\n" % " ".join(args))
+        f.flush()
+        return subprocess.run(args, stdout=f, stderr=subprocess.STDOUT).returncode
+
+
+def plans_in(folder, wanted):
+    names = sorted(f[:-len("_gt_segmentation.png")] for f in os.listdir(folder) if f.endswith("_gt_segmentation.png"))
+    return [n for n in names if not wanted or n in wanted]
+
+
+def building(folder, out, name, variant, args):
+    """One building: world, dataset, lab. Returns its row (errors as text)."""
+    here = os.path.join(out, "%s_%s" % (name, variant))
+    os.makedirs(here, exist_ok=True)
+    log = os.path.join(here, "log.txt")
+    plan = os.path.join(folder, name + (".png" if variant == "empty" else "_furnitures.png"))
+    row = {"building": name, "variant": variant}
+    if not os.path.isfile(plan):
+        return dict(row, error="no " + os.path.basename(plan))
+    world = os.path.join(here, "world.yaml")
+    if run([tool("locale_sim", "image_to_world"), "--occupancy", plan, "--labels",
+            os.path.join(folder, name + "_gt_segmentation.png"), "--out", world], log):
+        return dict(row, error="image_to_world failed (see %s)" % log)
+    dataset = os.path.join(here, "dataset")
+    if run([tool("locale_sim", "build_dataset"), "--world", world, "--robot", ROBOT, "--runs", str(args.runs),
+            "--seed", str(args.seed), "--jobs", str(args.jobs), "--skip-unexplorable", "--out", dataset], log):
+        return dict(row, error="build_dataset failed (see %s)" % log)
+    if run(["/usr/bin/python3", tool("locale_lab", "locale_lab"), "--dataset", dataset, "--out", here, "--world",
+            world, "--bootstrap", str(args.bootstrap), "--seed", str(args.seed)], log):
+        return dict(row, error="the lab found too little to classify (see %s)" % log)
+    with open(os.path.join(here, "results.json")) as f:
+        results = json.load(f)
+    for t in ("room", "door"):
+        r = results.get(t)
+        if not r:
+            continue
+        row[t] = {"classes": r["classes"], "patterns": r["patterns"], "best": r["best"],
+                  "best_e632": r["pipelines"][r["best"]]["e632_error"]}
+        for p in PIPELINES:
+            row[t][p] = r["pipelines"][p]["e632_error"]
+    return row
+
+
+def spread(values):
+    if not values:
+        return None
+    mean = sum(values) / len(values)
+    sd = math.sqrt(sum((v - mean) ** 2 for v in values) / (len(values) - 1)) if len(values) > 1 else 0.0
+    return {"n": len(values), "mean": mean, "sd": sd, "min": min(values), "max": max(values)}
+
+
+def markdown(rows, overall, args):
+    pct = lambda v: "%.1f %%" % (100 * v) if v is not None else "-"
+    lines = ["# The floor-plan experiment", "",
+             "Each building's locales mapped %d times (seed %d), the lab's E632 error (B = %d); rooms | doors. "
+             "`best`: the lab's best pipeline on leave-one-out." % (args.runs, args.seed, args.bootstrap), "",
+             "| building | variant | rooms | MMD | 3-NN | best | doors | MMD | 3-NN | best |",
+             "| --- | --- | --- | --- | --- | --- | --- | --- | --- | --- |"]
+    for r in rows:
+        if "error" in r:
+            lines.append("| %s | %s | %s |  |  |  |  |  |  |  |" % (r["building"], r["variant"], r["error"]))
+            continue
+        cells = []
+        for t in ("room", "door"):
+            x = r.get(t)
+            cells += ([str(x["classes"]), pct(x["thesis_mmd"]), pct(x["thesis_3nn"]),
+                       "%s (%s)" % (pct(x["best_e632"]), x["best"])] if x else ["-", "-", "-", "-"])
+        lines.append("| %s | %s | %s |" % (r["building"], r["variant"], " | ".join(cells)))
+    lines += ["", "Overall (mean +- sd, min to max, over the buildings with that locale type):", "",
+              "| locale type | pipeline | buildings | mean | sd | min | max |", "| --- | --- | --- | --- | --- | --- | --- |"]
+    for t in ("room", "door"):
+        for p in PIPELINES + ("best",):
+            s = overall[t][p]
+            if s:
+                lines.append("| %s | %s | %d | %s | %s | %s | %s |" % (t, p, s["n"], pct(s["mean"]), pct(s["sd"]),
+                                                                      pct(s["min"]), pct(s["max"])))
+    return "\n".join(lines) + "\n"
+
+
+def main(argv):
+    p = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
+    p.add_argument("folder")
+    p.add_argument("out")
+    p.add_argument("--runs", type=int, default=10)
+    p.add_argument("--jobs", type=int, default=2)
+    p.add_argument("--seed", type=int, default=1)
+    p.add_argument("--bootstrap", type=int, default=200)
+    p.add_argument("--plans", default="", help="comma-separated plan names (default: all)")
+    p.add_argument("--report", default="", help="a report to put the table into (its own section)")
+    args = p.parse_args(argv)
+    if not os.path.isdir(args.folder):
+        print("run_floorplans: no folder %s" % args.folder, file=sys.stderr)
+        return 2
+    plans = plans_in(args.folder, set(filter(None, args.plans.split(","))))
+    if not plans:
+        print("run_floorplans: no NAME_gt_segmentation.png in %s" % args.folder, file=sys.stderr)
+        return 2
+    os.makedirs(args.out, exist_ok=True)
+    rows, started = [], time.time()
+    for name in plans:
+        for variant in ("empty", "furnished"):
+            row = building(args.folder, args.out, name, variant, args)
+            rows.append(row)
+            print("run_floorplans: %s %s: %s (%.0f s so far)" % (name, variant, row.get("error") or "rooms %s, doors %s" % (
+                row.get("room", {}).get("best_e632"), row.get("door", {}).get("best_e632")), time.time() - started),
+                file=sys.stderr, flush=True)
+    overall = {t: {pl: spread([r[t][pl if pl != "best" else "best_e632"] for r in rows if t in r])
+                   for pl in PIPELINES + ("best",)} for t in ("room", "door")}
+    summary = {"runs": args.runs, "seed": args.seed, "bootstrap": args.bootstrap, "buildings": rows,
+               "overall": overall, "elapsed_s": round(time.time() - started)}
+    for path, text in ((os.path.join(args.out, "floorplans.json"), json.dumps(summary, indent=1)),
+                       (os.path.join(args.out, "floorplans.md"), markdown(rows, overall, args))):
+        with open(path + ".tmp", "w") as f:
+            f.write(text)
+        os.replace(path + ".tmp", path)
+    if args.report:
+        into_report(args.report, markdown(rows, overall, args))
+    print(markdown(rows, overall, args))
+    return 0
+
+
+def into_report(path, table):
+    """The table as the report's floor-plan section, replacing the one an earlier run put there."""
+    begin, end = "<!-- floorplans: run_floorplans.py -->", "<!-- /floorplans -->"
+    text = open(path).read() if os.path.isfile(path) else ""
+    if begin in text and end in text:
+        text = text[:text.index(begin)] + text[text.index(end) + len(end):].lstrip("\n")
+    text = text.rstrip("\n") + "\n\n" + begin + "\n" + table.replace("# The floor-plan", "## The floor-plan") + end + "\n"
+    with open(path + ".tmp", "w") as f:
+        f.write(text)
+    os.replace(path + ".tmp", path)
+
+
+if __name__ == "__main__":
+    sys.exit(main(sys.argv[1:]))
