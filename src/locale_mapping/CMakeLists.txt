@@ -1,8 +1,8 @@
 cmake_minimum_required(VERSION 3.16)
 project(locale_mapping)
 
-set(CATKIN_DEPS roscpp pluginlib tf2 tf2_ros geometry_msgs nav_msgs sensor_msgs std_srvs locale_msgs locale_core
-                locale_vision locale_features)
+set(CATKIN_DEPS roscpp pluginlib tf2 tf2_ros tf2_msgs geometry_msgs nav_msgs sensor_msgs std_srvs locale_msgs
+                locale_core locale_vision locale_features rosbag)
 find_package(catkin REQUIRED COMPONENTS ${CATKIN_DEPS})
 
 catkin_package(
@@ -32,13 +32,17 @@ add_executable(himm_mapper_node src/himm_mapper_node.cpp)
 set_target_properties(himm_mapper_node PROPERTIES OUTPUT_NAME himm_mapper)
 target_link_libraries(himm_mapper_node locale_mapping ${catkin_LIBRARIES})
 
+# Bags offline: the plugins' conversions and models without a master.
+add_executable(bag_to_maps tools/bag_to_maps.cpp)
+target_link_libraries(bag_to_maps locale_mapping ${catkin_LIBRARIES})
+
 add_executable(locale_map_publisher_node src/locale_map_publisher_node.cpp)
 set_target_properties(locale_map_publisher_node PROPERTIES OUTPUT_NAME locale_map_publisher)
 target_link_libraries(locale_map_publisher_node locale_mapping ${catkin_LIBRARIES})
 
 catkin_install_python(PROGRAMS scripts/mapping_summary.py
   DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
-install(TARGETS locale_mapping locale_mapping_plugins himm_mapper_node locale_map_publisher_node
+install(TARGETS locale_mapping locale_mapping_plugins himm_mapper_node locale_map_publisher_node bag_to_maps
   ARCHIVE DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
   LIBRARY DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
   RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})

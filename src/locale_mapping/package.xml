@@ -23,6 +23,8 @@
   <depend>nav_msgs</depend>
   <depend>sensor_msgs</depend>
   <depend>std_srvs</depend>
+  <depend>tf2_msgs</depend>
+  <depend>rosbag</depend>
   <exec_depend>rospy</exec_depend>
   <exec_depend>rviz</exec_depend>
   <test_depend>rostest</test_depend>

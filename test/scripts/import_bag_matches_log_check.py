@@ -1,7 +1,7 @@
 #!/usr/bin/python3
 """rostest: the same drive as a bag (tf, tf_static, LaserScan), a CARMEN log (ODOM, FLASER) and an MRPT
-rawlog: `rosbag play --clock` into himm_mapper's LaserPlugin (the live path) and log_to_maps (the offline
-path) give the same laser map, file for file. Two drives: a box-shaped room written here, and a run of
+rawlog: `rosbag play --clock` into himm_mapper's LaserPlugin (the live path), bag_to_maps (the bag
+offline) and log_to_maps (the logs offline) give the same laser map, file for file. Two drives: a box-shaped room written here, and a run of
 EB 312's exploration driven in our simulator (sim_drive_logs: drifting odometry, a laser ray-cast in
 the building), whose bag is made from its CARMEN log."""
 
@@ -129,6 +129,14 @@ class ImportBagMatchesLogs(unittest.TestCase):
         with open(os.path.join(self.tmp, name + "_laser.pgm"), "rb") as f:
             return f.read()
 
+    def offline_bag(self, bag, name):
+        """The bag through bag_to_maps (the plugins' conversions and models, no master)."""
+        tool = roslib.packages.find_node("locale_mapping", "bag_to_maps")[0]
+        run = subprocess.run([tool, bag, self.tmp, name], capture_output=True, text=True, timeout=60)
+        self.assertEqual(run.returncode, 0, run.stdout + run.stderr)
+        with open(os.path.join(self.tmp, name + "_laser.pgm"), "rb") as f:
+            return f.read()
+
     def assert_same(self, live, replayed, what):
         self.assertGreater(sum(1 for v in live[-10000:] if v != 255), 200, "the map is nearly empty")
         differing = sum(1 for u, v in zip(live, replayed) if u != v)
@@ -142,6 +150,7 @@ class ImportBagMatchesLogs(unittest.TestCase):
         self.write_carmen(log, scans)
         live = self.play_and_save(bag, "bag_drive", BEAMS * len(scans))
         self.assert_same(live, self.offline(log, "log_drive", len(scans)), "CARMEN log")
+        self.assert_same(live, self.offline_bag(bag, "offline_bag_drive"), "bag read offline")
 
     def test_2_a_simulated_drive_as_a_bag_a_carmen_log_and_a_rawlog(self):
         prefix = os.path.join(self.tmp, "eb312")
@@ -167,6 +176,7 @@ class ImportBagMatchesLogs(unittest.TestCase):
         live = self.play_and_save(bag, "bag_eb312", len(scans[0][3]) * len(scans))
         self.assert_same(live, self.offline(prefix + ".clf", "clf_eb312", len(scans)), "CARMEN log")
         self.assert_same(live, self.offline(prefix + ".rawlog", "rawlog_eb312", len(scans)), "rawlog")
+        self.assert_same(live, self.offline_bag(bag, "offline_bag_eb312"), "bag read offline")
 
 if __name__ == "__main__":
     rostest.rosrun("locale_integration_tests", "import_bag_matches_log", ImportBagMatchesLogs)

@@ -4,7 +4,6 @@
 #include <pluginlib/class_list_macros.hpp>
 #include <sensor_msgs/LaserScan.h>
 
-#include <cmath>
 #include <stdexcept>
 
 #include "locale_mapping/sensor_plugin.h"
@@ -37,27 +36,12 @@ protected:
 private:
   void enqueueScan(const sensor_msgs::LaserScan::ConstPtr& msg)
   {
-    if (!std::isfinite(msg->angle_min) || !std::isfinite(msg->angle_increment) ||
-        (msg->angle_increment == 0.0f && msg->ranges.size() > 1))
-    {
-      rejectBadInput("scan from frame '" + msg->header.frame_id + "' has angle_min " +
-                     std::to_string(msg->angle_min) + ", angle_increment " + std::to_string(msg->angle_increment));
-      return;
-    }
-    const bool timed = std::isfinite(msg->time_increment) && msg->time_increment > 0.0f;
-    for (size_t i = 0; i < msg->ranges.size(); i += static_cast<size_t>(beam_step_))
-    {
-      PendingReading r;
-      r.header = msg->header;
-      if (timed)  // a beam is read time_increment after the one before it: placed where the robot was then
-        r.header.stamp += ros::Duration(static_cast<double>(i) * msg->time_increment);
-      r.range = msg->ranges[i];
-      r.min_range = msg->range_min;
-      r.max_range = msg->range_max;
-      r.range_class = locale_core::classifyRange(r.range, r.min_range, r.max_range);
-      r.bearing = msg->angle_min + static_cast<double>(i) * msg->angle_increment;
+    std::string problem;
+    const std::vector<PendingReading> beams = scanReadings(*msg, beam_step_, &problem);
+    if (!problem.empty())
+      rejectBadInput(problem);
+    for (const PendingReading& r : beams)
       enqueue(r);
-    }
   }
 
   locale_core::SonarModel model_;

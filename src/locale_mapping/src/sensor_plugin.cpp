@@ -2,6 +2,7 @@
 
 #include <tf2/exceptions.h>
 
+#include <cmath>
 #include <limits>
 #include <stdexcept>
 
@@ -92,18 +93,56 @@ void SensorPlugin::rejectBadInput(const std::string& reason)
   ROS_WARN_THROTTLE(5.0, "[%s] rejected a message: %s", name_.c_str(), reason.c_str());
 }
 
-void SensorPlugin::enqueueRange(const sensor_msgs::Range::ConstPtr& msg)
+PendingReading rangeReading(const sensor_msgs::Range& msg)
 {
   PendingReading r;
-  r.header = msg->header;
-  r.range = msg->range;
-  r.min_range = msg->min_range;
-  r.max_range = msg->max_range;
-  r.range_class = locale_core::classifyRange(msg->range, msg->min_range, msg->max_range);
-  enqueue(r);
+  r.header = msg.header;
+  r.range = msg.range;
+  r.min_range = msg.min_range;
+  r.max_range = msg.max_range;
+  r.range_class = locale_core::classifyRange(msg.range, msg.min_range, msg.max_range);
+  return r;
 }
 
-double SensorPlugin::axisRange(const PendingReading& reading)
+std::vector<PendingReading> scanReadings(const sensor_msgs::LaserScan& msg, int beam_step, std::string* problem)
+{
+  std::vector<PendingReading> out;
+  if (!std::isfinite(msg.angle_min) || !std::isfinite(msg.angle_increment) ||
+      (msg.angle_increment == 0.0f && msg.ranges.size() > 1))
+  {
+    *problem = "scan from frame '" + msg.header.frame_id + "' has angle_min " + std::to_string(msg.angle_min) +
+               ", angle_increment " + std::to_string(msg.angle_increment);
+    return out;
+  }
+  const bool timed = std::isfinite(msg.time_increment) && msg.time_increment > 0.0f;
+  for (size_t i = 0; i < msg.ranges.size(); i += static_cast<size_t>(beam_step))
+  {
+    PendingReading r;
+    r.header = msg.header;
+    if (timed)  // a beam is read time_increment after the one before it: placed where the robot was then
+      r.header.stamp += ros::Duration(static_cast<double>(i) * msg.time_increment);
+    r.range = msg.ranges[i];
+    r.min_range = msg.range_min;
+    r.max_range = msg.range_max;
+    r.range_class = locale_core::classifyRange(r.range, r.min_range, r.max_range);
+    r.bearing = msg.angle_min + static_cast<double>(i) * msg.angle_increment;
+    out.push_back(r);
+  }
+  return out;
+}
+
+bool insertable(locale_core::RangeClass range_class)
+{
+  return range_class != locale_core::RangeClass::kNaN && range_class != locale_core::RangeClass::kNegative &&
+         range_class != locale_core::RangeClass::kOutOfLimits;
+}
+
+void SensorPlugin::enqueueRange(const sensor_msgs::Range::ConstPtr& msg)
+{
+  enqueue(rangeReading(*msg));
+}
+
+double axisRange(const PendingReading& reading)
 {
   if (reading.range_class == locale_core::RangeClass::kNoDetection)
     return std::numeric_limits<double>::infinity();

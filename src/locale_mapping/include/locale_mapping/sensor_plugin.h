@@ -9,6 +9,7 @@
 #pragma once
 
 #include <ros/ros.h>
+#include <sensor_msgs/LaserScan.h>
 #include <sensor_msgs/Range.h>
 #include <std_msgs/Header.h>
 #include <tf2_ros/buffer.h>
@@ -55,6 +56,24 @@ struct PendingReading
   double delay = 0.0;
 };
 
+/// A Range message as a reading: its range classified per REP-117.
+PendingReading rangeReading(const sensor_msgs::Range& msg);
+
+/**
+ * @brief Every beam_step-th beam of a scan as a narrow range reading along its own axis: bearing
+ * angle_min + i angle_increment from the scanner frame's +x, stamped stamp + i time_increment (when
+ * positive). Empty, with `problem` set, for a scan whose angles are not finite (or whose increment is 0
+ * with more than one beam).
+ */
+std::vector<PendingReading> scanReadings(const sensor_msgs::LaserScan& msg, int beam_step, std::string* problem);
+
+/// Whether a reading of this class goes into a grid (NaN, negative and out-of-limits ones do not).
+bool insertable(locale_core::RangeClass range_class);
+
+/// The range a ray sensor's model takes for an accepted reading: +Inf (nothing within max range) as
+/// infinity, -Inf (closer than it can time) as its min range, the nearest it can report.
+double axisRange(const PendingReading& reading);
+
 class SensorPlugin
 {
 public:
@@ -93,9 +112,6 @@ protected:
   void enqueue(const PendingReading& reading);
   /// Subscriber callback for range sensors: classifies the range (REP-117) and enqueues it.
   void enqueueRange(const sensor_msgs::Range::ConstPtr& msg);
-  /// The range a ray sensor's model takes for an accepted reading: +Inf (nothing within max range) as
-  /// infinity, -Inf (closer than it can time) as its min range, the nearest it can report.
-  static double axisRange(const PendingReading& reading);
 
   /// A required list of topic names, @throws std::invalid_argument if missing or empty.
   std::vector<std::string> topicsParameter() const;

@@ -1,0 +1,142 @@
+// bag_to_maps BAG OUT_DIR NAME [--locale-frame odom] [--beam-step N]: a bag replayed offline through the
+// mapper plugins' own conversions and sensor models (laser scans beam by beam as LaserPlugin, sonar and
+// IR Range messages as SonarPlugin and InfraredPlugin), each reading placed with the bag's tf at its
+// stamp, into one locale map set NAME. Without a master: the offline twin of
+// `rosbag play --clock` into himm_mapper.
+#include <rosbag/bag.h>
+#include <rosbag/view.h>
+#include <sensor_msgs/LaserScan.h>
+#include <sensor_msgs/Range.h>
+#include <tf2/buffer_core.h>
+#include <tf2/exceptions.h>
+#include <tf2_msgs/TFMessage.h>
+
+#include <cstdlib>
+#include <iostream>
+#include <map>
+#include <string>
+#include <vector>
+
+#include "locale_core/locale_map_io.h"
+#include "locale_mapping/msg_conversion.h"
+#include "locale_mapping/sensor_plugin.h"
+
+namespace
+{
+struct Counts
+{
+  std::size_t used = 0, bad = 0, no_transform = 0;
+};
+}  // namespace
+
+int main(int argc, char** argv)
+{
+  if (argc < 4 || argc % 2)
+  {
+    std::cerr << "usage: bag_to_maps BAG OUT_DIR NAME [--locale-frame odom] [--beam-step N]\n"
+                 "  the grids (laser, sonar, infrared: those the bag has readings for) in the locale frame,\n"
+                 "  100 x 100 cells of 0.2 m from (-10, -10), saved as map set NAME under OUT_DIR\n";
+    return 2;
+  }
+  const std::string bag_path = argv[1], out_dir = argv[2], name = argv[3];
+  std::string locale_frame = "odom";
+  int beam_step = 1;
+  try
+  {
+    for (int i = 4; i + 1 < argc; i += 2)
+    {
+      const std::string option = argv[i], value = argv[i + 1];
+      if (option == "--locale-frame")
+        locale_frame = value;
+      else if (option == "--beam-step")
+        beam_step = std::atoi(value.c_str());
+      else
+        throw std::invalid_argument("unknown option " + option);
+    }
+    if (beam_step < 1)
+      throw std::invalid_argument("--beam-step must be >= 1");
+    locale_core::validateMapName(name, "map set name");
+
+    rosbag::Bag bag(bag_path, rosbag::bagmode::Read);
+    // Pass 1: every transform of the bag, kept for its whole length.
+    rosbag::View all(bag);
+    tf2::BufferCore tf((all.getEndTime() - all.getBeginTime()) + ros::Duration(10.0));
+    for (const rosbag::MessageInstance& m : rosbag::View(bag, rosbag::TopicQuery(std::vector<std::string>{ "/tf", "/tf_static" })))
+      if (const auto msg = m.instantiate<tf2_msgs::TFMessage>())
+        for (const auto& t : msg->transforms)
+          tf.setTransform(t, "bag", m.getTopic() == "/tf_static");
+
+    // Pass 2: the readings, in the order they were recorded.
+    const locale_core::HimmUpdateRules rules;
+    const locale_core::SonarModel sonar_model(rules);
+    const locale_core::InfraredModel infrared_model{ locale_core::InfraredModelOptions() };
+    std::map<std::string, locale_core::HimmGrid> grids;
+    std::map<std::string, Counts> counts;
+    std::size_t bad_scans = 0;
+    const auto place = [&](const locale_mapping::PendingReading& r, const std::string& sensor) {
+      Counts& c = counts[sensor];
+      if (!locale_mapping::insertable(r.range_class))
+      {
+        ++c.bad;
+        return;
+      }
+      locale_core::Pose2D pose;
+      try
+      {
+        pose = locale_mapping::toPose2D(tf.lookupTransform(locale_frame, r.header.frame_id, r.header.stamp).transform);
+      }
+      catch (const tf2::TransformException&)
+      {
+        ++c.no_transform;
+        return;
+      }
+      locale_core::HimmGrid& grid = grids.try_emplace(sensor, locale_core::GridGeometry()).first->second;
+      if (sensor == "infrared")
+        infrared_model.insert(locale_core::ProximityReading{ pose, r.range_class != locale_core::RangeClass::kNoDetection,
+                                                             r.min_range, r.max_range },
+                              &grid);
+      else
+      {
+        pose.theta += r.bearing;
+        sonar_model.insert(locale_core::RangeReading{ pose, locale_mapping::axisRange(r), r.max_range },
+                           &grid);
+      }
+      ++c.used;
+    };
+    for (const rosbag::MessageInstance& m : all)
+    {
+      if (const auto scan = m.instantiate<sensor_msgs::LaserScan>())
+      {
+        std::string problem;
+        const auto beams = locale_mapping::scanReadings(*scan, beam_step, &problem);
+        if (!problem.empty() && ++bad_scans <= 5)
+          std::cerr << "  skipped a " << problem << "\n";
+        for (const auto& r : beams)
+          place(r, "laser");
+      }
+      else if (const auto range = m.instantiate<sensor_msgs::Range>())
+        place(locale_mapping::rangeReading(*range),
+              range->radiation_type == sensor_msgs::Range::INFRARED ? "infrared" : "sonar");
+    }
+    std::cout << bag_path << ": " << all.size() << " messages over " << (all.getEndTime() - all.getBeginTime()).toSec()
+              << " s; " << bad_scans << " scans without finite angles skipped\n";
+    std::vector<locale_core::SensorGrid> out;
+    for (const auto& [sensor, c] : counts)
+    {
+      std::cout << "  " << sensor << ": " << c.used << " readings used, " << c.bad << " bad (NaN, negative, out of "
+                << "limits), " << c.no_transform << " without a transform to '" << locale_frame << "'\n";
+      if (grids.count(sensor))
+        out.push_back({ sensor, grids.at(sensor) });
+    }
+    if (out.empty())
+      throw std::runtime_error("no reading could be placed: nothing written");
+    for (const std::string& path : locale_core::saveLocaleMaps(out_dir, name, out))
+      std::cout << "wrote " << path << "\n";
+  }
+  catch (const std::exception& e)
+  {
+    std::cerr << "bag_to_maps: " << e.what() << "\n";
+    return 1;
+  }
+  return 0;
+}
