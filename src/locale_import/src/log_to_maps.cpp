@@ -34,6 +34,7 @@ const char* kUsage =
     "               --locales LOCALES.yaml (polygons and frames), --world WORLD.yaml (a world file), or\n"
     "               --plan PLAN.png --labels ROOMS.png [--resolution 0.05] [--origin X,Y] (a floor plan\n"
     "               and its ground-truth room label image, in the log's frame)\n"
+    "  --align      X,Y,THETA: where the locales' own frame lies in the log's frame (default 0,0,0)\n"
     "  --format     carmen or rawlog (default: rawlog for *.rawlog, else carmen)\n"
     "  --poses      CARMEN: where each scan was: its own laser pose (default), odometry and the laser's\n"
     "               mount (PARAM robot_frontlaser_offset / robot_rearlaser_offset), or the POS lines;\n"
@@ -198,6 +199,7 @@ int main(int argc, char** argv)
   bool rawlog = log_path.size() > 7 && log_path.compare(log_path.size() - 7, 7, ".rawlog") == 0;
   std::string name, locales, world, plan, labels;
   double min_visit = 20.0, resolution = 0.05, origin_x = 0.0, origin_y = 0.0;
+  locale_core::Pose2D align;
   try
   {
     int i = 3;
@@ -236,6 +238,14 @@ int main(int argc, char** argv)
         labels = value;
       else if (option == "--resolution")
         resolution = number(option, value);
+      else if (option == "--align")
+      {
+        std::istringstream in(value);
+        std::string x, y, theta;
+        if (!std::getline(in, x, ',') || !std::getline(in, y, ',') || !std::getline(in, theta))
+          throw std::invalid_argument("--align must be X,Y,THETA, got '" + value + "'");
+        align = locale_core::Pose2D{ number(option, x), number(option, y), number(option, theta) };
+      }
       else if (option == "--origin")
       {
         const std::size_t comma = value.find(',');
@@ -289,6 +299,7 @@ int main(int argc, char** argv)
       regions = locale_import::regionsOfWorld(world);
     else if (!plan.empty())
       regions = locale_import::regionsOfImages(plan, labels, resolution, origin_x, origin_y);
+    regions = locale_import::aligned(regions, align);
     const Log log(log_path, rawlog, options);
     if (dataset)
     {

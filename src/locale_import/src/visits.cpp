@@ -105,6 +105,22 @@ std::vector<LocaleRegion> regionsOfImages(const std::string& plan_path, const st
   return regionsOf(locale_sim::loadWorldFromImages(plan_path, labels_path, options));
 }
 
+std::vector<LocaleRegion> aligned(const std::vector<LocaleRegion>& regions, const Pose2D& align)
+{
+  std::vector<LocaleRegion> out = regions;
+  for (LocaleRegion& r : out)
+  {
+    r.frame = compose(align, r.frame);
+    for (auto& [x, y] : r.polygon)
+    {
+      const Pose2D p = compose(align, Pose2D{ x, y, 0.0 });
+      x = p.x;
+      y = p.y;
+    }
+  }
+  return out;
+}
+
 bool insidePolygon(const std::vector<std::pair<double, double>>& polygon, double x, double y)
 {
   bool inside = false;

@@ -45,6 +45,17 @@ grep -q "1 visits of 20 s or more to 2 locales" <<<"$log" || fail "not one visit
 grep -q "^room_a,Room A,room,1,,0.580,29.000,,,,room_a/room_a_visit1," "$out/dataset/index.csv" ||
   fail "the visit's row: $(cat "$out/dataset/index.csv")"
 [ -s "$out/dataset/room_a/room_a_visit1.yaml" ] || fail "no room_a_visit1 map set"
+# The same locales given in a frame whose origin lies 10 m east (exact in floating point: the maps must
+# be the same bytes; turned frames: locale_import_tests): --align puts them back.
+cat > "$out/turned.yaml" <<'YAML'
+locales:
+  - {id: room_a, name: Room A, type: room, frame: [-10, 2, 1.5707963], polygon: [[-12, 2], [-8, 2], [-8, 6], [-12, 6]]}
+YAML
+log=$("$exe" "$out/drive.clf" "$out/dataset6" --locales "$out/turned.yaml" --align 10,0,0 2>&1) ||
+  fail "exit $? with --align: $log"
+grep -q "1 visits of 20 s or more to 1 locales" <<<"$log" || fail "--align: not one visit: $log"
+cmp -s "$out/dataset/room_a/room_a_visit1_laser.pgm" "$out/dataset6/room_a/room_a_visit1_laser.pgm" ||
+  fail "--align: not the same map as the locales given in the log's frame"
 log=$("$exe" "$out/drive.clf" "$out/dataset2" --locales "$out/locales.yaml" --min-visit 60 2>&1) &&
   fail "a dataset without visits was accepted"
 [ -e "$out/dataset2/index.csv" ] && fail "an index without visits was written"

@@ -37,6 +37,20 @@ TEST(Visits, LocalesAreReadWithTheirFrames)
   EXPECT_FALSE(insidePolygon(r[0].polygon, 0.5, 1.0));
 }
 
+TEST(Visits, AlignedMovesPolygonsAndFramesIntoTheLogsFrame)
+{
+  // The locales' frame lies at (10, 0) of the log's, turned a quarter left: its (2, 10) is the log's (0, 2).
+  const auto r = aligned(regions(), Pose2D{ 10.0, 0.0, M_PI / 2 });
+  const Pose2D f = r[0].frame;
+  EXPECT_NEAR(f.x, 10.0 - 2.0, 1e-9);  // (0, 2) of the locales' frame: (10 - 2, 0)
+  EXPECT_NEAR(f.y, 0.0, 1e-9);
+  EXPECT_NEAR(f.theta, 1.5707963 + M_PI / 2, 1e-9);
+  EXPECT_NEAR(r[0].polygon[0].first, 10.0 - 2.0, 1e-9);  // (-2, 2) -> (10 - 2, -2)
+  EXPECT_NEAR(r[0].polygon[0].second, -2.0, 1e-9);
+  EXPECT_TRUE(r[0].contains(10.0 - 4.0, 0.0));   // (0, 4) of the locales' frame: inside room A
+  EXPECT_FALSE(r[0].contains(0.0, 4.0));
+}
+
 TEST(Visits, ABadEntryIsNamed)
 {
   for (const char* bad : { "locales: []", "locales:\n  - {id: x, type: hall, frame: [0, 0, 0], polygon: [[0,0],[1,0],[1,1]]}",

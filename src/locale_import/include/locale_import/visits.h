@@ -32,6 +32,10 @@ std::vector<LocaleRegion> readLocaleRegions(std::istream& in, const std::string&
 
 bool insidePolygon(const std::vector<std::pair<double, double>>& polygon, double x, double y);
 
+/// The regions moved into the log's frame, given where their own frame lies in it (`align`): their
+/// polygons, centres and locale frames are composed with it.
+std::vector<LocaleRegion> aligned(const std::vector<LocaleRegion>& regions, const Pose2D& align);
+
 /**
  * @brief The locales of a world file (locale_sim's format; also what `image_to_world` makes of a floor
  * plan and its ground-truth room label image): rooms by their polygons in their first door's frame,
