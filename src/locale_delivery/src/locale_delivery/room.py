@@ -3,7 +3,7 @@ from the route a training run drove through it."""
 
 import math
 
-from locale_delivery.geometry import local_point, segment_distance
+from locale_delivery.geometry import local_point, point_in, segment_distance
 
 
 def loop_points(ranges, yaws, margin=1.0, max_reach=9.0, entry_depth=0.75):
@@ -99,9 +99,7 @@ def frame_correction(believed, true):
 def fit_residual(believed, true, correction):
     """The largest distance between a believed place and the true one moved by `correction`: how far the
     fixes disagree with one rigid frame (a misheard jamb, or odometry that slipped between them)."""
-    c, s = math.cos(correction[2]), math.sin(correction[2])
-    return max(math.hypot(correction[0] + c * t[0] - s * t[1] - b[0], correction[1] + s * t[0] + c * t[1] - b[1])
-               for b, t in zip(believed, true))
+    return max(math.dist(point_in(correction, *t), b) for b, t in zip(believed, true))
 
 
 class DoorwayFixes:
