@@ -128,7 +128,8 @@ RawlogReplay replayRawlog(const std::string& path, const RawlogReplayOptions& op
   if (!file.open(path))
     throw std::runtime_error("cannot open the rawlog " + path);
   auto archive = mrpt::serialization::archiveFrom(file);
-  RawlogReplay out{ locale_core::HimmGrid(options.geometry), locale_core::HimmGrid(options.geometry) };
+  RawlogReplay out;
+  out.laser = out.sonar = locale_core::HimmGrid(options.geometry);
   Replayer replayer(options, model, &out);
   for (;;)
   {

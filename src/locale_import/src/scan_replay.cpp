@@ -5,11 +5,15 @@
 #include <cstdlib>
 #include <stdexcept>
 
+#include "locale_sim/geometry.h"
+
 namespace locale_import
 {
 namespace
 {
-double wrap(double a) { return std::atan2(std::sin(a), std::cos(a)); }
+locale_sim::Pose simPose(const Pose2D& p) { return { p.x, p.y, p.theta }; }
+Pose2D corePose(const locale_sim::Pose& p) { return { p.x, p.y, p.theta }; }
+double wrap(double a) { return locale_sim::Pose::normalizeAngle(a); }
 
 Trajectory trajectoryOf(const std::vector<CarmenOdometry>& records)
 {
@@ -36,15 +40,12 @@ double param(const CarmenLog& log, const char* name)
 
 Pose2D compose(const Pose2D& a, const Pose2D& b)
 {
-  const double c = std::cos(a.theta), s = std::sin(a.theta);
-  return Pose2D{ a.x + c * b.x - s * b.y, a.y + s * b.x + c * b.y, wrap(a.theta + b.theta) };
+  return corePose(simPose(a).compose(simPose(b)));
 }
 
 Pose2D relativeTo(const Pose2D& frame, const Pose2D& p)
 {
-  const double c = std::cos(frame.theta), s = std::sin(frame.theta);
-  const double dx = p.x - frame.x, dy = p.y - frame.y;
-  return Pose2D{ c * dx + s * dy, -s * dx + c * dy, wrap(p.theta - frame.theta) };
+  return corePose(simPose(frame).inverse().compose(simPose(p)));
 }
 
 std::optional<Pose2D> poseAt(const Trajectory& trajectory, double t)

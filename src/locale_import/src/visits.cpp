@@ -44,7 +44,7 @@ std::vector<LocaleRegion> readLocaleRegions(std::istream& in, const std::string&
       {
         if (p.size() != 2)
           throw std::runtime_error("polygon points must be [x, y]");
-        r.polygon.emplace_back(p[0], p[1]);
+        r.polygon.push_back({ p[0], p[1] });
       }
       if (r.polygon.size() < 3)
         throw std::runtime_error("polygon needs 3 or more points");
@@ -66,7 +66,7 @@ bool LocaleRegion::contains(double x, double y) const
 {
   if (radius > 0)
     return std::hypot(x - frame.x, y - frame.y) <= radius;
-  return insidePolygon(polygon, x, y);
+  return locale_sim::pointInPolygon({ x, y }, polygon);
 }
 
 namespace
@@ -81,8 +81,7 @@ std::vector<LocaleRegion> regionsOf(const locale_sim::World& world)
     r.name = l.name;
     r.type = l.type == locale_sim::LocaleType::kRoom ? "room" : "door";
     r.frame = Pose2D{ l.frame.x, l.frame.y, l.frame.theta };
-    for (const auto& p : l.region)
-      r.polygon.emplace_back(p.x, p.y);
+    r.polygon = l.region;
     r.radius = l.type == locale_sim::LocaleType::kDoor ? l.radius : 0.0;
     regions.push_back(r);
   }
@@ -111,27 +110,13 @@ std::vector<LocaleRegion> aligned(const std::vector<LocaleRegion>& regions, cons
   for (LocaleRegion& r : out)
   {
     r.frame = compose(align, r.frame);
-    for (auto& [x, y] : r.polygon)
+    for (locale_sim::Vec2& v : r.polygon)
     {
-      const Pose2D p = compose(align, Pose2D{ x, y, 0.0 });
-      x = p.x;
-      y = p.y;
+      const Pose2D p = compose(align, Pose2D{ v.x, v.y, 0.0 });
+      v = { p.x, p.y };
     }
   }
   return out;
-}
-
-bool insidePolygon(const std::vector<std::pair<double, double>>& polygon, double x, double y)
-{
-  bool inside = false;
-  for (std::size_t i = 0, j = polygon.size() - 1; i < polygon.size(); j = i++)
-  {
-    const auto& [xi, yi] = polygon[i];
-    const auto& [xj, yj] = polygon[j];
-    if ((yi > y) != (yj > y) && x < xi + (y - yi) * (xj - xi) / (yj - yi))
-      inside = !inside;
-  }
-  return inside;
 }
 
 std::vector<Visit> findVisits(const Trajectory& trajectory, const std::vector<LocaleRegion>& regions,

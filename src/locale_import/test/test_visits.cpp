@@ -33,8 +33,8 @@ TEST(Visits, LocalesAreReadWithTheirFrames)
   EXPECT_EQ(r[1].type, "door");
   EXPECT_DOUBLE_EQ(r[0].frame.y, 2.0);
   EXPECT_EQ(r[0].polygon.size(), 4u);
-  EXPECT_TRUE(insidePolygon(r[0].polygon, 0.5, 3.0));
-  EXPECT_FALSE(insidePolygon(r[0].polygon, 0.5, 1.0));
+  EXPECT_TRUE(r[0].contains(0.5, 3.0));
+  EXPECT_FALSE(r[0].contains(0.5, 1.0));
 }
 
 TEST(Visits, AlignedMovesPolygonsAndFramesIntoTheLogsFrame)
@@ -45,8 +45,8 @@ TEST(Visits, AlignedMovesPolygonsAndFramesIntoTheLogsFrame)
   EXPECT_NEAR(f.x, 10.0 - 2.0, 1e-9);  // (0, 2) of the locales' frame: (10 - 2, 0)
   EXPECT_NEAR(f.y, 0.0, 1e-9);
   EXPECT_NEAR(f.theta, 1.5707963 + M_PI / 2, 1e-9);
-  EXPECT_NEAR(r[0].polygon[0].first, 10.0 - 2.0, 1e-9);  // (-2, 2) -> (10 - 2, -2)
-  EXPECT_NEAR(r[0].polygon[0].second, -2.0, 1e-9);
+  EXPECT_NEAR(r[0].polygon[0].x, 10.0 - 2.0, 1e-9);  // (-2, 2) -> (10 - 2, -2)
+  EXPECT_NEAR(r[0].polygon[0].y, -2.0, 1e-9);
   EXPECT_TRUE(r[0].contains(10.0 - 4.0, 0.0));   // (0, 4) of the locales' frame: inside room A
   EXPECT_FALSE(r[0].contains(0.0, 4.0));
 }

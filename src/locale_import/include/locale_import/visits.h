@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "locale_core/himm_grid.h"
+#include "locale_sim/geometry.h"
 #include "locale_import/scan_replay.h"
 
 namespace locale_import
@@ -18,7 +19,7 @@ struct LocaleRegion
 {
   std::string id, name, type;  ///< type: room or door
   Pose2D frame;                ///< the locale frame in the log's frame (a door's: its midpoint, y into the room)
-  std::vector<std::pair<double, double>> polygon;  ///< in the log's frame
+  std::vector<locale_sim::Vec2> polygon;  ///< in the log's frame
   double radius = 0.0;  ///< > 0: the region is the disc of this radius round the frame's origin instead
 
   bool contains(double x, double y) const;
@@ -29,8 +30,6 @@ struct LocaleRegion
  * @throws std::runtime_error naming the entry and field that is missing or wrong.
  */
 std::vector<LocaleRegion> readLocaleRegions(std::istream& in, const std::string& what);
-
-bool insidePolygon(const std::vector<std::pair<double, double>>& polygon, double x, double y);
 
 /// The regions moved into the log's frame, given where their own frame lies in it (`align`): their
 /// polygons, centres and locale frames are composed with it.
