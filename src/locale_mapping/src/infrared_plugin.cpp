@@ -29,9 +29,7 @@ protected:
 
   void insert(const PendingReading& r, const locale_core::Pose2D& sensor, locale_core::HimmGrid* grid) override
   {
-    const bool detected = r.range_class != locale_core::RangeClass::kNoDetection;
-    const double length = line_length_ > 0.0 ? line_length_ : r.max_range;
-    model_.insert(locale_core::ProximityReading{ sensor, detected, r.min_range, length }, grid);
+    model_.insert(proximityReading(r, sensor, line_length_ > 0.0 ? line_length_ : r.max_range), grid);
   }
 
 private:

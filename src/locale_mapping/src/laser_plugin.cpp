@@ -28,9 +28,7 @@ protected:
 
   void insert(const PendingReading& r, const locale_core::Pose2D& sensor, locale_core::HimmGrid* grid) override
   {
-    locale_core::Pose2D beam = sensor;
-    beam.theta += r.bearing;
-    model_.insert(locale_core::RangeReading{ beam, axisRange(r), r.max_range }, grid);
+    model_.insert(rayReading(r, sensor), grid);  // along the beam, r.bearing from the scanner's axis
   }
 
 private:

@@ -142,13 +142,23 @@ void SensorPlugin::enqueueRange(const sensor_msgs::Range::ConstPtr& msg)
   enqueue(rangeReading(*msg));
 }
 
-double axisRange(const PendingReading& reading)
+locale_core::RangeReading rayReading(const PendingReading& reading, const locale_core::Pose2D& sensor)
 {
+  double range = reading.range;
   if (reading.range_class == locale_core::RangeClass::kNoDetection)
-    return std::numeric_limits<double>::infinity();
-  if (reading.range_class == locale_core::RangeClass::kDetectionTooClose)
-    return reading.min_range;
-  return reading.range;
+    range = std::numeric_limits<double>::infinity();
+  else if (reading.range_class == locale_core::RangeClass::kDetectionTooClose)
+    range = reading.min_range;
+  locale_core::Pose2D ray = sensor;
+  ray.theta += reading.bearing;
+  return locale_core::RangeReading{ ray, range, reading.max_range };
+}
+
+locale_core::ProximityReading proximityReading(const PendingReading& reading, const locale_core::Pose2D& sensor,
+                                               double line_length)
+{
+  return locale_core::ProximityReading{ sensor, reading.range_class != locale_core::RangeClass::kNoDetection,
+                                        reading.min_range, line_length };
 }
 
 SensorPlugin::Outcome SensorPlugin::place(const PendingReading& reading, const ros::Time& now,

@@ -19,7 +19,7 @@ protected:
 
   void insert(const PendingReading& r, const locale_core::Pose2D& sensor, locale_core::HimmGrid* grid) override
   {
-    model_.insert(locale_core::RangeReading{ sensor, axisRange(r), r.max_range }, grid);
+    model_.insert(rayReading(r, sensor), grid);
   }
 
 private:

@@ -91,16 +91,10 @@ int main(int argc, char** argv)
         return;
       }
       locale_core::HimmGrid& grid = grids.try_emplace(sensor, locale_core::GridGeometry()).first->second;
-      if (sensor == "infrared")
-        infrared_model.insert(locale_core::ProximityReading{ pose, r.range_class != locale_core::RangeClass::kNoDetection,
-                                                             r.min_range, r.max_range },
-                              &grid);
+      if (sensor == "infrared")  // the IR plugin's default line: to each reading's max range
+        infrared_model.insert(locale_mapping::proximityReading(r, pose, r.max_range), &grid);
       else
-      {
-        pose.theta += r.bearing;
-        sonar_model.insert(locale_core::RangeReading{ pose, locale_mapping::axisRange(r), r.max_range },
-                           &grid);
-      }
+        sonar_model.insert(locale_mapping::rayReading(r, pose), &grid);
       ++c.used;
     };
     for (const rosbag::MessageInstance& m : all)

@@ -70,9 +70,17 @@ std::vector<PendingReading> scanReadings(const sensor_msgs::LaserScan& msg, int 
 /// Whether a reading of this class goes into a grid (NaN, negative and out-of-limits ones do not).
 bool insertable(locale_core::RangeClass range_class);
 
-/// The range a ray sensor's model takes for an accepted reading: +Inf (nothing within max range) as
-/// infinity, -Inf (closer than it can time) as its min range, the nearest it can report.
-double axisRange(const PendingReading& reading);
+/**
+ * @brief An accepted reading of a ray sensor (sonar, a laser beam) for the sonar model, the sensor at
+ * `sensor` and the ray `bearing` to its left: +Inf (nothing within max range) as infinity, -Inf
+ * (closer than it can time) as its min range, the nearest it can report.
+ */
+locale_core::RangeReading rayReading(const PendingReading& reading, const locale_core::Pose2D& sensor);
+
+/// An accepted reading of a proximity detector (IR) for the IR model: a detection unless +Inf, the
+/// detection line from its min range to `line_length`.
+locale_core::ProximityReading proximityReading(const PendingReading& reading, const locale_core::Pose2D& sensor,
+                                               double line_length);
 
 class SensorPlugin
 {
