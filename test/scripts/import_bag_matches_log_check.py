@@ -107,8 +107,10 @@ class ImportBagMatchesLogs(unittest.TestCase):
             time.sleep(0.1)
         self.assertIsNotNone(self.status, "no mapper status")
         rospy.ServiceProxy("/himm_mapper/reset", Trigger)()
-        play = subprocess.run(["rosbag", "play", "--clock", "-q", "-r", "4", bag], capture_output=True, text=True,
-                              timeout=120)
+        # -d 1: a second after advertising each topic, for the mapper to connect; else the bag's one
+        # /tf_static message can go out before it listens (1 run in 10: every reading "unknown frame").
+        play = subprocess.run(["rosbag", "play", "--clock", "-q", "-d", "1", "-r", "4", bag], capture_output=True,
+                              text=True, timeout=120)
         self.assertEqual(play.returncode, 0, play.stderr)
         laser = lambda: next((s for s in self.status.sensors if s.name == "laser"), None)
         deadline = time.time() + 10.0
