@@ -55,6 +55,16 @@ double number(const std::string& option, const std::string& text)
   return value;
 }
 
+/// An option's X,Y,THETA.
+locale_core::Pose2D pose(const std::string& option, const std::string& text)
+{
+  std::istringstream in(text);
+  std::string x, y, theta;
+  if (!std::getline(in, x, ',') || !std::getline(in, y, ',') || !std::getline(in, theta))
+    throw std::invalid_argument(option + " must be X,Y,THETA, got '" + text + "'");
+  return locale_core::Pose2D{ number(option, x), number(option, y), number(option, theta) };
+}
+
 /// The log, read once; grids of any window and frame from it.
 class Log
 {
@@ -239,13 +249,7 @@ int main(int argc, char** argv)
       else if (option == "--resolution")
         resolution = number(option, value);
       else if (option == "--align")
-      {
-        std::istringstream in(value);
-        std::string x, y, theta;
-        if (!std::getline(in, x, ',') || !std::getline(in, y, ',') || !std::getline(in, theta))
-          throw std::invalid_argument("--align must be X,Y,THETA, got '" + value + "'");
-        align = locale_core::Pose2D{ number(option, x), number(option, y), number(option, theta) };
-      }
+        align = pose(option, value);
       else if (option == "--origin")
       {
         const std::size_t comma = value.find(',');
@@ -265,13 +269,7 @@ int main(int argc, char** argv)
       else if (option == "--end")
         options.end_time = number(option, value);
       else if (option == "--frame")
-      {
-        std::istringstream in(value);
-        std::string x, y, theta;
-        if (!std::getline(in, x, ',') || !std::getline(in, y, ',') || !std::getline(in, theta))
-          throw std::invalid_argument("--frame must be X,Y,THETA, got '" + value + "'");
-        options.frame = locale_core::Pose2D{ number(option, x), number(option, y), number(option, theta) };
-      }
+        options.frame = pose(option, value);
       else
         throw std::invalid_argument("unknown option " + option);
     }
