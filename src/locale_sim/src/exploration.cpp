@@ -232,7 +232,16 @@ ExplorationPlan planExploration(const World& world, const Locale& locale, int ru
     if (!freeAt(world, start, c))
       start = at(0.0, 0.75);
     plan.start = { start.x, start.y, Pose::normalizeAngle(frame.theta + M_PI / 2 + uniform(rng, -0.35, 0.35)) };
-    plan.waypoints = roomLoop(world, locale, start, rng, c);
+    try
+    {
+      plan.waypoints = roomLoop(world, locale, start, rng, std::max(c, options.room_clearance));
+    }
+    catch (const std::runtime_error&)
+    {
+      plan.waypoints.clear();
+    }
+    if (plan.waypoints.size() < 2)  // too cramped for the wider clearance
+      plan.waypoints = roomLoop(world, locale, start, rng, c);
   }
   else
   {

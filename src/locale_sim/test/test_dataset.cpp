@@ -56,6 +56,66 @@ TEST(Exploration, EveryLocaleOfTheDefaultWorldIsExploredWithinItsRegion)
   EXPECT_EQ(routeField({ Vec2{ 0.1, 0.75 }, Vec2{ -1.234, 2.0 } }), "0.10 0.75;-1.23 2.00");
 }
 
+TEST(Exploration, RoomRoutesKeepTheRoomClearanceFromFurniture)
+{
+  // A delivery robot repeats a room's route with legs that stop for an echo within 0.5 m beside: the default
+  // world's benches are 1 m apart, so at the doorway's 0.4 m the routes ran between them.
+  const ExplorationOptions options;
+  for (const Locale& locale : floor3().locales())
+  {
+    if (locale.type != LocaleType::kRoom)
+      continue;
+    for (int run = 0; run < 10; ++run)
+    {
+      const ExplorationPlan plan = planExploration(floor3(), locale, run, 1, options);
+      ASSERT_GE(plan.waypoints.size(), 2u) << locale.id;
+      for (size_t i = 0; i + 1 < plan.waypoints.size(); ++i)
+        for (int step = 0; step <= 10; ++step)
+        {
+          const Vec2 p = plan.waypoints[i] + (plan.waypoints[i + 1] - plan.waypoints[i]) * (step / 10.0);
+          // The entry (0.6 to 0.9 m inside the doorway) is where it is; the lattice joins it at 0.9 times
+          // the clearance.
+          if ((p - plan.start.position()).norm() < 0.6)
+            continue;
+          EXPECT_GE(floor3().clearance(p, 0.05, 1.0), 0.9 * options.room_clearance - 1e-9)
+              << locale.id << " run " << run << " at (" << p.x << ", " << p.y << ")";
+        }
+    }
+  }
+}
+
+TEST(Exploration, ARoomTooCrampedForTheRoomClearanceIsExploredAtTheDoorwayClearance)
+{
+  // 2.4 m x 1.2 m behind a doorway: no lattice point lies 0.55 m from every wall, three lie 0.45 m off.
+  const World world = parseWorld(R"(
+format_version: 1
+name: cramped
+surfaces:
+  - {id: front_west, kind: wall, points: [[0, 0], [1.0, 0]], closed: false, height: 2.5, smooth: false, intensity: 0.5}
+  - {id: front_east, kind: wall, points: [[1.9, 0], [2.4, 0]], closed: false, height: 2.5, smooth: false, intensity: 0.5}
+  - {id: rest, kind: wall, points: [[2.4, 0], [2.4, 1.2], [0, 1.2], [0, 0]], closed: false, height: 2.5, smooth: false,
+     intensity: 0.5}
+rooms:
+  - {id: box, name: "Box", polygon: [[0, 0], [2.4, 0], [2.4, 1.2], [0, 1.2]], doors: [d]}
+doorways:
+  - {id: d, a: [1.0, 0], b: [1.9, 0], room: box, open: true}
+)",
+                                 "cramped");
+  const Locale* room = nullptr;
+  for (const Locale& l : world.locales())
+    if (l.type == LocaleType::kRoom)
+      room = &l;
+  ASSERT_NE(room, nullptr);
+  const ExplorationOptions options;
+  const ExplorationPlan plan = planExploration(world, *room, 0, 1, options);
+  ASSERT_GE(plan.waypoints.size(), 2u);
+  double nearest = 1.0;
+  for (const Vec2& p : plan.waypoints)
+    nearest = std::min(nearest, world.clearance(p, 0.05, 1.0));
+  EXPECT_LT(nearest, options.room_clearance);
+  EXPECT_GE(nearest, 0.9 * options.clearance - 1e-9);
+}
+
 TEST(Exploration, RunsDifferAndAreDeterministicBySeed)
 {
   const Locale& room = floor3().locale("room_eb330");

@@ -19,6 +19,9 @@ struct ExplorationOptions
   double map_heading_max = 15.0 * M_PI / 180;  ///< rad: and its heading
   double speed_min = 0.25, speed_max = 0.5;    ///< m/s, drawn per run
   double clearance = 0.4;                      ///< m from the robot centre to any obstacle (doorways are 0.9 m)
+  /// m, inside a room: the route a delivery robot repeats there (its careful legs stop for an echo within
+  /// 0.5 m beside) must keep that far from furniture; a room too cramped for it is explored at `clearance`.
+  double room_clearance = 0.55;
   double door_depth = 2.0;                     ///< m: door locales are mapped this far into the room
   double max_duration = 300.0;                 ///< s: a run ends by then whatever happens
 };
