@@ -1,7 +1,8 @@
 #!/usr/bin/python3
 """rostest: the same drive as a bag (tf, tf_static, LaserScan), a CARMEN log (ODOM, FLASER) and an MRPT
 rawlog: `rosbag play --clock` into himm_mapper's LaserPlugin (the live path), bag_to_maps (the bag
-offline) and log_to_maps (the logs offline) give the same laser map, file for file. Two drives: a box-shaped room written here, and a run of
+offline, also with the odometry as nav_msgs/Odometry instead of tf) and log_to_maps (the logs offline)
+give the same laser map, file for file. Two drives: a box-shaped room written here, and a run of
 EB 312's exploration driven in our simulator (sim_drive_logs: drifting odometry, a laser ray-cast in
 the building), whose bag is made from its CARMEN log."""
 
@@ -20,6 +21,7 @@ import rostest
 from geometry_msgs.msg import TransformStamped
 from locale_msgs.msg import MapperStatus
 from locale_msgs.srv import SaveLocaleMaps
+from nav_msgs.msg import Odometry
 from std_srvs.srv import Trigger
 from sensor_msgs.msg import LaserScan
 from tf2_msgs.msg import TFMessage
@@ -76,21 +78,32 @@ class ImportBagMatchesLogs(unittest.TestCase):
     def tearDownClass(cls):
         shutil.rmtree(cls.tmp, ignore_errors=True)
 
-    def write_bag(self, path, scans, beams=BEAMS, stand=True):
+    def write_bag(self, path, scans, beams=BEAMS, stand=True, odometry=False):
+        """odometry: the robot's pose as nav_msgs/Odometry on /odom instead of tf (a bag recorded without it)."""
+        def pose_at(stamp, robot):
+            if not odometry:
+                bag.write("/tf", TFMessage([transform(stamp, "odom", "base_link", robot)]), stamp)
+                return
+            t = transform(stamp, "odom", "base_link", robot)
+            odom = Odometry(child_frame_id="base_link")
+            odom.header = t.header
+            odom.pose.pose.position.x, odom.pose.pose.position.y = robot[0], robot[1]
+            odom.pose.pose.orientation = t.transform.rotation
+            bag.write("/odom", odom, stamp)
+
         with rosbag.Bag(path, "w") as bag:
             start = rospy.Time.from_sec(scans[0][0] - 1.0)
             bag.write("/tf_static", TFMessage([transform(start, "base_link", "laser", (MOUNT, 0.0, 0.0))]), start)
             for t, robot, _, ranges in scans:
                 for dt in (-0.1, 0.0, 0.1) if stand else (0.0,):  # the box drive stands at each pose a moment
-                    stamp = rospy.Time.from_sec(t + dt)
-                    bag.write("/tf", TFMessage([transform(stamp, "odom", "base_link", robot)]), stamp)
+                    pose_at(rospy.Time.from_sec(t + dt), robot)
                 stamp = rospy.Time.from_sec(t)
                 scan = LaserScan(angle_min=-math.pi / 2, angle_max=math.pi / 2, angle_increment=math.pi / (beams - 1),
                                  range_min=0.05, range_max=MAX_RANGE, ranges=ranges)
                 scan.header.stamp, scan.header.frame_id = stamp, "laser"
                 bag.write("/scan", scan, stamp)
-            end = rospy.Time.from_sec(scans[-1][0] + 1.0)  # a last tf, so that the clock runs past the last scan
-            bag.write("/tf", TFMessage([transform(end, "odom", "base_link", scans[-1][1])]), end)
+            end = rospy.Time.from_sec(scans[-1][0] + 1.0)  # a last pose, so that the clock runs past the last scan
+            pose_at(end, scans[-1][1])
 
     def write_carmen(self, path, scans):
         with open(path, "w") as f:
@@ -131,11 +144,12 @@ class ImportBagMatchesLogs(unittest.TestCase):
         with open(os.path.join(self.tmp, name + "_laser.pgm"), "rb") as f:
             return f.read()
 
-    def offline_bag(self, bag, name):
+    def offline_bag(self, bag, name, expect=""):
         """The bag through bag_to_maps (the plugins' conversions and models, no master)."""
         tool = roslib.packages.find_node("locale_mapping", "bag_to_maps")[0]
         run = subprocess.run([tool, bag, self.tmp, name], capture_output=True, text=True, timeout=60)
         self.assertEqual(run.returncode, 0, run.stdout + run.stderr)
+        self.assertIn(expect, run.stdout)
         with open(os.path.join(self.tmp, name + "_laser.pgm"), "rb") as f:
             return f.read()
 
@@ -153,6 +167,12 @@ class ImportBagMatchesLogs(unittest.TestCase):
         live = self.play_and_save(bag, "bag_drive", BEAMS * len(scans))
         self.assert_same(live, self.offline(log, "log_drive", len(scans)), "CARMEN log")
         self.assert_same(live, self.offline_bag(bag, "offline_bag_drive"), "bag read offline")
+        # The same drive recorded with the odometry as nav_msgs/Odometry, not tf.
+        odometry_bag = os.path.join(self.tmp, "drive_odometry.bag")
+        self.write_bag(odometry_bag, scans, odometry=True)
+        self.assert_same(live, self.offline_bag(odometry_bag, "offline_odometry_drive",
+                                                "/odom: %d nav_msgs/Odometry messages" % (3 * len(scans) + 1)),
+                         "bag with Odometry read offline")
 
     def test_2_a_simulated_drive_as_a_bag_a_carmen_log_and_a_rawlog(self):
         prefix = os.path.join(self.tmp, "eb312")

@@ -70,13 +70,14 @@ class Log
 {
 public:
   Log(const std::string& path, bool rawlog, const locale_import::ReplayOptions& options)
-    : path_(path), rawlog_(rawlog), options_(options)
+    : path_(path), options_(options)
   {
-    if (rawlog_)
+    if (rawlog)
     {
+      rawlog_ = locale_import::readRawlog(path_);
       locale_import::RawlogReplayOptions all;
       all.frame = locale_core::Pose2D{};
-      const locale_import::RawlogReplay r = locale_import::replayRawlog(path_, all, model_);
+      const locale_import::RawlogReplay r = locale_import::replayRawlog(*rawlog_, all, model_);
       trajectory_ = r.trajectory;
       std::cout << path_ << ": " << r.records << " records: " << r.scans << " laser scans, " << r.range_readings
                 << " range readings, " << r.odometry << " odometry observations, " << r.other << " other objects\n";
@@ -111,7 +112,7 @@ public:
       o.end_time = end;
       o.frame = frame;
       o.geometry = geometry;
-      const locale_import::RawlogReplay r = locale_import::replayRawlog(path_, o, model_);
+      const locale_import::RawlogReplay r = locale_import::replayRawlog(*rawlog_, o, model_);
       report(r.scans, r.outside, 0, r.frame, r.laser.countSensed() + r.sonar.countSensed());
       if (r.scans > 0)
         out.push_back({ "laser", r.laser });
@@ -141,7 +142,7 @@ private:
   }
 
   std::string path_;
-  bool rawlog_;
+  std::optional<locale_import::Rawlog> rawlog_;  // read once: a dataset replays one window per visit
   locale_import::ReplayOptions options_;
   locale_core::SonarModel model_;
   locale_import::CarmenLog carmen_;

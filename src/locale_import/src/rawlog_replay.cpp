@@ -12,7 +12,9 @@
 
 #include <cmath>
 #include <fstream>
+#include <optional>
 #include <stdexcept>
+#include <utility>
 
 namespace locale_import
 {
@@ -22,115 +24,61 @@ Pose2D planar(const mrpt::poses::CPose2D& p) { return Pose2D{ p.x(), p.y(), p.ph
 Pose2D planar(const mrpt::poses::CPose3D& p) { return Pose2D{ p.x(), p.y(), p.yaw() }; }
 Pose2D planar(const mrpt::math::TPose3D& p) { return Pose2D{ p.x, p.y, p.yaw }; }
 
-class Replayer
+using Event = Rawlog::Event;
+
+/// The events of one observation (a sensory frame holds several).
+void readObservation(const mrpt::obs::CObservation& obs, std::vector<Event>* events)
 {
-public:
-  Replayer(const RawlogReplayOptions& options, const locale_core::SonarModel& model, RawlogReplay* out)
-    : options_(options), model_(model), out_(out), frame_(options.frame)
+  using namespace mrpt::obs;
+  Event e;
+  e.time = mrpt::Clock::toDouble(obs.timestamp);
+  if (const auto* odo = dynamic_cast<const CObservationOdometry*>(&obs))
   {
+    e.kind = Event::Kind::kOdometry;
+    e.pose = planar(odo->odometry);
   }
-
-  void action(const mrpt::obs::CActionCollection& actions)
+  else if (const auto* scan = dynamic_cast<const CObservation2DRangeScan*>(&obs))
   {
-    if (const auto motion = actions.getBestMovementEstimation())
-      odometry_ = odometry_ + motion->poseChange->getMeanVal();
-  }
-
-  void observation(const mrpt::obs::CObservation& obs)
-  {
-    using namespace mrpt::obs;
-    if (const auto* odo = dynamic_cast<const CObservationOdometry*>(&obs))
+    e.kind = Event::Kind::kScan;
+    const std::size_t n = scan->getScanSize();
+    e.scan.laser = planar(scan->sensorPose);  // on the robot
+    if (n >= 2)
     {
-      odometry_ = odo->odometry;
-      out_->trajectory.emplace_back(mrpt::Clock::toDouble(obs.timestamp), planar(odometry_));
-      ++out_->odometry;
-      return;
-    }
-    const bool scan = dynamic_cast<const CObservation2DRangeScan*>(&obs) != nullptr;
-    const bool ranges = dynamic_cast<const CObservationRange*>(&obs) != nullptr;
-    if (!scan && !ranges)
-    {
-      ++out_->other;
-      return;
-    }
-    const double t = mrpt::Clock::toDouble(obs.timestamp);
-    out_->trajectory.emplace_back(t, planar(odometry_));
-    if (t < options_.start_time || t > options_.end_time)
-    {
-      ++out_->outside;
-      return;
-    }
-    const Pose2D robot = planar(odometry_);
-    if (scan)
-      insert(static_cast<const CObservation2DRangeScan&>(obs), robot);
-    else
-      insert(static_cast<const CObservationRange&>(obs), robot);
-  }
-
-  Pose2D frame() const { return frame_.value_or(Pose2D{}); }
-
-private:
-  void insert(const mrpt::obs::CObservation2DRangeScan& obs, const Pose2D& robot)
-  {
-    const std::size_t n = obs.getScanSize();
-    if (n < 2)
-      return;
-    Scan2D scan;
-    scan.laser = compose(robot, planar(obs.sensorPose));
-    // MRPT's convention: beam 0 at -aperture/2, counter-clockwise when rightToLeft.
-    scan.angular_resolution = obs.aperture / static_cast<double>(n - 1);
-    scan.start_angle = -0.5 * obs.aperture;
-    if (!obs.rightToLeft)
-    {
-      scan.start_angle = -scan.start_angle;
-      scan.angular_resolution = -scan.angular_resolution;
-    }
-    scan.max_range = obs.maxRange;
-    scan.ranges.resize(n);
-    for (std::size_t i = 0; i < n; ++i)
-      scan.ranges[i] = obs.getScanRangeValidity(i) ? obs.getScanRange(i) : NAN;
-    if (!frame_)
-      frame_ = scan.laser;
-    insertScan(*frame_, scan, options_.beam_step, model_, &out_->laser);
-    ++out_->scans;
-  }
-
-  void insert(const mrpt::obs::CObservationRange& obs, const Pose2D& robot)
-  {
-    if (!frame_)
-      frame_ = robot;
-    for (const auto& m : obs.sensedData)
-    {
-      if (!(m.sensedDistance >= 0))
-        continue;
-      const Pose2D sensor = relativeTo(*frame_, compose(robot, planar(m.sensorPose)));
-      model_.insert(locale_core::RangeReading{ sensor, m.sensedDistance, obs.maxSensorDistance }, &out_->sonar);
-      ++out_->range_readings;
+      // MRPT's convention: beam 0 at -aperture/2, counter-clockwise when rightToLeft.
+      e.scan.angular_resolution = scan->aperture / static_cast<double>(n - 1);
+      e.scan.start_angle = -0.5 * scan->aperture;
+      if (!scan->rightToLeft)
+      {
+        e.scan.start_angle = -e.scan.start_angle;
+        e.scan.angular_resolution = -e.scan.angular_resolution;
+      }
+      e.scan.max_range = scan->maxRange;
+      e.scan.ranges.resize(n);
+      for (std::size_t i = 0; i < n; ++i)
+        e.scan.ranges[i] = scan->getScanRangeValidity(i) ? scan->getScanRange(i) : NAN;
     }
   }
-
-  const RawlogReplayOptions& options_;
-  const locale_core::SonarModel& model_;
-  RawlogReplay* out_;
-  std::optional<Pose2D> frame_;
-  mrpt::poses::CPose2D odometry_;
-};
+  else if (const auto* range = dynamic_cast<const CObservationRange*>(&obs))
+  {
+    e.kind = Event::Kind::kRanges;
+    e.max_range = range->maxSensorDistance;
+    for (const auto& m : range->sensedData)
+      if (m.sensedDistance >= 0)
+        e.ranges.emplace_back(planar(m.sensorPose), m.sensedDistance);
+  }
+  events->push_back(std::move(e));
+}
 }  // namespace
 
-RawlogReplay replayRawlog(const std::string& path, const RawlogReplayOptions& options,
-                          const locale_core::SonarModel& model)
+Rawlog readRawlog(const std::string& path)
 {
-  if (options.beam_step < 1)
-    throw std::invalid_argument("beam_step must be >= 1, got " + std::to_string(options.beam_step));
   if (!std::ifstream(path))
     throw std::runtime_error("cannot read the rawlog " + path);
   mrpt::io::CFileGZInputStream file;
   if (!file.open(path))
     throw std::runtime_error("cannot open the rawlog " + path);
   auto archive = mrpt::serialization::archiveFrom(file);
-  RawlogReplay out;
-  out.laser = out.sonar = locale_core::HimmGrid(options.geometry);
-  Replayer replayer(options, model, &out);
+  Rawlog out;
   for (;;)
   {
     mrpt::serialization::CSerializable::Ptr object;
@@ -154,20 +102,96 @@ RawlogReplay replayRawlog(const std::string& path, const RawlogReplayOptions& op
     }
     ++out.records;
     if (const auto actions = std::dynamic_pointer_cast<mrpt::obs::CActionCollection>(object))
-      replayer.action(*actions);
+    {
+      if (const auto motion = actions->getBestMovementEstimation())
+      {
+        Event e;
+        e.kind = Event::Kind::kMotion;
+        e.pose = planar(motion->poseChange->getMeanVal());
+        out.events.push_back(std::move(e));
+      }
+    }
     else if (const auto frame = std::dynamic_pointer_cast<mrpt::obs::CSensoryFrame>(object))
     {
       for (const auto& obs : *frame)
         if (obs)
-          replayer.observation(*obs);
+          readObservation(*obs, &out.events);
     }
     else if (const auto observation = std::dynamic_pointer_cast<mrpt::obs::CObservation>(object))
-      replayer.observation(*observation);
+      readObservation(*observation, &out.events);
     else
-      ++out.other;
+      out.events.emplace_back();  // kOther
   }
-  out.frame = replayer.frame();
   return out;
+}
+
+RawlogReplay replayRawlog(const Rawlog& log, const RawlogReplayOptions& options, const locale_core::SonarModel& model)
+{
+  if (options.beam_step < 1)
+    throw std::invalid_argument("beam_step must be >= 1, got " + std::to_string(options.beam_step));
+  RawlogReplay out;
+  out.laser = out.sonar = locale_core::HimmGrid(options.geometry);
+  out.records = log.records;
+  out.problem = log.problem;
+  std::optional<Pose2D> frame = options.frame;
+  mrpt::poses::CPose2D odometry;  // MRPT's own composition of the increments, as the rawlog's tools do
+  for (const Event& e : log.events)
+  {
+    switch (e.kind)
+    {
+      case Event::Kind::kMotion:
+        odometry = odometry + mrpt::poses::CPose2D(e.pose.x, e.pose.y, e.pose.theta);
+        continue;
+      case Event::Kind::kOdometry:
+        odometry = mrpt::poses::CPose2D(e.pose.x, e.pose.y, e.pose.theta);
+        out.trajectory.emplace_back(e.time, e.pose);
+        ++out.odometry;
+        continue;
+      case Event::Kind::kOther:
+        ++out.other;
+        continue;
+      case Event::Kind::kScan:
+      case Event::Kind::kRanges:
+        break;
+    }
+    const Pose2D robot = planar(odometry);
+    out.trajectory.emplace_back(e.time, robot);
+    if (e.time < options.start_time || e.time > options.end_time)
+    {
+      ++out.outside;
+      continue;
+    }
+    if (e.kind == Event::Kind::kScan)
+    {
+      if (e.scan.ranges.size() < 2)
+        continue;
+      Scan2D scan = e.scan;
+      scan.laser = compose(robot, e.scan.laser);
+      if (!frame)
+        frame = scan.laser;
+      insertScan(*frame, scan, options.beam_step, model, &out.laser);
+      ++out.scans;
+      continue;
+    }
+    if (!frame)
+      frame = robot;
+    for (const auto& [mount, distance] : e.ranges)
+    {
+      const Pose2D sensor = relativeTo(*frame, compose(robot, mount));
+      model.insert(locale_core::RangeReading{ sensor, distance, e.max_range }, &out.sonar);
+      ++out.range_readings;
+    }
+  }
+  out.frame = frame.value_or(Pose2D{});
+  return out;
+}
+
+RawlogReplay replayRawlog(const std::string& path, const RawlogReplayOptions& options,
+                          const locale_core::SonarModel& model)
+{
+  if (options.beam_step < 1)  // before reading the whole file
+    throw std::invalid_argument("beam_step must be >= 1, got " + std::to_string(options.beam_step));
+  return replayRawlog(readRawlog(path), options, model);
 }
 
 }  // namespace locale_import

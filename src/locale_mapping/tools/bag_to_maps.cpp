@@ -2,7 +2,9 @@
 // mapper plugins' own conversions and sensor models (laser scans beam by beam as LaserPlugin, sonar and
 // IR Range messages as SonarPlugin and InfraredPlugin), each reading placed with the bag's tf at its
 // stamp, into one locale map set NAME. Without a master: the offline twin of
-// `rosbag play --clock` into himm_mapper.
+// `rosbag play --clock` into himm_mapper. A bag recorded without the odometry's tf (its nav_msgs/Odometry
+// only) gets it from the Odometry messages: header.frame_id -> child_frame_id at each stamp.
+#include <nav_msgs/Odometry.h>
 #include <rosbag/bag.h>
 #include <rosbag/view.h>
 #include <sensor_msgs/LaserScan.h>
@@ -14,6 +16,7 @@
 #include <cstdlib>
 #include <iostream>
 #include <map>
+#include <set>
 #include <string>
 #include <vector>
 
@@ -61,10 +64,38 @@ int main(int argc, char** argv)
     // Pass 1: every transform of the bag, kept for its whole length.
     rosbag::View all(bag);
     tf2::BufferCore tf((all.getEndTime() - all.getBeginTime()) + ros::Duration(10.0));
+    std::set<std::string> tf_children;  // frames the bag's tf places: its Odometry messages do not
     for (const rosbag::MessageInstance& m : rosbag::View(bag, rosbag::TopicQuery(std::vector<std::string>{ "/tf", "/tf_static" })))
       if (const auto msg = m.instantiate<tf2_msgs::TFMessage>())
         for (const auto& t : msg->transforms)
+        {
           tf.setTransform(t, "bag", m.getTopic() == "/tf_static");
+          tf_children.insert(t.child_frame_id);
+        }
+    std::map<std::string, std::size_t> odometry_used;  // topic -> messages taken as transforms
+    std::size_t odometry_skipped = 0;
+    for (const rosbag::MessageInstance& m : all)
+      if (const auto odom = m.instantiate<nav_msgs::Odometry>())
+      {
+        if (odom->header.frame_id.empty() || odom->child_frame_id.empty())
+        {
+          ++odometry_skipped;
+          continue;
+        }
+        if (tf_children.count(odom->child_frame_id))
+          continue;
+        geometry_msgs::TransformStamped t;
+        t.header = odom->header;
+        t.child_frame_id = odom->child_frame_id;
+        t.transform.translation.x = odom->pose.pose.position.x;
+        t.transform.translation.y = odom->pose.pose.position.y;
+        t.transform.translation.z = odom->pose.pose.position.z;
+        t.transform.rotation = odom->pose.pose.orientation;
+        if (tf.setTransform(t, "odometry"))  // refuses (and logs) a NaN or zero quaternion
+          ++odometry_used[m.getTopic()];
+        else
+          ++odometry_skipped;
+      }
 
     // Pass 2: the readings, in the order they were recorded.
     const locale_core::HimmUpdateRules rules;
@@ -114,6 +145,12 @@ int main(int argc, char** argv)
     }
     std::cout << bag_path << ": " << all.size() << " messages over " << (all.getEndTime() - all.getBeginTime()).toSec()
               << " s; " << bad_scans << " scans without finite angles skipped\n";
+    for (const auto& [topic, n] : odometry_used)
+      std::cout << "  " << topic << ": " << n << " nav_msgs/Odometry messages as transforms (the bag's tf lacks "
+                << "their child frame)\n";
+    if (odometry_skipped > 0)
+      std::cerr << "  skipped " << odometry_skipped << " nav_msgs/Odometry messages without frame_id or "
+                << "child_frame_id, or with an invalid pose\n";
     std::vector<locale_core::SensorGrid> out;
     for (const auto& [sensor, c] : counts)
     {

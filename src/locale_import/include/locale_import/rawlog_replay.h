@@ -11,6 +11,8 @@
 #include <limits>
 #include <optional>
 #include <string>
+#include <utility>
+#include <vector>
 
 #include "locale_core/himm_grid.h"
 #include "locale_core/sensor_models.h"
@@ -28,6 +30,37 @@ struct RawlogReplayOptions
   locale_core::GridGeometry geometry;  ///< of both grids, in the locale frame
 };
 
+/// What a rawlog holds for the replay, read once (a dataset cuts one log into many windows): its
+/// odometry, laser scans and range readings in the file's order, without the objects themselves.
+struct Rawlog
+{
+  struct Event
+  {
+    enum class Kind
+    {
+      kOdometry,  ///< CObservationOdometry: `pose` is the odometry pose
+      kMotion,    ///< an odometry action: `pose` is the increment
+      kScan,      ///< CObservation2DRangeScan: `scan`, its laser pose relative to the robot
+      kRanges,    ///< CObservationRange: `ranges`, each sensor pose relative to the robot
+      kOther      ///< an observation or object of another class (images, IMU, ...)
+    };
+    Kind kind = Kind::kOther;
+    double time = 0.0;  ///< s, of an observation
+    Pose2D pose;
+    Scan2D scan;
+    std::vector<std::pair<Pose2D, double>> ranges;  ///< (sensor pose, distance), sensed ones only
+    double max_range = 0.0;                          ///< of `ranges`
+  };
+  std::vector<Event> events;
+  std::size_t records = 0;  ///< objects read (actions, sensory frames, observations)
+  /// Empty when the whole file was read; else where and why reading stopped (a truncated or corrupt
+  /// record cannot be skipped in a binary stream: what came before it is kept).
+  std::string problem;
+};
+
+/// @throws std::runtime_error naming the file when it cannot be opened.
+Rawlog readRawlog(const std::string& path);
+
 struct RawlogReplay
 {
   locale_core::HimmGrid laser;  ///< from CObservation2DRangeScan
@@ -43,8 +76,10 @@ struct RawlogReplay
   Trajectory trajectory;  ///< the robot's odometry pose at each observation's time (in the window or not)
 };
 
-/// @throws std::runtime_error naming the file when it cannot be opened; std::invalid_argument for a
-/// beam_step below 1.
+/// @throws std::invalid_argument for a beam_step below 1.
+RawlogReplay replayRawlog(const Rawlog& log, const RawlogReplayOptions& options, const locale_core::SonarModel& model);
+
+/// readRawlog, then replayRawlog. @throws as both.
 RawlogReplay replayRawlog(const std::string& path, const RawlogReplayOptions& options,
                           const locale_core::SonarModel& model);
 
