@@ -15,7 +15,8 @@ if(NOT CMAKE_BUILD_TYPE)
 endif()
 add_compile_options(-Wall -Wextra)
 
-add_library(locale_import src/carmen_log.cpp src/scan_replay.cpp src/rawlog_replay.cpp src/visits.cpp)
+add_library(locale_import src/carmen_log.cpp src/scan_replay.cpp src/rawlog_replay.cpp src/trajectory_file.cpp
+            src/visits.cpp)
 target_include_directories(locale_import PUBLIC include ${catkin_INCLUDE_DIRS})
 target_link_libraries(locale_import PUBLIC ${catkin_LIBRARIES} mrpt::obs yaml-cpp)
 

@@ -10,6 +10,7 @@
 #include <fstream>
 #include <iostream>
 #include <map>
+#include <optional>
 #include <sstream>
 #include <stdexcept>
 #include <string>
@@ -20,6 +21,7 @@
 #include "locale_core/locale_map_io.h"
 #include "locale_import/carmen_log.h"
 #include "locale_import/rawlog_replay.h"
+#include "locale_import/trajectory_file.h"
 #include "locale_import/visits.h"
 
 namespace
@@ -27,7 +29,7 @@ namespace
 const char* kUsage =
     "usage: log_to_maps LOG OUT_DIR (NAME | LOCALES [--min-visit S]) [--format carmen|rawlog]\n"
     "                   [--poses laser|odom|pos] [--beam-step N] [--max-range M] [--start T] [--end T]\n"
-    "                   [--frame X,Y,THETA]\n"
+    "                   [--frame X,Y,THETA] [--trajectory FILE]\n"
     "  NAME         one map set NAME of the whole log (or of --start..--end) in --frame\n"
     "  LOCALES      a dataset instead: every stay of at least --min-visit s (default 20) inside a locale,\n"
     "               mapped in that locale's frame; OUT_DIR/index.csv lists them. The locales from\n"
@@ -39,6 +41,9 @@ const char* kUsage =
     "  --poses      CARMEN: where each scan was: its own laser pose (default), odometry and the laser's\n"
     "               mount (PARAM robot_frontlaser_offset / robot_rearlaser_offset), or the POS lines;\n"
     "               a rawlog is replayed by its odometry (observations or actions)\n"
+    "  --trajectory FILE: the robot's corrected poses instead (a SLAM trajectory, 't x y theta' or TUM's\n"
+    "               't x y z qx qy qz qw' per line), interpolated at each scan's time, with the laser's\n"
+    "               mount as for --poses odom; for either format\n"
     "  --beam-step  every N-th beam (default 1)\n"
     "  --max-range  m, for FLASER/RLASER scans, which do not say (default 8)\n"
     "  --start/--end  the scans' timestamps to keep\n"
@@ -69,14 +74,17 @@ locale_core::Pose2D pose(const std::string& option, const std::string& text)
 class Log
 {
 public:
-  Log(const std::string& path, bool rawlog, const locale_import::ReplayOptions& options)
-    : path_(path), options_(options)
+  /// corrected: the robot's poses from a trajectory file, instead of the log's own.
+  Log(const std::string& path, bool rawlog, const locale_import::ReplayOptions& options,
+      const std::optional<locale_import::Trajectory>& corrected)
+    : path_(path), options_(options), corrected_(corrected)
   {
     if (rawlog)
     {
       rawlog_ = locale_import::readRawlog(path_);
       locale_import::RawlogReplayOptions all;
       all.frame = locale_core::Pose2D{};
+      all.trajectory = corrected_;
       const locale_import::RawlogReplay r = locale_import::replayRawlog(*rawlog_, all, model_);
       trajectory_ = r.trajectory;
       std::cout << path_ << ": " << r.records << " records: " << r.scans << " laser scans, " << r.range_readings
@@ -89,6 +97,13 @@ public:
     if (!in)
       throw std::runtime_error("cannot read the log " + path_);
     carmen_ = locale_import::readCarmenLog(in);
+    if (corrected_)  // the trajectory file's poses stand in for the log's POS lines
+    {
+      carmen_.positions.clear();
+      for (const auto& [t, p] : *corrected_)
+        carmen_.positions.push_back(locale_import::CarmenPosition{ p, t });
+      options_.poses = locale_import::PoseSource::kCorrected;
+    }
     trajectory_ = locale_import::carmenTrajectory(carmen_, options_.poses);
     std::cout << path_ << ": " << carmen_.lines << " lines, " << carmen_.scans.size() << " laser scans, "
               << carmen_.odometry.size() << " odometry and " << carmen_.positions.size() << " POS records; "
@@ -112,8 +127,9 @@ public:
       o.end_time = end;
       o.frame = frame;
       o.geometry = geometry;
+      o.trajectory = corrected_;
       const locale_import::RawlogReplay r = locale_import::replayRawlog(*rawlog_, o, model_);
-      report(r.scans, r.outside, 0, r.frame, r.laser.countSensed() + r.sonar.countSensed());
+      report(r.scans, r.outside, r.without_pose, r.frame, r.laser.countSensed() + r.sonar.countSensed());
       if (r.scans > 0)
         out.push_back({ "laser", r.laser });
       if (r.range_readings > 0)
@@ -142,8 +158,9 @@ private:
   }
 
   std::string path_;
-  std::optional<locale_import::Rawlog> rawlog_;  // read once: a dataset replays one window per visit
   locale_import::ReplayOptions options_;
+  std::optional<locale_import::Trajectory> corrected_;
+  std::optional<locale_import::Rawlog> rawlog_;  // read once: a dataset replays one window per visit
   locale_core::SonarModel model_;
   locale_import::CarmenLog carmen_;
   locale_import::Trajectory trajectory_;
@@ -208,7 +225,8 @@ int main(int argc, char** argv)
   const std::string log_path = argv[1], out_dir = argv[2];
   locale_import::ReplayOptions options;
   bool rawlog = log_path.size() > 7 && log_path.compare(log_path.size() - 7, 7, ".rawlog") == 0;
-  std::string name, locales, world, plan, labels;
+  std::string name, locales, world, plan, labels, trajectory_path;
+  bool poses_given = false;
   double min_visit = 20.0, resolution = 0.05, origin_x = 0.0, origin_y = 0.0;
   locale_core::Pose2D align;
   try
@@ -230,6 +248,7 @@ int main(int argc, char** argv)
       }
       else if (option == "--poses")
       {
+        poses_given = true;
         if (value == "laser")
           options.poses = locale_import::PoseSource::kLaser;
         else if (value == "odom")
@@ -239,6 +258,8 @@ int main(int argc, char** argv)
         else
           throw std::invalid_argument("--poses must be laser, odom or pos, got '" + value + "'");
       }
+      else if (option == "--trajectory")
+        trajectory_path = value;
       else if (option == "--locales")
         locales = value;
       else if (option == "--world")
@@ -299,7 +320,24 @@ int main(int argc, char** argv)
     else if (!plan.empty())
       regions = locale_import::regionsOfImages(plan, labels, resolution, origin_x, origin_y);
     regions = locale_import::aligned(regions, align);
-    const Log log(log_path, rawlog, options);
+    std::optional<locale_import::Trajectory> corrected;
+    if (!trajectory_path.empty())
+    {
+      if (poses_given)
+        throw std::invalid_argument("--trajectory gives the poses: leave out --poses");
+      std::ifstream in(trajectory_path);
+      if (!in)
+        throw std::runtime_error("cannot read the trajectory " + trajectory_path);
+      const locale_import::TrajectoryFile file = locale_import::readTrajectoryFile(in);
+      std::cout << trajectory_path << ": " << file.poses.size() << " poses; " << file.skipped
+                << " malformed lines skipped\n";
+      for (const std::string& problem : file.problems)
+        std::cerr << "  skipped " << problem << "\n";
+      if (file.poses.empty())
+        throw std::runtime_error("the trajectory " + trajectory_path + " has no pose");
+      corrected = file.poses;
+    }
+    const Log log(log_path, rawlog, options, corrected);
     if (dataset)
     {
       writeDataset(log, out_dir, regions, min_visit, options.start_time, options.end_time);

@@ -144,7 +144,10 @@ RawlogReplay replayRawlog(const Rawlog& log, const RawlogReplayOptions& options,
         continue;
       case Event::Kind::kOdometry:
         odometry = mrpt::poses::CPose2D(e.pose.x, e.pose.y, e.pose.theta);
-        out.trajectory.emplace_back(e.time, e.pose);
+        if (!options.trajectory)
+          out.trajectory.emplace_back(e.time, e.pose);
+        else if (const auto corrected = poseAt(*options.trajectory, e.time))
+          out.trajectory.emplace_back(e.time, *corrected);
         ++out.odometry;
         continue;
       case Event::Kind::kOther:
@@ -154,7 +157,14 @@ RawlogReplay replayRawlog(const Rawlog& log, const RawlogReplayOptions& options,
       case Event::Kind::kRanges:
         break;
     }
-    const Pose2D robot = planar(odometry);
+    const std::optional<Pose2D> corrected =
+        options.trajectory ? poseAt(*options.trajectory, e.time) : std::optional<Pose2D>(planar(odometry));
+    if (!corrected)
+    {
+      ++out.without_pose;
+      continue;
+    }
+    const Pose2D robot = *corrected;
     out.trajectory.emplace_back(e.time, robot);
     if (e.time < options.start_time || e.time > options.end_time)
     {

@@ -1,6 +1,7 @@
 #!/bin/bash
 # log_to_maps end to end on a CARMEN log: a log with a truncated line gives a map set (the line reported by number and
-# skipped), a bad option or a log without scans gives exit 1 and nothing written.
+# skipped), a bad option or a log without scans gives exit 1 and nothing written; rawlogs, datasets of visits, aligned
+# locales, a corrected trajectory.
 set -u
 exe=$1 data=$2 out=$(mktemp -d)
 trap 'rm -rf "$out"' EXIT
@@ -64,4 +65,21 @@ log=$("$exe" "$out/drive.clf" "$out/dataset4" --plan plan.png 2>&1) && fail "--p
 grep -q "go together" <<<"$log" || fail "--plan alone is not explained: $log"
 log=$("$exe" "$out/drive.clf" "$out/dataset5" --world "$out/missing.world.yaml" 2>&1) && fail "a missing world"
 grep -q "missing.world.yaml" <<<"$log" || fail "the missing world is not named: $log"
+# A SLAM trajectory in place of odometry that never moved (the robot's and the laser's poses stuck in the
+# corridor): the same visit and the same map as the drive's own poses.
+awk 'BEGIN { for (t = 0; t < 50; ++t) { y = (t < 10 || t >= 40) ? -1 : 3 + 0.02 * (t - 10);
+  printf "ODOM 0 -1 1.5707963 0 0 0 %d host %d\n", t, t;
+  printf "FLASER 181"; for (i = 0; i < 181; ++i) printf " 2.0"; printf " 0 -1 1.5707963 0 -1 1.5707963 %d host %d\n", t, t;
+  printf "%d 0 %.3f 1.5707963\n", t, y > "/dev/stderr" } }' > "$out/stuck.clf" 2> "$out/trajectory.txt"
+log=$("$exe" "$out/stuck.clf" "$out/dataset7" --locales "$out/locales.yaml" --trajectory "$out/trajectory.txt" 2>&1) ||
+  fail "exit $? with --trajectory: $log"
+grep -q "50 poses; 0 malformed lines skipped" <<<"$log" || fail "--trajectory: the file's poses: $log"
+grep -q "1 visits of 20 s or more to 2 locales" <<<"$log" || fail "--trajectory: not one visit: $log"
+cmp -s "$out/dataset/room_a/room_a_visit1_laser.pgm" "$out/dataset7/room_a/room_a_visit1_laser.pgm" ||
+  fail "--trajectory: not the same map as the drive's own poses"
+log=$("$exe" "$out/stuck.clf" "$out" walk6 --trajectory "$out/trajectory.txt" --poses odom 2>&1) &&
+  fail "--trajectory with --poses was accepted"
+grep -q "leave out --poses" <<<"$log" || fail "--trajectory with --poses is not explained: $log"
+log=$("$exe" "$out/stuck.clf" "$out" walk7 --trajectory "$out/missing.txt" 2>&1) && fail "a missing trajectory"
+grep -q "missing.txt" <<<"$log" || fail "the missing trajectory is not named: $log"
 echo "log_to_maps: all checks passed"

@@ -17,6 +17,7 @@
 #include <vector>
 
 #include "locale_import/rawlog_replay.h"
+#include "locale_import/trajectory_file.h"
 
 using locale_core::HimmGrid;
 using locale_core::Pose2D;
@@ -143,6 +144,61 @@ TEST(RawlogReplay, BothFormatsAndTheCarmenLogOfOneDriveGiveTheSameMap)
   EXPECT_EQ(differingCells(a.laser, carmenMap(*options.frame)), 0);
   std::remove(observations.c_str());
   std::remove(actions.c_str());
+}
+
+TEST(RawlogReplay, ACorrectedTrajectoryReplacesTheOdometry)
+{
+  // The odometry of this rawlog says the robot never moved; the trajectory file (both formats, a
+  // comment, a malformed line, one going back in time) knows the drive's true poses.
+  const std::string path = tempPath("stuck_odometry.rawlog");
+  {
+    mrpt::io::CFileOutputStream file(path);
+    auto out = mrpt::serialization::archiveFrom(file);
+    for (std::size_t k = 0; k < kPoses.size(); ++k)
+    {
+      auto odo = mrpt::obs::CObservationOdometry::Create();
+      odo->timestamp = mrpt::Clock::fromDouble(100.0 + static_cast<double>(k));
+      out << *odo << *scanAt(k);
+    }
+  }
+  std::ostringstream text;
+  text.precision(17);
+  text << "# t x y theta, or TUM's t x y z qx qy qz qw\n";
+  for (std::size_t k = 0; k < kPoses.size(); ++k)
+  {
+    const auto& p = kPoses[k];
+    const double t = 100.0 + static_cast<double>(k);
+    if (k == 1)
+      text << t << " " << p.x() << " " << p.y() << " 0 0 0 " << std::sin(p.phi() / 2) << " " << std::cos(p.phi() / 2)
+           << "\n";
+    else
+      text << t << " " << p.x() << " " << p.y() << " " << p.phi() << "\n";
+    if (k == 0)
+      text << "100.5 0.4 0.2\n" << "99.0 5 5 0\n";
+  }
+  std::istringstream in(text.str());
+  const TrajectoryFile file = readTrajectoryFile(in);
+  ASSERT_EQ(file.poses.size(), 3u);
+  EXPECT_EQ(file.skipped, 2u);
+  ASSERT_EQ(file.problems.size(), 2u);
+  EXPECT_EQ(file.problems[0].rfind("line 3: ", 0), 0u) << file.problems[0];
+  EXPECT_EQ(file.problems[1].rfind("line 4: time ", 0), 0u) << file.problems[1];
+  EXPECT_NEAR(file.poses[1].second.theta, kPoses[1].phi(), 1e-12);
+
+  RawlogReplayOptions options;
+  options.frame = Pose2D{ 0.2, -0.1, 0.1 };
+  const RawlogReplay stuck = replayRawlog(path, options, SonarModel());
+  options.trajectory = file.poses;
+  const RawlogReplay corrected = replayRawlog(path, options, SonarModel());
+  EXPECT_EQ(corrected.scans, 3u);
+  EXPECT_EQ(corrected.without_pose, 0u);
+  EXPECT_GT(differingCells(stuck.laser, carmenMap(*options.frame)), 10);
+  EXPECT_EQ(differingCells(corrected.laser, carmenMap(*options.frame)), 0);
+  ASSERT_EQ(corrected.trajectory.size(), 6u);  // the robot's pose at each observation: the file's
+  EXPECT_NEAR(corrected.trajectory.back().second.x, kPoses.back().x(), 1e-12);
+  options.trajectory = Trajectory{ file.poses.begin(), file.poses.begin() + 2 };  // ends before the last scan
+  EXPECT_EQ(replayRawlog(path, options, SonarModel()).without_pose, 1u);  // the last scan
+  std::remove(path.c_str());
 }
 
 TEST(RawlogReplay, RangeSensorsGoToTheSonarGrid)

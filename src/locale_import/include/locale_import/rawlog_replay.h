@@ -27,6 +27,9 @@ struct RawlogReplayOptions
   double end_time = std::numeric_limits<double>::infinity();
   /// The locale frame in the odometry frame; unset: the first laser scan's pose (else the robot's first).
   std::optional<Pose2D> frame;
+  /// The robot's corrected poses (a SLAM trajectory), interpolated at each observation's time, instead
+  /// of its odometry; an observation outside their span is left out (`without_pose`).
+  std::optional<Trajectory> trajectory;
   locale_core::GridGeometry geometry;  ///< of both grids, in the locale frame
 };
 
@@ -68,12 +71,14 @@ struct RawlogReplay
   std::size_t records = 0;      ///< objects read (actions, sensory frames, observations)
   std::size_t scans = 0, range_readings = 0, odometry = 0;
   std::size_t outside = 0;      ///< observations outside [start_time, end_time]
+  std::size_t without_pose = 0; ///< observations outside the given trajectory's span
   std::size_t other = 0;        ///< observations and objects of other classes (images, IMU, ...), not mapped
   /// Empty when the whole file was read; else where and why reading stopped (a truncated or corrupt
   /// record cannot be skipped in a binary stream: what came before it is kept).
   std::string problem;
   Pose2D frame;
-  Trajectory trajectory;  ///< the robot's odometry pose at each observation's time (in the window or not)
+  /// The robot's pose (odometry, or the given trajectory) at each observation's time (in the window or not).
+  Trajectory trajectory;
 };
 
 /// @throws std::invalid_argument for a beam_step below 1.
