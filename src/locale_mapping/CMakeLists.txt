@@ -20,7 +20,7 @@ add_compile_options(-Wall -Wextra)
 include_directories(include ${catkin_INCLUDE_DIRS})
 
 # Message conversion, the plugin base and the mapper class: the node and the plugins share it.
-add_library(locale_mapping src/msg_conversion.cpp src/sensor_plugin.cpp src/himm_mapper.cpp)
+add_library(locale_mapping src/msg_conversion.cpp src/sensor_plugin.cpp src/camera_stream.cpp src/himm_mapper.cpp)
 target_link_libraries(locale_mapping ${catkin_LIBRARIES})
 add_dependencies(locale_mapping ${catkin_EXPORTED_TARGETS})
 

@@ -1,4 +1,4 @@
-# The bag rostest: a laser scanner alone, every beam, the grid in odom.
+# The bag rostest: a laser scanner, every beam, and a left-looking camera; the grids in odom.
 locale_frame: odom
 max_reading_age: 1.0
 tf_wait: 0.5
@@ -6,5 +6,10 @@ update_rate: 50.0
 publish_rate: 10.0
 plugins:
   - {name: laser, type: locale_mapping::LaserPlugin}
+  - {name: vision, type: locale_mapping::VisionPlugin}
 laser:
   topics: [scan]
+vision:
+  topics: [camera/left/image_raw]   # camera_info beside it
+  odom_topic: odom
+  debug_images: false

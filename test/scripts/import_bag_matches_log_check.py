@@ -23,8 +23,10 @@ from locale_msgs.msg import MapperStatus
 from locale_msgs.srv import SaveLocaleMaps
 from nav_msgs.msg import Odometry
 from std_srvs.srv import Trigger
-from sensor_msgs.msg import LaserScan
+from sensor_msgs.msg import CameraInfo, LaserScan
 from tf2_msgs.msg import TFMessage
+
+from mapper_test_support import FOCAL, HEIGHT, WIDTH, stripes_image
 
 ROOT = os.path.abspath(os.path.join(os.path.dirname(os.path.realpath(__file__)), "..", ".."))
 ROOM = (-1.5, -1.5, 2.5, 1.5)  # the walls: x0, y0, x1, y1 (m, in odom)
@@ -113,8 +115,8 @@ class ImportBagMatchesLogs(unittest.TestCase):
                 f.write("FLASER %d %s %r %r %r %r %r %r %r host %r\n" % (
                     (BEAMS, " ".join("%.9g" % r for r in ranges)) + laser + robot + (t, t)))
 
-    def play_and_save(self, bag, name, readings):
-        """The bag played into a cleared mapper; the saved laser map's bytes."""
+    def play_and_save(self, bag, name, readings, sensor="laser", rate=4):
+        """The bag played into a cleared mapper; the saved map's bytes (of `sensor`)."""
         deadline = time.time() + 30.0
         while self.status is None and time.time() < deadline:
             time.sleep(0.1)
@@ -122,17 +124,17 @@ class ImportBagMatchesLogs(unittest.TestCase):
         rospy.ServiceProxy("/himm_mapper/reset", Trigger)()
         # -d 1: a second after advertising each topic, for the mapper to connect; else the bag's one
         # /tf_static message can go out before it listens (1 run in 10: every reading "unknown frame").
-        play = subprocess.run(["rosbag", "play", "--clock", "-q", "-d", "1", "-r", "4", bag], capture_output=True,
-                              text=True, timeout=120)
+        play = subprocess.run(["rosbag", "play", "--clock", "-q", "-d", "1", "-r", str(rate), bag],
+                              capture_output=True, text=True, timeout=120)
         self.assertEqual(play.returncode, 0, play.stderr)
-        laser = lambda: next((s for s in self.status.sensors if s.name == "laser"), None)
+        status = lambda: next((s for s in self.status.sensors if s.name == sensor), None)
         deadline = time.time() + 10.0
-        while (laser() is None or laser().readings_used < readings) and time.time() < deadline:
+        while (status() is None or status().readings_used < readings) and time.time() < deadline:
             time.sleep(0.1)
-        self.assertEqual(laser().readings_used, readings, "status %s" % laser())
+        self.assertEqual(status().readings_used, readings, "status %s" % status())
         saved = rospy.ServiceProxy("/himm_mapper/save_locale_maps", SaveLocaleMaps)(name=name)
         self.assertTrue(saved.success, saved.message)
-        with open(next(p for p in saved.files if p.endswith(name + "_laser.pgm")), "rb") as f:
+        with open(next(p for p in saved.files if p.endswith("%s_%s.pgm" % (name, sensor))), "rb") as f:
             return f.read()
 
     def offline(self, log, name, scans):
@@ -144,13 +146,14 @@ class ImportBagMatchesLogs(unittest.TestCase):
         with open(os.path.join(self.tmp, name + "_laser.pgm"), "rb") as f:
             return f.read()
 
-    def offline_bag(self, bag, name, expect=""):
+    def offline_bag(self, bag, name, expect="", sensor="laser"):
         """The bag through bag_to_maps (the plugins' conversions and models, no master)."""
         tool = roslib.packages.find_node("locale_mapping", "bag_to_maps")[0]
         run = subprocess.run([tool, bag, self.tmp, name], capture_output=True, text=True, timeout=60)
         self.assertEqual(run.returncode, 0, run.stdout + run.stderr)
         self.assertIn(expect, run.stdout)
-        with open(os.path.join(self.tmp, name + "_laser.pgm"), "rb") as f:
+        self.last_offline_output = run.stdout + run.stderr
+        with open(os.path.join(self.tmp, "%s_%s.pgm" % (name, sensor)), "rb") as f:
             return f.read()
 
     def assert_same(self, live, replayed, what):
@@ -199,6 +202,49 @@ class ImportBagMatchesLogs(unittest.TestCase):
         self.assert_same(live, self.offline(prefix + ".clf", "clf_eb312", len(scans)), "CARMEN log")
         self.assert_same(live, self.offline(prefix + ".rawlog", "rawlog_eb312", len(scans)), "rawlog")
         self.assert_same(live, self.offline_bag(bag, "offline_bag_eb312"), "bag read offline")
+
+    def test_3_a_camera_drive_as_a_bag(self):
+        """A left-looking camera driven past stripes 2 m and 3 m away (images with their camera_info,
+        nav_msgs/Odometry, tf): rosbag play into the vision plugin and bag_to_maps, the same vision map."""
+        bag = os.path.join(self.tmp, "camera.bag")
+        t0, speed, frames = 2000.0, 0.5, 150  # its clock after the other bags'
+        info = CameraInfo(width=WIDTH, height=HEIGHT)
+        info.K = [FOCAL, 0, WIDTH / 2, 0, FOCAL, HEIGHT / 2, 0, 0, 1]
+        info.header.frame_id = "camera_left_optical"
+        with rosbag.Bag(bag, "w") as b:
+            start = rospy.Time.from_sec(t0 - 1.0)
+            # The optical frame's z axis along the robot's +y (REP-103 optical axes).
+            optical = transform(start, "base_link", "camera_left_optical", (0.0, 0.2, 0.0))
+            optical.transform.rotation.x, optical.transform.rotation.z = -0.7071068, 0.0
+            optical.transform.rotation.w = 0.7071068
+            b.write("/tf_static", TFMessage([optical]), start)
+            for k in range(-10, frames + 10):  # odometry from a second before the first image
+                stamp = rospy.Time.from_sec(t0 + 0.1 * k)
+                robot = (speed * 0.1 * k, 0.0, 0.0)
+                b.write("/tf", TFMessage([transform(stamp, "odom", "base_link", robot)]), stamp)
+                odom = Odometry(child_frame_id="base_link")
+                odom.header.stamp, odom.header.frame_id = stamp, "odom"
+                odom.pose.pose.position.x, odom.pose.pose.orientation.w = robot[0], 1.0
+                odom.twist.twist.linear.x = speed
+                b.write("/odom", odom, stamp)
+                if 0 <= k < frames:
+                    # Edges move left in the image by f v / depth: 6.15 px a frame at 2 m, 4.1 at 3 m.
+                    columns = ([c - 6.15 * k for c in range(250, 1200, 80)] +
+                               [c - 4.1 * k for c in range(180, 800, 130)])
+                    # Its camera_info just before it: the bag's order of messages stamped alike is not kept.
+                    info.header.stamp = stamp
+                    b.write("/camera/left/camera_info", info, stamp - rospy.Duration(0.001))
+                    b.write("/camera/left/image_raw", stripes_image(stamp, columns), stamp)
+        offline = self.offline_bag(bag, "offline_camera", "vision: ", sensor="vision")
+        tool_output = self.last_offline_output
+        used = int(tool_output.split("vision: ")[1].split(" readings used")[0])
+        self.assertGreater(used, 40, tool_output)
+        # In real time: a frame the plugin's queue drops (a starved mapper) would shift every EPI window.
+        live = self.play_and_save(bag, "bag_camera", used, sensor="vision", rate=1)
+        self.assertGreater(sum(1 for v in live[-10000:] if v != 255), 20, "the vision map is nearly empty")
+        differing = sum(1 for u, v in zip(live, offline) if u != v)
+        self.assertEqual(differing, 0, "%d bytes differ between the live and the offline vision maps" % differing)
+
 
 if __name__ == "__main__":
     rostest.rosrun("locale_integration_tests", "import_bag_matches_log", ImportBagMatchesLogs)

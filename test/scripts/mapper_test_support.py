@@ -11,7 +11,7 @@ import tf2_ros
 from geometry_msgs.msg import TransformStamped
 from locale_msgs.msg import BumperState, MapperStatus
 from nav_msgs.msg import OccupancyGrid
-from sensor_msgs.msg import Range
+from sensor_msgs.msg import Image, Range
 
 MAPPER = "/himm_mapper"
 GRID_WIDTH = 100
@@ -124,6 +124,23 @@ def run_node(package, executable, name, params, timeout=20.0):
         proc.terminate()
         out, _ = proc.communicate()
         return None, out
+
+
+# A side-looking test camera: images 256 x 16 pixels, focal length 246 pixels.
+WIDTH, HEIGHT, FOCAL = 256, 16, 246.0
+
+
+def stripes_image(stamp, columns, encoding="mono8", width=WIDTH):
+    """A dark image with bright vertical stripes starting at `columns` (8 pixels wide)."""
+    channels = 3 if encoding in ("rgb8", "bgr8") else (2 if encoding == "mono16" else 1)
+    row = [40] * width
+    for c in columns:
+        for u in range(max(0, int(c)), min(width, int(c) + 8)):
+            row[u] = 200
+    msg = Image(height=HEIGHT, width=width, encoding=encoding, step=width * channels)
+    msg.header.stamp, msg.header.frame_id = stamp, "camera_left_optical"
+    msg.data = bytes([v for v in row for _ in range(channels)] * HEIGHT)
+    return msg
 
 
 def cell(grid, x, y):

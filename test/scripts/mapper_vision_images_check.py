@@ -1,7 +1,6 @@
 #!/usr/bin/python3
 """rostest: the vision plugin rejects bad images with a reason and locates edges in good ones."""
 
-import math
 import time
 import unittest
 
@@ -11,22 +10,7 @@ import tf2_ros
 from nav_msgs.msg import Odometry
 from sensor_msgs.msg import CameraInfo, Image
 
-from mapper_test_support import MAPPER, TestRobot, sensed_cells, transform
-
-WIDTH, HEIGHT, FOCAL = 256, 16, 246.0
-
-
-def image(stamp, columns, encoding="mono8", width=WIDTH):
-    """A dark image with bright vertical stripes starting at `columns` (8 pixels wide)."""
-    channels = 3 if encoding in ("rgb8", "bgr8") else (2 if encoding == "mono16" else 1)
-    row = [40] * width
-    for c in columns:
-        for u in range(max(0, int(c)), min(width, int(c) + 8)):
-            row[u] = 200
-    msg = Image(height=HEIGHT, width=width, encoding=encoding, step=width * channels)
-    msg.header.stamp, msg.header.frame_id = stamp, "camera_left_optical"
-    msg.data = bytes([v for v in row for _ in range(channels)] * HEIGHT)
-    return msg
+from mapper_test_support import FOCAL, HEIGHT, WIDTH, TestRobot, sensed_cells, stripes_image as image, transform
 
 
 class MapperVisionImages(unittest.TestCase):

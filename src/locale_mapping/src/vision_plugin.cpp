@@ -1,5 +1,6 @@
 // Lateral-motion vision: side-looking cameras (sensor_msgs/Image + CameraInfo) and odometry into one
-// vision HIMM grid. The EPI work is locale_vision's; this plugin converts messages and looks up tf.
+// vision HIMM grid. The EPI work is locale_vision's, per camera in CameraStream (bag_to_maps runs it
+// offline); this plugin subscribes, looks up tf and publishes the debug images.
 #include <pluginlib/class_list_macros.hpp>
 #include <nav_msgs/Odometry.h>
 #include <sensor_msgs/CameraInfo.h>
@@ -12,9 +13,9 @@
 #include <memory>
 #include <stdexcept>
 
+#include "locale_mapping/camera_stream.h"
 #include "locale_mapping/msg_conversion.h"
 #include "locale_mapping/sensor_plugin.h"
-#include "locale_vision/epi.h"
 
 namespace locale_mapping
 {
@@ -62,9 +63,8 @@ protected:
       topics.emplace_back(t, true);
     for (const auto& [topic, is_forward] : topics)
     {
-      auto camera = std::make_shared<Camera>();
+      auto camera = std::make_shared<Camera>(is_forward, options_);
       camera->topic = topic;
-      camera->forward = is_forward;
       // image_transport's layout: <ns>/image_raw beside <ns>/camera_info.
       const std::string ns = topic.substr(0, topic.find_last_of('/') + 1);
       camera->info_topic = ns + "camera_info";
@@ -88,30 +88,20 @@ protected:
 
   void insert(const PendingReading& r, const locale_core::Pose2D& camera, locale_core::HimmGrid* grid) override
   {
-    model_.insert(locale_core::RangeReading{ { camera.x, camera.y, camera.theta + r.bearing }, r.range,
-                                             std::numeric_limits<double>::infinity() },
-                  grid);
+    model_.insert(rayReading(r, camera), grid);  // HIMM along the line of sight, no max range
   }
 
 private:
   struct Camera
   {
+    Camera(bool forward, const locale_vision::LmvOptions& options) : stream(forward, options) {}
     std::string topic, info_topic;
     ros::Subscriber image_sub, info_sub;
     ros::Publisher epi_pub, traces_pub;
-    bool forward = false;
-    std::unique_ptr<locale_vision::LateralMotionEpi> epi;     // side-looking
-    std::unique_ptr<locale_vision::ForwardMotionEpi> fmv;     // forward-looking
-    const locale_vision::CameraModel* model() const { return epi ? &epi->camera() : fmv ? &fmv->camera() : nullptr; }
-    const std::vector<std::vector<float>>& rows() const { return epi ? epi->rows() : fmv->rows(); }
-    const std::vector<locale_vision::Trace>& traces() const
-    {
-      return epi ? epi->lastWindowTraces() : fmv->lastWindowTraces();
-    }
+    CameraStream stream;
     std::string frame;
     bool axis_known = false;
     double axis_yaw = 0.0;  // the optical axis' heading in the base frame
-    std::deque<ros::Time> recent_stamps;
   };
 
   void onOdometry(const nav_msgs::Odometry::ConstPtr& msg)
@@ -124,67 +114,28 @@ private:
 
   void onInfo(Camera& camera, const sensor_msgs::CameraInfo::ConstPtr& info)
   {
-    if (info->width < 3 || !(info->K[0] > 0.0))
-    {
-      rejectBadInput("camera_info on " + camera.info_topic + " has width " + std::to_string(info->width) +
-                     " and fx " + std::to_string(info->K[0]));
-      return;
-    }
-    const locale_vision::CameraModel model{ static_cast<int>(info->width), info->K[0] };
-    if (camera.model() && camera.model()->width == model.width && camera.model()->focal == model.focal)
-      return;
-    if (camera.forward)
-    {
-      locale_vision::FmvOptions fmv;
-      fmv.tracking = options_;
-      camera.fmv = std::make_unique<locale_vision::ForwardMotionEpi>(model, fmv);
-    }
-    else
-      camera.epi = std::make_unique<locale_vision::LateralMotionEpi>(model, options_);
+    const std::string problem = camera.stream.setInfo(*info);
+    if (!problem.empty())
+      rejectBadInput("camera_info on " + camera.info_topic + " " + problem);
   }
 
   void onImage(Camera& camera, const sensor_msgs::Image::ConstPtr& image)
   {
-    if (!camera.model())
+    if (!camera.stream.model())
       return rejectBadInput("no camera_info on " + camera.info_topic + " yet for " + camera.topic);
-    if (static_cast<int>(image->width) != camera.model()->width)
-      return rejectBadInput(camera.topic + ": image " + std::to_string(image->width) + " pixels wide, camera_info says " +
-                            std::to_string(camera.model()->width));
-    std::vector<uint8_t> grey;
-    if (!toGrey(*image, &grey))
-      return rejectBadInput(camera.topic + ": encoding '" + image->encoding + "' is not mono8, rgb8 or bgr8");
+    const std::string bad = camera.stream.check(*image);
+    if (!bad.empty())
+      return rejectBadInput(camera.topic + ": " + bad);
     if (!have_odometry_)
       return rejectBadInput("no odometry yet: LMV needs the robot's speed");
     if (!camera.axis_known && !lookUpAxis(camera, image->header.frame_id))
       return;
-    const auto row = locale_vision::averageScanlines(grey.data(), static_cast<int>(image->width),
-                                                     static_cast<int>(image->height), static_cast<int>(image->width),
-                                                     options_.scanline_rows);
-    // The camera's velocity to the left of its optical axis when the robot drives forward.
-    const double lateral_velocity = -speed_ * std::sin(camera.axis_yaw);
-    // Points refer back to the row they were last seen in: keep the exact stamps of recent rows.
-    camera.recent_stamps.push_back(image->header.stamp);
-    while (camera.recent_stamps.size() > static_cast<size_t>(2 * options_.window_rows))
-      camera.recent_stamps.pop_front();
-    const double t = image->header.stamp.toSec(), heading = heading_ + camera.axis_yaw;
-    const auto points = camera.epi ? camera.epi->addRow(t, row, lateral_velocity, heading)
-                                   : camera.fmv->addRow(t, row, speed_ * std::cos(camera.axis_yaw), heading);
-    for (const auto& p : points)
-    {
-      PendingReading r;
-      r.header = image->header;
-      r.header.stamp = ros::Time(p.time);
-      for (const ros::Time& stamp : camera.recent_stamps)
-        if (stamp.toSec() == p.time)
-          r.header.stamp = stamp;
-      r.optical_frame = true;
-      r.bearing = std::atan2(p.lateral, p.depth);
-      r.range = std::hypot(p.depth, p.lateral);
-      r.min_range = options_.min_depth;
-      r.max_range = std::numeric_limits<double>::infinity();
-      r.delay = std::max(0.0, (image->header.stamp - r.header.stamp).toSec());
+    std::string problem;
+    const auto readings = camera.stream.addImage(*image, camera.axis_yaw, speed_, heading_, &problem);
+    if (!problem.empty())
+      return rejectBadInput(camera.topic + ": " + problem);
+    for (const auto& r : readings)
       enqueue(r);
-    }
     if (debug_images_)
       publishDebug(camera, image->header);
   }
@@ -207,36 +158,11 @@ private:
     }
   }
 
-  static bool toGrey(const sensor_msgs::Image& image, std::vector<uint8_t>* grey)
-  {
-    const size_t w = image.width, h = image.height;
-    if (image.encoding == "mono8" && image.step >= w && image.data.size() >= image.step * h)
-    {
-      grey->resize(w * h);
-      for (size_t v = 0; v < h; ++v)
-        std::copy_n(image.data.begin() + v * image.step, w, grey->begin() + v * w);
-      return true;
-    }
-    if ((image.encoding == "rgb8" || image.encoding == "bgr8") && image.step >= 3 * w &&
-        image.data.size() >= image.step * h)
-    {
-      grey->resize(w * h);
-      for (size_t v = 0; v < h; ++v)
-        for (size_t u = 0; u < w; ++u)
-        {
-          const uint8_t* p = &image.data[v * image.step + 3 * u];
-          (*grey)[v * w + u] = static_cast<uint8_t>((p[0] + p[1] + p[2]) / 3);
-        }
-      return true;
-    }
-    return false;
-  }
-
   /// The EPI as it is built (mono8) and the last window's traces: used ones green, abandoned red.
   void publishDebug(Camera& camera, const std_msgs::Header& header)
   {
-    const auto& rows = camera.rows();
-    const int w = camera.model()->width, h = options_.window_rows;
+    const auto& rows = camera.stream.rows();
+    const int w = camera.stream.model()->width, h = options_.window_rows;
     if (camera.epi_pub.getNumSubscribers() > 0)
     {
       sensor_msgs::Image epi;
@@ -260,7 +186,7 @@ private:
       traces.encoding = "rgb8";
       traces.step = 3 * w;
       traces.data.assign(static_cast<size_t>(3) * w * h, 0);
-      for (const auto& t : camera.traces())
+      for (const auto& t : camera.stream.traces())
         for (size_t i = 0; i < t.rows.size(); ++i)
         {
           const int u = static_cast<int>(t.columns[i]), v = t.rows[i];

@@ -1,7 +1,9 @@
-// bag_to_maps BAG OUT_DIR NAME [--locale-frame odom] [--beam-step N]: a bag replayed offline through the
-// mapper plugins' own conversions and sensor models (laser scans beam by beam as LaserPlugin, sonar and
-// IR Range messages as SonarPlugin and InfraredPlugin), each reading placed with the bag's tf at its
-// stamp, into one locale map set NAME. Without a master: the offline twin of
+// bag_to_maps BAG OUT_DIR NAME [--locale-frame odom] [--beam-step N] [--base-frame base_link]
+// [--odom-topic /odom] [--forward-topics T,...]: a bag replayed offline through the mapper plugins' own
+// conversions and sensor models (laser scans beam by beam as LaserPlugin, sonar and IR Range messages as
+// SonarPlugin and InfraredPlugin, camera images with their CameraInfo and the odometry's speed through
+// motion vision as VisionPlugin), each reading placed with the bag's tf at its stamp, into one locale
+// map set NAME. Without a master: the offline twin of
 // `rosbag play --clock` into himm_mapper. A bag recorded without the odometry's tf (its nav_msgs/Odometry
 // only) gets it from the Odometry messages: header.frame_id -> child_frame_id at each stamp.
 #include <nav_msgs/Odometry.h>
@@ -13,14 +15,19 @@
 #include <tf2/exceptions.h>
 #include <tf2_msgs/TFMessage.h>
 
+#include <cmath>
 #include <cstdlib>
 #include <iostream>
 #include <map>
+#include <optional>
+#include <memory>
 #include <set>
+#include <sstream>
 #include <string>
 #include <vector>
 
 #include "locale_core/locale_map_io.h"
+#include "locale_mapping/camera_stream.h"
 #include "locale_mapping/msg_conversion.h"
 #include "locale_mapping/sensor_plugin.h"
 
@@ -36,13 +43,17 @@ int main(int argc, char** argv)
 {
   if (argc < 4 || argc % 2)
   {
-    std::cerr << "usage: bag_to_maps BAG OUT_DIR NAME [--locale-frame odom] [--beam-step N]\n"
-                 "  the grids (laser, sonar, infrared: those the bag has readings for) in the locale frame,\n"
-                 "  100 x 100 cells of 0.2 m from (-10, -10), saved as map set NAME under OUT_DIR\n";
+    std::cerr << "usage: bag_to_maps BAG OUT_DIR NAME [--locale-frame odom] [--beam-step N] [--base-frame base_link]\n"
+                 "                   [--odom-topic /odom] [--forward-topics T,...]\n"
+                 "  the grids (laser, sonar, infrared, vision: those the bag has readings for) in the locale\n"
+                 "  frame, 100 x 100 cells of 0.2 m from (-10, -10), saved as map set NAME under OUT_DIR;\n"
+                 "  vision: every image topic with a camera_info beside it, lateral-motion vision (forward-\n"
+                 "  motion for --forward-topics), the speed from --odom-topic's nav_msgs/Odometry\n";
     return 2;
   }
   const std::string bag_path = argv[1], out_dir = argv[2], name = argv[3];
-  std::string locale_frame = "odom";
+  std::string locale_frame = "odom", base_frame = "base_link", odom_topic = "/odom";
+  std::set<std::string> forward_topics;
   int beam_step = 1;
   try
   {
@@ -53,6 +64,16 @@ int main(int argc, char** argv)
         locale_frame = value;
       else if (option == "--beam-step")
         beam_step = std::atoi(value.c_str());
+      else if (option == "--base-frame")
+        base_frame = value;
+      else if (option == "--odom-topic")
+        odom_topic = value;
+      else if (option == "--forward-topics")
+      {
+        std::istringstream topics(value);
+        for (std::string t; std::getline(topics, t, ',');)
+          forward_topics.insert(t);
+      }
       else
         throw std::invalid_argument("unknown option " + option);
     }
@@ -74,8 +95,11 @@ int main(int argc, char** argv)
         }
     std::map<std::string, std::size_t> odometry_used;  // topic -> messages taken as transforms
     std::size_t odometry_skipped = 0;
+    std::set<std::string> camera_namespaces;  // <ns>/ of every CameraInfo topic
     for (const rosbag::MessageInstance& m : all)
-      if (const auto odom = m.instantiate<nav_msgs::Odometry>())
+      if (m.getDataType() == "sensor_msgs/CameraInfo")
+        camera_namespaces.insert(m.getTopic().substr(0, m.getTopic().find_last_of('/') + 1));
+      else if (const auto odom = m.instantiate<nav_msgs::Odometry>())
       {
         if (odom->header.frame_id.empty() || odom->child_frame_id.empty())
         {
@@ -114,7 +138,9 @@ int main(int argc, char** argv)
       locale_core::Pose2D pose;
       try
       {
-        pose = locale_mapping::toPose2D(tf.lookupTransform(locale_frame, r.header.frame_id, r.header.stamp).transform);
+        const auto t = tf.lookupTransform(locale_frame, r.header.frame_id, r.header.stamp).transform;
+        // A camera's point lies in its optical frame: z along the optical axis.
+        pose = r.optical_frame ? locale_mapping::toOpticalPose2D(t) : locale_mapping::toPose2D(t);
       }
       catch (const tf2::TransformException&)
       {
@@ -128,8 +154,72 @@ int main(int argc, char** argv)
         sonar_model.insert(locale_mapping::rayReading(r, pose), &grid);
       ++c.used;
     };
+    // Vision: per image topic its camera (the CameraInfo beside it: <ns>/camera_info) and its optical
+    // axis in the base frame; the robot's speed and heading from the latest odometry, as the plugin.
+    struct Camera
+    {
+      std::unique_ptr<locale_mapping::CameraStream> stream;
+      std::optional<double> axis_yaw;
+    };
+    std::map<std::string, Camera> cameras;  // by image topic
+    std::map<std::string, sensor_msgs::CameraInfo::ConstPtr> infos;  // by namespace
+    std::optional<std::pair<double, double>> odometry;  // speed, heading
+    std::size_t images_refused = 0;
+    const auto ns_of = [](const std::string& topic) { return topic.substr(0, topic.find_last_of('/') + 1); };
     for (const rosbag::MessageInstance& m : all)
     {
+      if (const auto info = m.instantiate<sensor_msgs::CameraInfo>())
+      {
+        infos[ns_of(m.getTopic())] = info;
+        continue;
+      }
+      if (m.getTopic() == odom_topic)
+        if (const auto odom = m.instantiate<nav_msgs::Odometry>())
+        {
+          const auto& q = odom->pose.pose.orientation;
+          odometry = std::make_pair(odom->twist.twist.linear.x,
+                                    std::atan2(2.0 * (q.w * q.z + q.x * q.y), 1.0 - 2.0 * (q.y * q.y + q.z * q.z)));
+          continue;
+        }
+      if (const auto image = m.instantiate<sensor_msgs::Image>())
+      {
+        if (!camera_namespaces.count(ns_of(m.getTopic())))
+          continue;  // no camera_info beside it in the whole bag: not a camera the vision plugin reads
+        const auto info = infos.find(ns_of(m.getTopic()));
+        if (info == infos.end())
+        {
+          if (++images_refused <= 5)
+            std::cerr << "  skipped an image on " << m.getTopic() << ": no camera_info yet\n";
+          continue;
+        }
+        Camera& camera = cameras[m.getTopic()];
+        if (!camera.stream)
+          camera.stream = std::make_unique<locale_mapping::CameraStream>(forward_topics.count(m.getTopic()) > 0,
+                                                                         locale_vision::LmvOptions());
+        std::string problem = camera.stream->setInfo(*info->second);
+        if (!problem.empty())
+          problem = "its camera_info " + problem;
+        if (problem.empty() && !odometry)
+          problem = "no odometry on " + odom_topic + " yet";
+        if (problem.empty() && !camera.axis_yaw)
+          try
+          {
+            camera.axis_yaw = locale_mapping::toOpticalPose2D(
+                tf.lookupTransform(base_frame, image->header.frame_id, ros::Time(0)).transform).theta;
+          }
+          catch (const tf2::TransformException&)
+          {
+            problem = "no transform " + base_frame + " -> " + image->header.frame_id;
+          }
+        std::vector<locale_mapping::PendingReading> readings;
+        if (problem.empty())
+          readings = camera.stream->addImage(*image, *camera.axis_yaw, odometry->first, odometry->second, &problem);
+        if (!problem.empty() && ++images_refused <= 5)
+          std::cerr << "  skipped an image on " << m.getTopic() << ": " << problem << "\n";
+        for (const auto& r : readings)
+          place(r, "vision");
+        continue;
+      }
       if (const auto scan = m.instantiate<sensor_msgs::LaserScan>())
       {
         std::string problem;
@@ -145,6 +235,8 @@ int main(int argc, char** argv)
     }
     std::cout << bag_path << ": " << all.size() << " messages over " << (all.getEndTime() - all.getBeginTime()).toSec()
               << " s; " << bad_scans << " scans without finite angles skipped\n";
+    if (images_refused > 0)
+      std::cerr << "  " << images_refused << " images skipped\n";
     for (const auto& [topic, n] : odometry_used)
       std::cout << "  " << topic << ": " << n << " nav_msgs/Odometry messages as transforms (the bag's tf lacks "
                 << "their child frame)\n";

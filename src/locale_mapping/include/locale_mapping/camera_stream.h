@@ -1,0 +1,61 @@
+#pragma once
+/**
+ * @file camera_stream.h
+ * @brief One camera's images through motion vision: lateral-motion vision for a side-looking camera,
+ * forward-motion vision for a forward-looking one (locale_vision's EPIs). What the vision plugin runs per
+ * camera live, and bag_to_maps offline on a bag's images.
+ */
+#include <sensor_msgs/CameraInfo.h>
+#include <sensor_msgs/Image.h>
+
+#include <cstdint>
+#include <deque>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "locale_mapping/sensor_plugin.h"
+#include "locale_vision/epi.h"
+
+namespace locale_mapping
+{
+/// An image's pixels as grey levels (mono8 as is, rgb8 / bgr8 averaged); false for other encodings or
+/// a buffer shorter than its step says.
+bool toGrey(const sensor_msgs::Image& image, std::vector<uint8_t>* grey);
+
+class CameraStream
+{
+public:
+  CameraStream(bool forward, const locale_vision::LmvOptions& options);
+
+  /// A camera_info: "" when taken, else why not. A new width or focal length restarts the EPI.
+  std::string setInfo(const sensor_msgs::CameraInfo& info);
+
+  /// "" when addImage can take the image, else why not: no camera_info yet, another width, another
+  /// encoding than mono8, rgb8 or bgr8.
+  std::string check(const sensor_msgs::Image& image) const;
+
+  /**
+   * @brief An image into the EPI: the points it located, as readings in the image's (optical) frame,
+   * each stamped with the row it refers to (up to a window earlier: `delay`). `axis_yaw`: the optical
+   * axis' heading in the base frame; `speed` (m/s forward) and `heading` (rad) from odometry. Empty, with
+   * `problem` set, for an image `check` refuses.
+   */
+  std::vector<PendingReading> addImage(const sensor_msgs::Image& image, double axis_yaw, double speed,
+                                       double heading, std::string* problem);
+
+  bool forward() const { return forward_; }
+  const locale_vision::CameraModel* model() const;
+  /// The EPI rows and the last window's traces (for debug images); only with a model.
+  const std::vector<std::vector<float>>& rows() const;
+  const std::vector<locale_vision::Trace>& traces() const;
+
+private:
+  bool forward_;
+  locale_vision::LmvOptions options_;
+  std::unique_ptr<locale_vision::LateralMotionEpi> lmv_;  // side-looking
+  std::unique_ptr<locale_vision::ForwardMotionEpi> fmv_;  // forward-looking
+  std::deque<ros::Time> recent_stamps_;  // a located point refers back to the row it was last seen in
+};
+
+}  // namespace locale_mapping
