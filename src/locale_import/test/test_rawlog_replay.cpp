@@ -32,6 +32,9 @@ const std::vector<mrpt::poses::CPose2D> kPoses{ { 0.0, 0.0, 0.0 }, { 0.83, 0.41,
 const std::vector<std::vector<float>> kRanges{ { 1.05f, 2.13f, 1.57f }, { 0.93f, 1.71f, 1.29f },
                                                { 1.44f, 0.87f, 2.61f } };
 
+/// The drive's k-th time (s): one pose a second from 100 s.
+double timeOf(std::size_t k) { return 100.0 + static_cast<double>(k); }
+
 mrpt::obs::CObservation2DRangeScan::Ptr scanAt(std::size_t k)
 {
   auto scan = mrpt::obs::CObservation2DRangeScan::Create();
@@ -45,7 +48,7 @@ mrpt::obs::CObservation2DRangeScan::Ptr scanAt(std::size_t k)
     scan->setScanRange(i, kRanges[k][i]);
     scan->setScanRangeValidity(i, true);
   }
-  scan->timestamp = mrpt::Clock::fromDouble(100.0 + static_cast<double>(k));
+  scan->timestamp = mrpt::Clock::fromDouble(timeOf(k));
   return scan;
 }
 
@@ -63,7 +66,7 @@ void writeObservationsOnly(const std::string& path)
   {
     auto odo = mrpt::obs::CObservationOdometry::Create();
     odo->odometry = kPoses[k];
-    odo->timestamp = mrpt::Clock::fromDouble(100.0 + static_cast<double>(k));
+    odo->timestamp = mrpt::Clock::fromDouble(timeOf(k));
     out << *odo << *scanAt(k);
   }
 }
@@ -95,7 +98,7 @@ HimmGrid carmenMap(const Pose2D& frame)
   for (std::size_t k = 0; k < kPoses.size(); ++k)
   {
     const auto& p = kPoses[k];
-    const double t = 100.0 + static_cast<double>(k);
+    const double t = timeOf(k);
     text << "ODOM " << p.x() << " " << p.y() << " " << p.phi() << " 0 0 0 " << t << " host " << t << "\n";
     text << "RAWLASER1 0 " << -M_PI / 2 << " " << M_PI << " " << M_PI / 2 << " 8 0.01 0 3";
     for (float r : kRanges[k])
@@ -157,7 +160,7 @@ TEST(RawlogReplay, ACorrectedTrajectoryReplacesTheOdometry)
     for (std::size_t k = 0; k < kPoses.size(); ++k)
     {
       auto odo = mrpt::obs::CObservationOdometry::Create();
-      odo->timestamp = mrpt::Clock::fromDouble(100.0 + static_cast<double>(k));
+      odo->timestamp = mrpt::Clock::fromDouble(timeOf(k));
       out << *odo << *scanAt(k);
     }
   }
@@ -167,7 +170,7 @@ TEST(RawlogReplay, ACorrectedTrajectoryReplacesTheOdometry)
   for (std::size_t k = 0; k < kPoses.size(); ++k)
   {
     const auto& p = kPoses[k];
-    const double t = 100.0 + static_cast<double>(k);
+    const double t = timeOf(k);
     if (k == 1)
       text << t << " " << p.x() << " " << p.y() << " 0 0 0 " << std::sin(p.phi() / 2) << " " << std::cos(p.phi() / 2)
            << "\n";
