@@ -86,7 +86,7 @@ int main(int argc, char** argv)
     {
       mrpt::io::CFileGZOutputStream file(rawlog_path + ".tmp");
       auto rawlog = mrpt::serialization::archiveFrom(file);
-      while (!follower.done() && sim.time() < 300.0)
+      while (!follower.done())  // the follower ends a run at its max_duration
       {
         sim.run(1.0 / rate, nullptr, &follower);
         const double t = sim.time();
