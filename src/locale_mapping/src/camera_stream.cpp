@@ -6,6 +6,18 @@
 
 namespace locale_mapping
 {
+std::string cameraNamespace(const std::string& image_topic)
+{
+  return image_topic.substr(0, image_topic.find_last_of('/') + 1);
+}
+
+OdometryMotion motionOf(const nav_msgs::Odometry& odometry)
+{
+  const auto& q = odometry.pose.pose.orientation;
+  return { odometry.twist.twist.linear.x,
+           std::atan2(2.0 * (q.w * q.z + q.x * q.y), 1.0 - 2.0 * (q.y * q.y + q.z * q.z)) };
+}
+
 bool toGrey(const sensor_msgs::Image& image, std::vector<uint8_t>* grey)
 {
   const size_t w = image.width, h = image.height;

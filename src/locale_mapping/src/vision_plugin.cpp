@@ -7,10 +7,8 @@
 #include <sensor_msgs/Image.h>
 #include <tf2/exceptions.h>
 
-#include <cmath>
-#include <deque>
-#include <limits>
 #include <memory>
+#include <optional>
 #include <stdexcept>
 
 #include "locale_mapping/camera_stream.h"
@@ -65,8 +63,7 @@ protected:
     {
       auto camera = std::make_shared<Camera>(is_forward, options_);
       camera->topic = topic;
-      // image_transport's layout: <ns>/image_raw beside <ns>/camera_info.
-      const std::string ns = topic.substr(0, topic.find_last_of('/') + 1);
+      const std::string ns = cameraNamespace(topic);
       camera->info_topic = ns + "camera_info";
       const std::string label = ns.empty() ? std::to_string(cameras_.size()) : ns.substr(0, ns.size() - 1);
       const std::string short_name = label.substr(label.find_last_of('/') + 1);
@@ -106,10 +103,7 @@ private:
 
   void onOdometry(const nav_msgs::Odometry::ConstPtr& msg)
   {
-    speed_ = msg->twist.twist.linear.x;
-    const auto& q = msg->pose.pose.orientation;
-    heading_ = std::atan2(2.0 * (q.w * q.z + q.x * q.y), 1.0 - 2.0 * (q.y * q.y + q.z * q.z));
-    have_odometry_ = true;
+    odometry_ = motionOf(*msg);
   }
 
   void onInfo(Camera& camera, const sensor_msgs::CameraInfo::ConstPtr& info)
@@ -126,12 +120,12 @@ private:
     const std::string bad = camera.stream.check(*image);
     if (!bad.empty())
       return rejectBadInput(camera.topic + ": " + bad);
-    if (!have_odometry_)
+    if (!odometry_)
       return rejectBadInput("no odometry yet: LMV needs the robot's speed");
     if (!camera.axis_known && !lookUpAxis(camera, image->header.frame_id))
       return;
     std::string problem;
-    const auto readings = camera.stream.addImage(*image, camera.axis_yaw, speed_, heading_, &problem);
+    const auto readings = camera.stream.addImage(*image, camera.axis_yaw, odometry_->speed, odometry_->heading, &problem);
     if (!problem.empty())
       return rejectBadInput(camera.topic + ": " + problem);
     for (const auto& r : readings)
@@ -206,8 +200,7 @@ private:
   bool debug_images_ = true;
   ros::Subscriber odom_sub_;
   std::vector<std::shared_ptr<Camera>> cameras_;
-  double speed_ = 0.0, heading_ = 0.0;
-  bool have_odometry_ = false;
+  std::optional<OdometryMotion> odometry_;  // the latest
 };
 }  // namespace locale_mapping
 

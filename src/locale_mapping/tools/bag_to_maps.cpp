@@ -15,7 +15,6 @@
 #include <tf2/exceptions.h>
 #include <tf2_msgs/TFMessage.h>
 
-#include <cmath>
 #include <cstdlib>
 #include <iostream>
 #include <map>
@@ -98,7 +97,7 @@ int main(int argc, char** argv)
     std::set<std::string> camera_namespaces;  // <ns>/ of every CameraInfo topic
     for (const rosbag::MessageInstance& m : all)
       if (m.getDataType() == "sensor_msgs/CameraInfo")
-        camera_namespaces.insert(m.getTopic().substr(0, m.getTopic().find_last_of('/') + 1));
+        camera_namespaces.insert(locale_mapping::cameraNamespace(m.getTopic()));
       else if (const auto odom = m.instantiate<nav_msgs::Odometry>())
       {
         if (odom->header.frame_id.empty() || odom->child_frame_id.empty())
@@ -163,29 +162,26 @@ int main(int argc, char** argv)
     };
     std::map<std::string, Camera> cameras;  // by image topic
     std::map<std::string, sensor_msgs::CameraInfo::ConstPtr> infos;  // by namespace
-    std::optional<std::pair<double, double>> odometry;  // speed, heading
+    std::optional<locale_mapping::OdometryMotion> odometry;
     std::size_t images_refused = 0;
-    const auto ns_of = [](const std::string& topic) { return topic.substr(0, topic.find_last_of('/') + 1); };
     for (const rosbag::MessageInstance& m : all)
     {
       if (const auto info = m.instantiate<sensor_msgs::CameraInfo>())
       {
-        infos[ns_of(m.getTopic())] = info;
+        infos[locale_mapping::cameraNamespace(m.getTopic())] = info;
         continue;
       }
       if (m.getTopic() == odom_topic)
         if (const auto odom = m.instantiate<nav_msgs::Odometry>())
         {
-          const auto& q = odom->pose.pose.orientation;
-          odometry = std::make_pair(odom->twist.twist.linear.x,
-                                    std::atan2(2.0 * (q.w * q.z + q.x * q.y), 1.0 - 2.0 * (q.y * q.y + q.z * q.z)));
+          odometry = locale_mapping::motionOf(*odom);
           continue;
         }
       if (const auto image = m.instantiate<sensor_msgs::Image>())
       {
-        if (!camera_namespaces.count(ns_of(m.getTopic())))
+        if (!camera_namespaces.count(locale_mapping::cameraNamespace(m.getTopic())))
           continue;  // no camera_info beside it in the whole bag: not a camera the vision plugin reads
-        const auto info = infos.find(ns_of(m.getTopic()));
+        const auto info = infos.find(locale_mapping::cameraNamespace(m.getTopic()));
         if (info == infos.end())
         {
           if (++images_refused <= 5)
@@ -213,7 +209,7 @@ int main(int argc, char** argv)
           }
         std::vector<locale_mapping::PendingReading> readings;
         if (problem.empty())
-          readings = camera.stream->addImage(*image, *camera.axis_yaw, odometry->first, odometry->second, &problem);
+          readings = camera.stream->addImage(*image, *camera.axis_yaw, odometry->speed, odometry->heading, &problem);
         if (!problem.empty() && ++images_refused <= 5)
           std::cerr << "  skipped an image on " << m.getTopic() << ": " << problem << "\n";
         for (const auto& r : readings)

@@ -5,6 +5,7 @@
  * forward-motion vision for a forward-looking one (locale_vision's EPIs). What the vision plugin runs per
  * camera live, and bag_to_maps offline on a bag's images.
  */
+#include <nav_msgs/Odometry.h>
 #include <sensor_msgs/CameraInfo.h>
 #include <sensor_msgs/Image.h>
 
@@ -19,6 +20,18 @@
 
 namespace locale_mapping
 {
+/// The namespace of an image topic, `<ns>/` of `<ns>/image_raw`: its camera_info is `<ns>/camera_info`
+/// (image_transport's layout).
+std::string cameraNamespace(const std::string& image_topic);
+
+/// What motion vision takes from odometry: the robot's forward speed (m/s) and heading (rad).
+struct OdometryMotion
+{
+  double speed = 0.0;
+  double heading = 0.0;
+};
+OdometryMotion motionOf(const nav_msgs::Odometry& odometry);
+
 /// An image's pixels as grey levels (mono8 as is, rgb8 / bgr8 averaged); false for other encodings or
 /// a buffer shorter than its step says.
 bool toGrey(const sensor_msgs::Image& image, std::vector<uint8_t>* grey);
