@@ -89,12 +89,14 @@ bench-delivery: locales
 # building NAME.png, NAME_furnitures.png, NAME_gt_segmentation.png); both variants of each become a world,
 # every explorable locale is mapped FLOORPLAN_RUNS times and the lab classifies each building. Writes
 # out/floorplans/ (floorplans.md, floorplans.json, per building its world, dataset and report) and the
-# table into out/report.md.
+# table into out/report.md. A run stopped part way goes on where it stopped (finished buildings are kept);
+# FLOORPLAN_FRESH=1 builds them all again.
 FLOORPLAN_RUNS ?= 10
 floorplans: build
 	@if [ -z "$(FLOORPLANS)" ]; then echo "floorplans: give the folder, FLOORPLANS=dir"; exit 2; fi
 	@$(IN_WS) /usr/bin/python3 $(CURDIR)/scripts/run_floorplans.py $(FLOORPLANS) $(OUT)/floorplans \
-	  --runs $(FLOORPLAN_RUNS) --jobs $(JOBS) --seed $(SEED) --bootstrap $(BOOTSTRAP) --report $(OUT)/report.md
+	  --runs $(FLOORPLAN_RUNS) --jobs $(JOBS) --seed $(SEED) --bootstrap $(BOOTSTRAP) --report $(OUT)/report.md \
+	  $(if $(FLOORPLAN_FRESH),--fresh)
 
 clean:
 	rm -rf $(WS)/build $(WS)/devel $(OUT)

@@ -8,9 +8,13 @@ mapped RUNS times; the lab classifies each building's rooms and doors. Writes OU
 building and overall, the E632 error of rooms and doors for the thesis's pipelines and the best one.
 
 usage: run_floorplans.py FOLDER OUT [--runs 10] [--jobs 2] [--seed 1] [--bootstrap 200] [--plans a,b]
-                         [--report REPORT.md]
+                         [--report REPORT.md] [--fresh]
 With --report, the table also goes into that report (the lab's out/report.md), as a section of its own
 that a later run replaces.
+
+The whole collection takes hours, so a run can be stopped and started again: a building whose row was
+written (OUT/<plan>_<variant>/row.json) with the same runs, seed and bootstrap, from plan images that have
+not changed since, is taken as it is; one that failed or was cut off is built again. --fresh builds all.
 """
 
 import argparse
@@ -44,11 +48,50 @@ def plans_in(folder, wanted):
     return [n for n in names if not wanted or n in wanted]
 
 
+def write_atomically(path, text):
+    with open(path + ".tmp", "w") as f:
+        f.write(text)
+    os.replace(path + ".tmp", path)
+
+
+def inputs_of(folder, name, variant, args):
+    """What a building's row depends on: the options and the plan images (size, modification time)."""
+    images = [name + (".png" if variant == "empty" else "_furnitures.png"), name + "_gt_segmentation.png"]
+    stat = lambda f: [os.path.getsize(f), int(os.path.getmtime(f))] if os.path.isfile(f) else None
+    return {"runs": args.runs, "seed": args.seed, "bootstrap": args.bootstrap,
+            "images": {i: stat(os.path.join(folder, i)) for i in images}}
+
+
+def finished_row(here, inputs):
+    """The row an earlier run wrote for these inputs, or None (none, another run's, unreadable)."""
+    try:
+        with open(os.path.join(here, "row.json")) as f:
+            saved = json.load(f)
+    except (OSError, ValueError):
+        return None
+    return saved.get("row") if saved.get("inputs") == inputs and "error" not in saved.get("row", {"error": 1}) else None
+
+
 def building(folder, out, name, variant, args):
-    """One building: world, dataset, lab. Returns its row (errors as text)."""
+    """One building: world, dataset, lab. Returns its row (errors as text) and keeps it in row.json."""
     here = os.path.join(out, "%s_%s" % (name, variant))
     os.makedirs(here, exist_ok=True)
+    inputs = inputs_of(folder, name, variant, args)
+    if not args.fresh:
+        row = finished_row(here, inputs)
+        if row:
+            return dict(row, resumed=True)
+    started = time.time()
+    row = measure_building(folder, here, name, variant, args)
+    row["elapsed_s"] = round(time.time() - started)
+    write_atomically(os.path.join(here, "row.json"), json.dumps({"inputs": inputs, "row": row}, indent=1))
+    return row
+
+
+def measure_building(folder, here, name, variant, args):
     log = os.path.join(here, "log.txt")
+    if os.path.exists(log):
+        os.replace(log, log + ".previous")  # the log of this run alone; the last one kept beside it
     plan = os.path.join(folder, name + (".png" if variant == "empty" else "_furnitures.png"))
     row = {"building": name, "variant": variant}
     if not os.path.isfile(plan):
@@ -123,6 +166,7 @@ def main(argv):
     p.add_argument("--bootstrap", type=int, default=200)
     p.add_argument("--plans", default="", help="comma-separated plan names (default: all)")
     p.add_argument("--report", default="", help="a report to put the table into (its own section)")
+    p.add_argument("--fresh", action="store_true", help="build every building again, none taken from an earlier run")
     args = p.parse_args(argv)
     if not os.path.isdir(args.folder):
         print("run_floorplans: no folder %s" % args.folder, file=sys.stderr)
@@ -136,19 +180,19 @@ def main(argv):
     for name in plans:
         for variant in ("empty", "furnished"):
             row = building(args.folder, args.out, name, variant, args)
+            resumed = row.pop("resumed", False)
             rows.append(row)
-            print("run_floorplans: %s %s: %s (%.0f s so far)" % (name, variant, row.get("error") or "rooms %s, doors %s" % (
-                row.get("room", {}).get("best_e632"), row.get("door", {}).get("best_e632")), time.time() - started),
+            print("run_floorplans: %s %s: %s (%s; %.0f s so far)" % (name, variant, row.get("error") or "rooms %s, doors %s" % (
+                row.get("room", {}).get("best_e632"), row.get("door", {}).get("best_e632")),
+                "from the earlier run" if resumed else "%d s" % row["elapsed_s"], time.time() - started),
                 file=sys.stderr, flush=True)
     overall = {t: {pl: spread([r[t][pl if pl != "best" else "best_e632"] for r in rows if t in r])
                    for pl in PIPELINES + ("best",)} for t in ("room", "door")}
     summary = {"runs": args.runs, "seed": args.seed, "bootstrap": args.bootstrap, "buildings": rows,
-               "overall": overall, "elapsed_s": round(time.time() - started)}
-    for path, text in ((os.path.join(args.out, "floorplans.json"), json.dumps(summary, indent=1)),
-                       (os.path.join(args.out, "floorplans.md"), markdown(rows, overall, args))):
-        with open(path + ".tmp", "w") as f:
-            f.write(text)
-        os.replace(path + ".tmp", path)
+               "overall": overall, "elapsed_s": round(time.time() - started),
+               "building_s": sum(r.get("elapsed_s", 0) for r in rows)}
+    write_atomically(os.path.join(args.out, "floorplans.json"), json.dumps(summary, indent=1))
+    write_atomically(os.path.join(args.out, "floorplans.md"), markdown(rows, overall, args))
     if args.report:
         into_report(args.report, markdown(rows, overall, args))
     print(markdown(rows, overall, args))
@@ -162,9 +206,7 @@ def into_report(path, table):
     if begin in text and end in text:
         text = text[:text.index(begin)] + text[text.index(end) + len(end):].lstrip("\n")
     text = text.rstrip("\n") + "\n\n" + begin + "\n" + table.replace("# The floor-plan", "## The floor-plan") + end + "\n"
-    with open(path + ".tmp", "w") as f:
-        f.write(text)
-    os.replace(path + ".tmp", path)
+    write_atomically(path, text)
 
 
 if __name__ == "__main__":
