@@ -7,9 +7,9 @@ import unittest
 
 sys.path.insert(0, os.path.join(os.path.dirname(os.path.realpath(__file__)), "..", "src"))
 
-from locale_delivery.geometry import compose, inverse  # noqa: E402
+from locale_delivery.geometry import compose, inverse, local_point  # noqa: E402
 from locale_delivery.room import (  # noqa: E402
-    fit_residual, frame_correction, loop_points, place_by_jambs, rejoin_point, route_corners, within_route)
+    WallFix, fit_residual, frame_correction, loop_points, place_by_jambs, rejoin_point, route_corners, within_route)
 
 ENTRY = (0.0, 0.75)
 YAWS = [2 * math.pi * k / 24 for k in range(24)]  # the ring, counter-clockwise from ahead
@@ -176,6 +176,109 @@ class RejoinPointTest(unittest.TestCase):
 
     def test_none_when_the_route_is_out_of_reach(self):
         self.assertIsNone(rejoin_point((-2.0, 2.0), self.ROUTE, 1, 0.6))
+
+
+
+class WallFixTest(unittest.TestCase):
+    """A leg along the door's wall with the door frame believed off the true one (odometry's drift)."""
+    TRUE = (25.35, 2.4, 0.03)  # the door frame in odometry
+
+    def drive(self, fix, believed, y=1.6, xs=None, heading=0.0, echo=None):
+        """Drives the leg at y (true door frame) over xs, feeding the wall's echoes; returns the last pose."""
+        pose = None
+        for x in xs or [-4.0 + 0.05 * i for i in range(120)]:
+            p = compose(self.TRUE, (x, y, heading))
+            pose = p
+            bearing = -math.pi / 2 if abs(heading) < 1 else math.pi / 2  # the sonar towards the door's wall
+            self.assertIn(bearing, fix.wall_bearings(believed, pose))
+            distance = echo(x, y) if echo else y
+            fix.add(believed, pose, bearing, distance)
+        return pose
+
+    def test_a_frame_off_and_turned_is_put_back_on_the_wall_where_the_robot_is(self):
+        believed = compose(self.TRUE, (0.2, 0.15, math.radians(1.5)))
+        fix = WallFix()
+        pose = self.drive(fix, believed)
+        corrected = compose(believed, fix.correction(believed, pose))
+        here_true, here_before, here_after = (local_point(f, pose[0], pose[1]) for f in (self.TRUE, believed, corrected))
+        self.assertAlmostEqual(here_after[1], here_true[1], delta=0.005)   # across the wall: fixed
+        self.assertAlmostEqual(corrected[2], self.TRUE[2], delta=math.radians(0.1))
+        self.assertAlmostEqual(here_after[0], here_before[0], delta=0.01)  # along it: nothing to tell
+
+    def test_noisy_echoes_a_doorway_and_long_echoes_still_give_the_wall(self):
+        random = __import__("random").Random(3)
+        believed = compose(self.TRUE, (0.0, -0.12, math.radians(-1.0)))
+
+        def echo(x, y):
+            if abs(x) < 0.45:
+                return y + 2.4  # through the doorway: the corridor's far wall
+            if random.random() < 0.1:
+                return y + 1.0 + random.random()  # multipath
+            return y + random.gauss(0.0, 0.01)
+
+        fix = WallFix()
+        pose = self.drive(fix, believed, xs=[-2.0 + 0.05 * i for i in range(100)], echo=echo)
+        corrected = compose(believed, fix.correction(believed, pose))
+        self.assertAlmostEqual(local_point(corrected, *pose[:2])[1], local_point(self.TRUE, *pose[:2])[1], delta=0.02)
+
+    def test_noise_alone_does_not_turn_the_frame(self):
+        random = __import__("random").Random(5)
+        believed = compose(self.TRUE, (0.0, 0.1, 0.0))  # off across the wall, not turned
+        turns = []
+        for trial in range(20):
+            fix = WallFix()
+            pose = self.drive(fix, believed, xs=[1.0 + 0.06 * i for i in range(40)],
+                              echo=lambda x, y: y + random.gauss(0.0, 0.01))
+            correction = fix.correction(believed, pose)
+            self.assertAlmostEqual(local_point(compose(believed, correction), *pose[:2])[1], 1.6, delta=0.02)
+            turns.append(correction[2] != 0.0)
+        self.assertLessEqual(sum(turns), 2)  # about 5 % of stretches: twice the slope's standard error
+
+    def test_the_other_way_the_wall_is_on_the_left(self):
+        believed = compose(self.TRUE, (0.0, 0.1, 0.0))
+        fix = WallFix()
+        pose = self.drive(fix, believed, xs=[4.0 - 0.05 * i for i in range(60)], heading=math.pi)
+        corrected = compose(believed, fix.correction(believed, pose))
+        self.assertAlmostEqual(local_point(corrected, *pose[:2])[1], 1.6, delta=0.005)
+
+    def test_a_side_wall_turns_the_frame_back_about_the_robot(self):
+        believed = compose(self.TRUE, (0.3, -0.2, math.radians(1.5)))
+        for square in (True, False):
+            fix = WallFix(square=square)
+            pose = None
+            for i in range(50):  # up the room's east side, its wall 0.75 m to the right
+                pose = compose(self.TRUE, (6.7, 3.4 + 0.06 * i, math.pi / 2))
+                if square:
+                    self.assertEqual(sorted(fix.wall_bearings(believed, pose)), [-math.pi / 2, math.pi / 2])
+                else:
+                    self.assertEqual(fix.wall_bearings(believed, pose), [])
+                fix.add(believed, pose, -math.pi / 2, 0.75)
+                fix.add(believed, pose, math.pi / 2, math.inf)  # nothing heard on the left
+            correction = fix.correction(believed, pose)
+            if not square:
+                self.assertIsNone(correction)
+                continue
+            corrected = compose(believed, correction)
+            self.assertAlmostEqual(corrected[2], self.TRUE[2], delta=math.radians(0.1))
+            for a, b in zip(local_point(corrected, *pose[:2]), local_point(believed, *pose[:2])):
+                self.assertAlmostEqual(a, b, delta=0.001)  # turned about the robot: a side wall's place is unknown
+
+    def test_no_wall_no_correction(self):
+        believed = compose(self.TRUE, (0.0, 0.1, 0.0))
+        # Something ragged by the wall (chairs): echoes 0.0 and 0.25 m off it in turn.
+        fix = WallFix()
+        pose = self.drive(fix, believed, echo=lambda x, y: y - (0.25 if int(x / 0.3) % 2 else 0.0))
+        self.assertIsNone(fix.correction(believed, pose))
+        # Too short a stretch.
+        fix = WallFix()
+        pose = self.drive(fix, believed, xs=[2.0 + 0.05 * i for i in range(20)])
+        self.assertIsNone(fix.correction(believed, pose))
+        # Across the wall's direction: nothing heard counts, and a turn starts a new stretch.
+        fix = WallFix()
+        pose = self.drive(fix, believed)
+        self.assertEqual(fix.wall_bearings(believed, compose(pose, (0.0, 0.0, math.pi / 4))), [])
+        fix.add(believed, compose(pose, (0.0, 0.0, math.pi / 2)), None, 1.6)
+        self.assertIsNone(fix.correction(believed, pose))
 
 
 if __name__ == "__main__":

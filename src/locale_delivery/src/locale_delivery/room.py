@@ -3,7 +3,7 @@ from the route a training run drove through it."""
 
 import math
 
-from locale_delivery.geometry import local_point, point_in, segment_distance
+from locale_delivery.geometry import local_point, point_in, segment_distance, wrap
 
 
 def loop_points(ranges, yaws, margin=1.0, max_reach=9.0, entry_depth=0.75):
@@ -145,3 +145,128 @@ def rejoin_point(here, route, start, tolerance, step=0.25):
         if math.hypot(p[0] - here[0], p[1] - here[1]) > 0.1 and within_route(here, p, route, tolerance):
             return p
     return None
+
+
+class WallFix:
+    """Keeps a room's door frame on the room's walls while its legs run along them. Rooms are built square
+    to their doors: the door's own wall is the door frame's x axis (y = 0), and the other walls (and the
+    edges of furniture standing square to them) run along x or y. On a leg along either axis the sonars
+    square to it, left and right, hear such a wall as a straight line of echoes; the echoes of the last
+    `window` metres, fitted with a line, say how turned the frame is where the robot drives, and the door's
+    wall also how far off across it: odometry's drift, which over EB 340's 9.5 m leg (1.6 degrees) brought
+    the robot 0.27 m towards a bench the route passes 0.55 m off, 0.34 m across the door's wall by the end
+    of its loop, and a room loop's turns add a degree each (the wheel base is known to 1 %). A stretch
+    whose fit is not straight within `max_residual` (with the echoes farther than 0.1 m from a first fit
+    left out: a gap between benches, a long multipath echo), shorter than `min_span`, or turned more than
+    `max_yaw`, is no wall; only echoes within `max_offset` of where the frame has the door's wall count for
+    it (the doorway, furniture by the wall). A turn is taken only when it stands out of the echoes' noise
+    (twice the slope's standard error: 1 cm of noise over 2 m would turn the frame to and fro by half a
+    degree). Echoes are kept in odometry, so a corrected frame refits them unchanged; a turn off the axis
+    starts new stretches. square=False: the door's wall only."""
+
+    def __init__(self, window=3.0, min_span=1.5, min_points=12, max_offset=0.5, max_residual=0.04,
+                 max_yaw=math.radians(4.0), max_heading=math.radians(8.0), reach=2.5, half_door=0.45, square=True):
+        self.window, self.min_span, self.min_points = window, min_span, min_points
+        self.max_offset, self.max_residual, self.max_yaw = max_offset, max_residual, max_yaw
+        self.max_heading, self.reach, self.half_door, self.square = max_heading, reach, half_door, square
+        self.stretches = {}  # normal (the wall's side: 0 +x, 1 +y, 2 -x, 3 -y of the frame) -> echoes in odometry
+        self.axis = None     # the frame's axis the robot heads along on these stretches: 0 x, 1 y
+
+    def wall_bearings(self, frame, pose):
+        """The bearings (rad, counter-clockwise from ahead) square to the robot's heading, left and right,
+        when it heads along one of the frame's axes within max_heading (only towards the door's wall
+        without `square`); [] otherwise."""
+        off = wrap(pose[2] - frame[2])
+        quarter = round(off / (math.pi / 2))
+        if abs(wrap(off - quarter * math.pi / 2)) >= self.max_heading:
+            return []
+        bearings = [math.pi / 2, -math.pi / 2]
+        return [b for b in bearings if self.square or self._normal(quarter, b) == 3]
+
+    @staticmethod
+    def _normal(quarter, bearing):
+        """The frame's direction (0 +x, 1 +y, 2 -x, 3 -y) of the sonar at `bearing` when heading `quarter`."""
+        return (quarter + (1 if bearing > 0 else -1)) % 4
+
+    def add(self, frame, pose, bearing, distance):
+        """The echo `distance` (from the robot's centre) of the sonar at `bearing` (one of wall_bearings;
+        None: the robot is off the axes, the stretches end), the robot at `pose` (odometry), the door
+        frame `frame`. The beam (30 degrees wide) hears a wall within 15 degrees of square to it at the
+        foot of the perpendicular."""
+        if bearing is None or bearing not in self.wall_bearings(frame, pose):
+            self.stretches, self.axis = {}, None
+            return
+        quarter = round(wrap(pose[2] - frame[2]) / (math.pi / 2))
+        if quarter % 2 != self.axis:
+            self.stretches, self.axis = {}, quarter % 2
+        if not (math.isfinite(distance) and 0 < distance <= self.reach):
+            return
+        normal = self._normal(quarter, bearing)
+        x, y = local_point(frame, pose[0], pose[1])
+        dx, dy = ((1, 0), (0, 1), (-1, 0), (0, -1))[normal]
+        wx, wy = x + distance * dx, y + distance * dy
+        if normal == 3:
+            # Beside the doorway the beam's near edge reaches a jamb's corner or through the gap.
+            if abs(x) < self.half_door + distance * math.tan(math.radians(15)) + 0.1:
+                return
+            if abs(wy) > self.max_offset:
+                return
+        points = self.stretches.setdefault(normal, [])
+        points.append(point_in(frame, wx, wy))
+        latest = points[-1]
+        points[:] = [p for p in points if math.dist(p, latest) <= self.window]
+
+    def _fit(self, frame, normal, pose):
+        """The line fitted to one stretch, along the axis, as (offset across it where the robot is, slope),
+        or None when it is no wall."""
+        points = self.stretches.get(normal, [])
+        if len(points) < self.min_points:
+            return None
+        along = normal % 2 == 1  # a wall at +-y runs along x
+        xr, yr = local_point(frame, pose[0], pose[1])
+        local = [local_point(frame, *p) for p in points]
+        if normal == 3:
+            local = [p for p in local if abs(p[1]) <= self.max_offset]
+        # (u along the wall from the robot, v across it), turned so that the wall runs along u.
+        uv = [(p[0] - xr, p[1]) if along else (p[1] - yr, -p[0]) for p in local]
+        for attempt in range(2):  # fit, leave out what lies off it, fit again
+            if len(uv) < self.min_points or max(u for u, _ in uv) - min(u for u, _ in uv) < self.min_span:
+                return None
+            n = len(uv)
+            mu, mv = sum(u for u, _ in uv) / n, sum(v for _, v in uv) / n
+            suu = sum((u - mu) ** 2 for u, _ in uv)
+            slope = sum((u - mu) * (v - mv) for u, v in uv) / suu
+            at_robot = mv - slope * mu
+            line = [(u, v) for u, v in uv if abs(v - at_robot - slope * u) <= 0.1]
+            if len(line) == len(uv) or attempt:
+                break
+            uv = line
+        residual = math.sqrt(sum((v - at_robot - slope * u) ** 2 for u, v in uv) / n)
+        if residual > self.max_residual or abs(math.atan(slope)) > self.max_yaw:
+            return None
+        if normal == 3 and abs(at_robot) > self.max_offset:
+            return None
+        if abs(slope) < 2.0 * residual / math.sqrt(suu * (n - 2) / n):
+            slope = 0.0
+        return at_robot, slope
+
+    def correction(self, frame, pose):
+        """The rigid motion T (the corrected frame is compose(frame, T)) that turns the frame, about the
+        robot, to run along the walls of the stretches (the door's wall first, the nearer wall else), and
+        moves it onto the door's wall where the robot is when that is one of them; None while no stretch
+        makes a wall."""
+        fits = {k: self._fit(frame, k, pose) for k in self.stretches}
+        fits = {k: f for k, f in fits.items() if f is not None}
+        if not fits:
+            return None
+        xr, yr = local_point(frame, pose[0], pose[1])
+        if 3 in fits:
+            at_robot, slope = fits[3]
+        else:
+            at_robot, slope = None, min(fits.items(), key=lambda kf: abs(kf[1][0] - (yr if kf[0] % 2 else -xr)))[1][1]
+        yaw = math.atan(slope)
+        c, s = math.cos(yaw), math.sin(yaw)
+        # In the corrected frame the robot stands at the same x and, on the door's wall, as far from it as
+        # the fitted line says, (xr, (yr - at_robot) cos yaw); T takes that place to where the frame has it.
+        depth = yr if at_robot is None else (yr - at_robot) * c
+        return xr - (c * xr - s * depth), yr - (s * xr + c * depth), yaw
