@@ -36,6 +36,13 @@ def local_point(frame, x, y):
     return p[0], p[1]
 
 
+def turned_about(frame, x, y, angle):
+    """`frame` turned by `angle` about the parent's point (x, y)."""
+    c, s = math.cos(angle), math.sin(angle)
+    dx, dy = frame[0] - x, frame[1] - y
+    return (x + c * dx - s * dy, y + s * dx + c * dy, wrap(frame[2] + angle))
+
+
 def inside_polygon(polygon, x, y):
     """Whether (x, y) lies inside the polygon [(x, y), ...] (even-odd rule)."""
     result = False
