@@ -263,6 +263,27 @@ class WallFixTest(unittest.TestCase):
             for a, b in zip(local_point(corrected, *pose[:2]), local_point(believed, *pose[:2])):
                 self.assertAlmostEqual(a, b, delta=0.001)  # turned about the robot: a side wall's place is unknown
 
+    def test_a_wall_heard_again_puts_the_robot_back_where_it_was_across_it(self):
+        fix = WallFix()
+        up = [(6.7, 3.4 + 0.06 * i, math.pi / 2) for i in range(40)]    # up the east side, its wall at x 7.45
+        down = [(6.7, 5.8 - 0.06 * i, -math.pi / 2) for i in range(40)]  # and down again, later
+        believed = self.TRUE
+        for x, y, heading in up:
+            pose = compose(self.TRUE, (x, y, heading))
+            fix.add(believed, pose, -math.pi / 2, 7.45 - x)
+        self.assertIsNotNone(fix.correction(believed, pose))
+        self.assertEqual(fix.walls.get(0), None)  # remembered when the stretch ends
+        fix.add(believed, compose(pose, (0.0, 0.0, math.pi / 4)), None, math.inf)  # it turns off the axis
+        self.assertAlmostEqual(fix.walls[0][0], -7.45, delta=0.01)
+        # Odometry has since drifted 0.3 m towards the wall (the frame believed 0.3 m off along x).
+        believed = compose(self.TRUE, (-0.3, 0.0, 0.0))
+        for x, y, heading in down:
+            pose = compose(self.TRUE, (x, y, heading))
+            fix.add(believed, pose, math.pi / 2, 7.45 - x)
+        corrected = compose(believed, fix.correction(believed, pose))
+        self.assertAlmostEqual(local_point(corrected, *pose[:2])[0], 6.7, delta=0.01)
+        self.assertAlmostEqual(local_point(believed, *pose[:2])[0], 7.0, delta=0.01)
+
     def test_no_wall_no_correction(self):
         believed = compose(self.TRUE, (0.0, 0.1, 0.0))
         # Something ragged by the wall (chairs): echoes 0.0 and 0.25 m off it in turn.

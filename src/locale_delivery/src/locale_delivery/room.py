@@ -162,15 +162,23 @@ class WallFix:
     it (the doorway, furniture by the wall). A turn is taken only when it stands out of the echoes' noise
     (twice the slope's standard error: 1 cm of noise over 2 m would turn the frame to and fro by half a
     degree). Echoes are kept in odometry, so a corrected frame refits them unchanged; a turn off the axis
-    starts new stretches. square=False: the door's wall only."""
+    starts new stretches. A wall heard on a stretch is remembered where the frame had it when the stretch
+    ended; heard again on a later stretch (within `max_shift` of there) it fixes the robot's place across
+    it as well, as the door's wall does: the loop's way back down EB 340's east side, 20 m of driving
+    after its way up, ran 0.35 m off onto the wall. square=False: the door's wall only."""
 
     def __init__(self, window=3.0, min_span=1.5, min_points=12, max_offset=0.5, max_residual=0.04,
-                 max_yaw=math.radians(4.0), max_heading=math.radians(8.0), reach=2.5, half_door=0.45, square=True):
+                 max_yaw=math.radians(4.0), max_heading=math.radians(8.0), reach=2.5, half_door=0.45, square=True,
+                 max_shift=0.4):
         self.window, self.min_span, self.min_points = window, min_span, min_points
         self.max_offset, self.max_residual, self.max_yaw = max_offset, max_residual, max_yaw
         self.max_heading, self.reach, self.half_door, self.square = max_heading, reach, half_door, square
+        self.max_shift = max_shift
         self.stretches = {}  # normal (the wall's side: 0 +x, 1 +y, 2 -x, 3 -y of the frame) -> echoes in odometry
         self.axis = None     # the frame's axis the robot heads along on these stretches: 0 x, 1 y
+        # Walls heard, by normal: their place across (v below: y for walls along x, -x for walls along y).
+        self.walls = {3: [0.0]}  # the door's own
+        self.heard = {}  # normal -> where this stretch has a wall not remembered yet
 
     def wall_bearings(self, frame, pose):
         """The bearings (rad, counter-clockwise from ahead) square to the robot's heading, left and right,
@@ -194,11 +202,11 @@ class WallFix:
         frame `frame`. The beam (30 degrees wide) hears a wall within 15 degrees of square to it at the
         foot of the perpendicular."""
         if bearing is None or bearing not in self.wall_bearings(frame, pose):
-            self.stretches, self.axis = {}, None
+            self._end_stretches(None)
             return
         quarter = round(wrap(pose[2] - frame[2]) / (math.pi / 2))
         if quarter % 2 != self.axis:
-            self.stretches, self.axis = {}, quarter % 2
+            self._end_stretches(quarter % 2)
         if not (math.isfinite(distance) and 0 < distance <= self.reach):
             return
         normal = self._normal(quarter, bearing)
@@ -215,6 +223,18 @@ class WallFix:
         points.append(point_in(frame, wx, wy))
         latest = points[-1]
         points[:] = [p for p in points if math.dist(p, latest) <= self.window]
+
+    def _end_stretches(self, axis):
+        for normal, v in self.heard.items():
+            self.walls.setdefault(normal, []).append(v)
+        self.stretches, self.axis, self.heard = {}, axis, {}
+
+    def _remembered(self, normal, v):
+        """The place of the wall remembered on that side nearest v, if one is within max_shift (the door's
+        wall: within max_offset)."""
+        near = min(self.walls.get(normal, []), key=lambda w: abs(w - v), default=None)
+        limit = self.max_offset if normal == 3 else self.max_shift
+        return near if near is not None and abs(near - v) <= limit else None
 
     def _fit(self, frame, normal, pose):
         """The line fitted to one stretch, along the axis, as (offset across it where the robot is, slope),
@@ -252,21 +272,30 @@ class WallFix:
 
     def correction(self, frame, pose):
         """The rigid motion T (the corrected frame is compose(frame, T)) that turns the frame, about the
-        robot, to run along the walls of the stretches (the door's wall first, the nearer wall else), and
-        moves it onto the door's wall where the robot is when that is one of them; None while no stretch
-        makes a wall."""
+        robot, to run along the walls of the stretches and, where one of them is a wall remembered (the
+        door's own first), moves it across to put that wall back where it was; None while no stretch makes
+        a wall. A wall not remembered gives the turn alone (the nearer of two), and is remembered when its
+        stretch ends."""
         fits = {k: self._fit(frame, k, pose) for k in self.stretches}
         fits = {k: f for k, f in fits.items() if f is not None}
         if not fits:
             return None
         xr, yr = local_point(frame, pose[0], pose[1])
-        if 3 in fits:
-            at_robot, slope = fits[3]
+        robot_v = {k: yr if k % 2 else -xr for k in fits}  # the robot's v, across the walls of that side
+        known = {k: self._remembered(k, f[0]) for k, f in fits.items()}
+        for k in fits:
+            if known[k] is None and k != 3:
+                self.heard[k] = fits[k][0]
+        with_place = [k for k in fits if known[k] is not None]
+        if with_place:
+            k = 3 if 3 in with_place else min(with_place, key=lambda j: abs(fits[j][0] - robot_v[j]))
         else:
-            at_robot, slope = None, min(fits.items(), key=lambda kf: abs(kf[1][0] - (yr if kf[0] % 2 else -xr)))[1][1]
+            k = min(fits, key=lambda j: abs(fits[j][0] - robot_v[j]))
+        at_robot, slope = fits[k]
         yaw = math.atan(slope)
         c, s = math.cos(yaw), math.sin(yaw)
-        # In the corrected frame the robot stands at the same x and, on the door's wall, as far from it as
-        # the fitted line says, (xr, (yr - at_robot) cos yaw); T takes that place to where the frame has it.
-        depth = yr if at_robot is None else (yr - at_robot) * c
-        return xr - (c * xr - s * depth), yr - (s * xr + c * depth), yaw
+        # In the corrected frame the robot stands as far from the wall as the fitted line says, from where
+        # the wall was remembered (along it, where it stood); T takes that place to where the frame has it.
+        v = robot_v[k] if known[k] is None else known[k] + (robot_v[k] - at_robot) * c
+        x2, y2 = (xr, v) if k % 2 else (-v, yr)
+        return xr - (c * x2 - s * y2), yr - (s * x2 + c * y2), yaw
