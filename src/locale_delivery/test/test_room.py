@@ -9,7 +9,8 @@ sys.path.insert(0, os.path.join(os.path.dirname(os.path.realpath(__file__)), "..
 
 from locale_delivery.geometry import compose, inverse, local_point  # noqa: E402
 from locale_delivery.room import (  # noqa: E402
-    WallFix, fit_residual, frame_correction, loop_points, place_by_jambs, rejoin_point, route_corners, within_route)
+    PassOffset, WallFix, fit_residual, frame_correction, loop_points, place_by_jambs, rejoin_point, route_corners,
+    within_route)
 
 ENTRY = (0.0, 0.75)
 YAWS = [2 * math.pi * k / 24 for k in range(24)]  # the ring, counter-clockwise from ahead
@@ -300,6 +301,38 @@ class WallFixTest(unittest.TestCase):
         self.assertEqual(fix.wall_bearings(believed, compose(pose, (0.0, 0.0, math.pi / 4))), [])
         fix.add(believed, compose(pose, (0.0, 0.0, math.pi / 2)), None, 1.6)
         self.assertIsNone(fix.correction(believed, pose))
+
+
+class PassOffsetTest(unittest.TestCase):
+    def test_jambs_heard_are_taken_as_they_are(self):
+        offset = PassOffset()
+        self.assertEqual(offset.update(0.02, -0.10), -0.10)
+
+    def test_past_the_jambs_the_frame_keeps_their_correction(self):
+        # The frame 0.12 m off to the right of the true middle: once the jambs pass out of the beams, the
+        # frame's offset is moved by the median of what they said (one misheard reading left out).
+        offset = PassOffset()
+        for by_frame, by_jambs in ((0.02, -0.10), (0.03, -0.09), (0.03, 0.30), (0.04, -0.08), (0.04, -0.08)):
+            offset.update(by_frame, by_jambs)
+        self.assertAlmostEqual(offset.update(0.05), 0.05 - 0.12, places=6)
+
+    def test_too_few_readings_leave_the_frame_alone(self):
+        offset = PassOffset()
+        offset.update(0.0, 0.3)
+        offset.update(0.0, 0.3)
+        self.assertEqual(offset.update(0.01), 0.01)
+
+    def test_the_correction_is_limited(self):
+        offset = PassOffset(limit=0.2)
+        for _ in range(5):
+            offset.update(0.0, -0.5)
+        self.assertAlmostEqual(offset.update(0.0), -0.2)
+
+    def test_only_recent_readings_count(self):
+        offset = PassOffset(keep=3)
+        for by_jambs in (0.2, 0.2, 0.2, -0.1, -0.1, -0.1):
+            offset.update(0.0, by_jambs)
+        self.assertAlmostEqual(offset.update(0.0), -0.1)
 
 
 if __name__ == "__main__":

@@ -2,6 +2,8 @@
 from the route a training run drove through it."""
 
 import math
+import statistics
+from collections import deque
 
 from locale_delivery.geometry import local_point, point_in, segment_distance, wrap
 
@@ -118,6 +120,30 @@ class DoorwayFixes:
     def believed(self):
         """Where the door frame `door` puts the robot at each fix."""
         return [local_point(self.door, x, y) for x, y in self.odometry]
+
+
+class PassOffset:
+    """How far the robot is right of a doorway's middle as it passes it (m, as it faces): by the jambs
+    while the sonars either side of ahead hear both, by the door frame elsewhere, moved by how far the
+    frame was off the jambs while they were heard (the median over the last `keep` updates, 0.2 m of a
+    pass at 20 Hz and 0.2 m/s; at most `limit`). A door frame taken from the corridor's openings alone is
+    0.1 m or more off across, and steering back onto it once the jambs pass out of the beams ran the
+    robot into a jamb (bench run 27 of 5c92ef2: the jambs said 0.09 to 0.15 m left, the frame 0.02 m
+    right, the left bumper touched at 0.12 m left)."""
+
+    def __init__(self, keep=20, limit=0.2):
+        self.frame_errors = deque(maxlen=keep)
+        self.limit = limit
+
+    def update(self, by_frame, by_jambs=None):
+        """The offset now, from the frame's `by_frame` and the jambs' `by_jambs` (None: not both heard)."""
+        if by_jambs is not None:
+            self.frame_errors.append(by_jambs - by_frame)
+            return by_jambs
+        if len(self.frame_errors) < 3:  # a reading or two may be a misheard jamb
+            return by_frame
+        error = statistics.median(self.frame_errors)
+        return by_frame + max(-self.limit, min(self.limit, error))
 
 
 def within_route(a, b, route, tolerance, step=0.1):
