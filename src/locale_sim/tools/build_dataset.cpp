@@ -5,6 +5,8 @@
 #include <cstring>
 #include <string>
 
+#include <unistd.h>
+
 #include "locale_sim/dataset.h"
 #include "locale_sim/world_io.h"
 
@@ -90,10 +92,20 @@ int main(int argc, char** argv)
     const auto t0 = std::chrono::steady_clock::now();
     auto elapsed = [&] { return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count(); };
     std::vector<std::string> skipped;
+    // A bar redrawn in place on a terminal; into a log file, a line at every tenth (not one line of
+    // thousands of redraws).
+    const bool terminal = isatty(fileno(stderr));
+    int last_tenth = -1;
     const auto records = locale_sim::buildDataset(world, robot, out_dir, options, [&](int done, int total) {
       const int width = 40, filled = width * done / total;
-      std::fprintf(stderr, "\r[%.*s%*s] %d/%d runs, %.1f s", filled, "########################################",
-                   width - filled, "", done, total, elapsed());
+      if (terminal)
+        std::fprintf(stderr, "\r[%.*s%*s] %d/%d runs, %.1f s", filled, "########################################",
+                     width - filled, "", done, total, elapsed());
+      else if (10 * done / total != last_tenth)
+      {
+        last_tenth = 10 * done / total;
+        std::fprintf(stderr, "%d/%d runs, %.1f s\n", done, total, elapsed());
+      }
       std::fflush(stderr);
     }, &skipped);
     for (const std::string& s : skipped)
