@@ -13,11 +13,12 @@ With --report, the table also goes into that report (the lab's out/report.md), a
 that a later run replaces.
 
 The whole collection takes hours, so a run can be stopped and started again: a building whose row was
-written (OUT/<plan>_<variant>/row.json) with the same runs, seed and bootstrap, from plan images that have
-not changed since, is taken as it is; one that failed or was cut off is built again. --fresh builds all.
+written (OUT/<plan>_<variant>/row.json) with the same runs, seed and bootstrap, from plan images with the
+same contents, is taken as it is; one that failed or was cut off is built again. --fresh builds all.
 """
 
 import argparse
+import hashlib
 import json
 import math
 import os
@@ -55,11 +56,18 @@ def write_atomically(path, text):
 
 
 def inputs_of(folder, name, variant, args):
-    """What a building's row depends on: the options and the plan images (size, modification time)."""
+    """What a building's row depends on: the options and the plan images' contents (SHA-256; not their
+    modification times, which a copy of the folder changes)."""
     images = [name + (".png" if variant == "empty" else "_furnitures.png"), name + "_gt_segmentation.png"]
-    stat = lambda f: [os.path.getsize(f), int(os.path.getmtime(f))] if os.path.isfile(f) else None
     return {"runs": args.runs, "seed": args.seed, "bootstrap": args.bootstrap,
-            "images": {i: stat(os.path.join(folder, i)) for i in images}}
+            "images": {i: content_hash(os.path.join(folder, i)) for i in images}}
+
+
+def content_hash(path):
+    if not os.path.isfile(path):
+        return None
+    with open(path, "rb") as f:
+        return hashlib.sha256(f.read()).hexdigest()
 
 
 def finished_row(here, inputs):
