@@ -1,3 +1,4 @@
+#include <algorithm>
 #include <filesystem>
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
@@ -112,61 +113,75 @@ World loadWorldFromImages(const std::string& occupancy_path, const std::string& 
       room_index[k] = static_cast<int>(rooms.size());
       rooms.push_back(room);
     }
-    // Doorways: thin dark lines of the label image across free space of the plan.
-    const cv::Mat door_pixels = (labels_image < 128) & (plan > 250);
-    cv::Mat door_of, door_stats, door_centres;
-    const int doors = cv::connectedComponentsWithStats(door_pixels, door_of, door_stats, door_centres, 8, CV_32S);
-    for (int k = 1; k < doors; ++k)
-    {
-      if (door_stats.at<int>(k, cv::CC_STAT_AREA) < 3)
-        continue;
-      std::vector<cv::Point2d> pts;
-      for (int r = door_stats.at<int>(k, cv::CC_STAT_TOP); r < door_stats.at<int>(k, cv::CC_STAT_TOP) +
-                                                                door_stats.at<int>(k, cv::CC_STAT_HEIGHT); ++r)
-        for (int c = door_stats.at<int>(k, cv::CC_STAT_LEFT); c < door_stats.at<int>(k, cv::CC_STAT_LEFT) +
-                                                                  door_stats.at<int>(k, cv::CC_STAT_WIDTH); ++c)
-          if (door_of.at<int>(r, c) == k)
-            pts.emplace_back(c + 0.5, r + 0.5);
-      // The line's direction is its principal axis; its ends the extreme projections.
-      cv::Mat data(static_cast<int>(pts.size()), 2, CV_64F);
-      for (size_t i = 0; i < pts.size(); ++i)
+    // Doorways: thin lines of the label image across free space of the plan. Most plans draw them dark;
+    // some (office_a, office_b) draw them grey, so a room that no dark line opens gets a second look at
+    // every label pixel short of white in free space (not all plans at once: that grey merges with the
+    // anti-aliasing of dark lines beside it into other lines, NLB's doorways among them).
+    auto findDoorways = [&](const cv::Mat& door_pixels, bool doorless_rooms_only) {
+      std::vector<bool> had_door(rooms.size());
+      for (size_t i = 0; i < rooms.size(); ++i)
+        had_door[i] = !rooms[i].doors.empty();
+      cv::Mat door_of, door_stats, door_centres;
+      const int doors = cv::connectedComponentsWithStats(door_pixels, door_of, door_stats, door_centres, 8, CV_32S);
+      for (int k = 1; k < doors; ++k)
       {
-        data.at<double>(static_cast<int>(i), 0) = pts[i].x;
-        data.at<double>(static_cast<int>(i), 1) = pts[i].y;
-      }
-      const cv::PCA pca(data, cv::Mat(), cv::PCA::DATA_AS_ROW);
-      const cv::Point2d mean(pca.mean.at<double>(0), pca.mean.at<double>(1));
-      const cv::Point2d axis(pca.eigenvectors.at<double>(0, 0), pca.eigenvectors.at<double>(0, 1));
-      double lo = 1e9, hi = -1e9;
-      for (const auto& p : pts)
-      {
-        const double t = (p - mean).dot(axis);
-        lo = std::min(lo, t - 0.5);
-        hi = std::max(hi, t + 0.5);
-      }
-      const Vec2 a = to_world(mean.x + lo * axis.x, mean.y + lo * axis.y);
-      const Vec2 b = to_world(mean.x + hi * axis.x, mean.y + hi * axis.y);
-      const double width = (b - a).norm();
-      if (width < 0.4 || width > 3.0)
-        continue;  // not a doorway: a fragment, or a long dividing line
-      // The rooms on either side, 0.4 m off the line.
-      const Vec2 mid = (a + b) * 0.5, along = (b - a) * (1.0 / width), normal{ -along.y, along.x };
-      for (double side : { 1.0, -1.0 })
-      {
-        const Vec2 probe = mid + normal * (0.4 * side);
-        const int c = static_cast<int>((probe.x - o.origin_x) / o.resolution);
-        const int r = static_cast<int>(h - (probe.y - o.origin_y) / o.resolution);
-        if (r < 0 || c < 0 || r >= h || c >= plan.cols)
+        if (door_stats.at<int>(k, cv::CC_STAT_AREA) < 3)
           continue;
-        const int label = room_of.at<int>(r, c);
-        if (label <= 0 || room_index[label] < 0 || !pointInPolygon(mid + normal * (0.3 * side), rooms[room_index[label]].polygon))
-          continue;
-        Room& room = rooms[room_index[label]];
-        Doorway d{ "door" + std::to_string(k) + "_" + room.id, a, b, room.id, true };
-        room.doors.push_back(d.id);
-        doorways.push_back(d);
+        std::vector<cv::Point2d> pts;
+        for (int r = door_stats.at<int>(k, cv::CC_STAT_TOP); r < door_stats.at<int>(k, cv::CC_STAT_TOP) +
+                                                                  door_stats.at<int>(k, cv::CC_STAT_HEIGHT); ++r)
+          for (int c = door_stats.at<int>(k, cv::CC_STAT_LEFT); c < door_stats.at<int>(k, cv::CC_STAT_LEFT) +
+                                                                    door_stats.at<int>(k, cv::CC_STAT_WIDTH); ++c)
+            if (door_of.at<int>(r, c) == k)
+              pts.emplace_back(c + 0.5, r + 0.5);
+        // The line's direction is its principal axis; its ends the extreme projections.
+        cv::Mat data(static_cast<int>(pts.size()), 2, CV_64F);
+        for (size_t i = 0; i < pts.size(); ++i)
+        {
+          data.at<double>(static_cast<int>(i), 0) = pts[i].x;
+          data.at<double>(static_cast<int>(i), 1) = pts[i].y;
+        }
+        const cv::PCA pca(data, cv::Mat(), cv::PCA::DATA_AS_ROW);
+        const cv::Point2d mean(pca.mean.at<double>(0), pca.mean.at<double>(1));
+        const cv::Point2d axis(pca.eigenvectors.at<double>(0, 0), pca.eigenvectors.at<double>(0, 1));
+        double lo = 1e9, hi = -1e9;
+        for (const auto& p : pts)
+        {
+          const double t = (p - mean).dot(axis);
+          lo = std::min(lo, t - 0.5);
+          hi = std::max(hi, t + 0.5);
+        }
+        const Vec2 a = to_world(mean.x + lo * axis.x, mean.y + lo * axis.y);
+        const Vec2 b = to_world(mean.x + hi * axis.x, mean.y + hi * axis.y);
+        const double width = (b - a).norm();
+        if (width < 0.4 || width > 3.0)
+          continue;  // not a doorway: a fragment, or a long dividing line
+        // The rooms on either side, 0.4 m off the line.
+        const Vec2 mid = (a + b) * 0.5, along = (b - a) * (1.0 / width), normal{ -along.y, along.x };
+        for (double side : { 1.0, -1.0 })
+        {
+          const Vec2 probe = mid + normal * (0.4 * side);
+          const int c = static_cast<int>((probe.x - o.origin_x) / o.resolution);
+          const int r = static_cast<int>(h - (probe.y - o.origin_y) / o.resolution);
+          if (r < 0 || c < 0 || r >= h || c >= plan.cols)
+            continue;
+          const int label = room_of.at<int>(r, c);
+          if (label <= 0 || room_index[label] < 0 ||
+              !pointInPolygon(mid + normal * (0.3 * side), rooms[room_index[label]].polygon))
+            continue;
+          if (doorless_rooms_only && had_door[room_index[label]])
+            continue;
+          Room& room = rooms[room_index[label]];
+          Doorway d{ "door" + std::string(doorless_rooms_only ? "g" : "") + std::to_string(k) + "_" + room.id, a, b,
+                     room.id, true };
+          room.doors.push_back(d.id);
+          doorways.push_back(d);
+        }
       }
-    }
+    };
+    findDoorways((labels_image < 128) & (plan > 250), false);
+    if (std::any_of(rooms.begin(), rooms.end(), [](const Room& r) { return r.doors.empty(); }))
+      findDoorways((labels_image < 250) & (plan > 250), true);
     // A room without a doorway has no locale frame.
     std::vector<Room> with_doors;
     for (const Room& r : rooms)

@@ -2,6 +2,8 @@
 
 #include <cmath>
 #include <filesystem>
+#include <string>
+#include <utility>
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
 
@@ -168,6 +170,52 @@ TEST(DefaultWorld, IsTheThesisFloor)
   // Door frames put y into the room: for a north room y points north.
   EXPECT_NEAR(world.locale("door_d330").frame.theta, 0.0, 1e-9);
   EXPECT_NEAR(std::abs(world.locale("door_d325").frame.theta), M_PI, 1e-9);
+}
+
+namespace
+{
+// 8 m x 5 m at 5 cm per pixel: two rooms split by a wall at x = 4 m with a 1 m doorway, which the label
+// image closes with a line of grey `door_grey`. Returns the images' paths.
+std::pair<std::string, std::string> twoRoomImages(int door_grey, const std::string& name)
+{
+  const int w = 160, h = 100;
+  cv::Mat plan(h, w, CV_8UC1, cv::Scalar(255)), labels(h, w, CV_8UC1, cv::Scalar(255));
+  auto wall = [&](int c0, int r0, int c1, int r1) {
+    cv::rectangle(plan, { c0, r0 }, { c1, r1 }, cv::Scalar(0), cv::FILLED);
+    cv::rectangle(labels, { c0, r0 }, { c1, r1 }, cv::Scalar(0), cv::FILLED);
+  };
+  wall(0, 0, w - 1, 1);
+  wall(0, h - 2, w - 1, h - 1);
+  wall(0, 0, 1, h - 1);
+  wall(w - 2, 0, w - 1, h - 1);
+  wall(79, 0, 80, 39);
+  wall(79, 60, 80, h - 1);
+  cv::line(labels, { 79, 40 }, { 79, 59 }, cv::Scalar(door_grey));
+  const auto dir = std::filesystem::temp_directory_path();
+  const std::string plan_path = (dir / (name + "_plan.png")).string(), label_path = (dir / (name + "_label.png")).string();
+  cv::imwrite(plan_path, plan);
+  cv::imwrite(label_path, labels);
+  return { plan_path, label_path };
+}
+}  // namespace
+
+TEST(ImageWorld, GreyDoorLinesOpenRoomsNoDarkLineOpens)
+{
+  // office_a and office_b draw their doorway lines grey (128 to 192), not dark.
+  const auto [plan_path, label_path] = twoRoomImages(160, "locale_sim_grey_door");
+  const World world = loadWorldFromImages(plan_path, label_path, ImageWorldOptions());
+  ASSERT_EQ(world.rooms().size(), 2u);
+  ASSERT_EQ(world.doorways().size(), 2u) << "the grey line opens into both rooms";
+  EXPECT_NEAR(world.doorways().front().width(), 1.0, 0.06);
+  EXPECT_NEAR(world.doorways().front().centre().y, 2.5, 0.06);
+  std::filesystem::remove(plan_path);
+  std::filesystem::remove(label_path);
+  // A line as light as the rooms is no line: neither room has a doorway, so neither is kept.
+  const auto [plan2, label2] = twoRoomImages(255, "locale_sim_no_door");
+  const World none = loadWorldFromImages(plan2, label2, ImageWorldOptions());
+  EXPECT_EQ(none.doorways().size(), 0u);
+  std::filesystem::remove(plan2);
+  std::filesystem::remove(label2);
 }
 
 TEST(ImageWorld, WallsRoomsAndDoorwaysFromOccupancyAndLabelImages)
