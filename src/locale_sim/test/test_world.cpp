@@ -220,24 +220,8 @@ TEST(ImageWorld, GreyDoorLinesOpenRoomsNoDarkLineOpens)
 
 TEST(ImageWorld, WallsRoomsAndDoorwaysFromOccupancyAndLabelImages)
 {
-  // 8 m x 5 m at 5 cm per pixel: two rooms split by a wall at x = 4 m with a 1 m doorway.
-  const int w = 160, h = 100;
-  cv::Mat plan(h, w, CV_8UC1, cv::Scalar(255)), labels(h, w, CV_8UC1, cv::Scalar(255));
-  auto wall = [&](int c0, int r0, int c1, int r1) {
-    cv::rectangle(plan, { c0, r0 }, { c1, r1 }, cv::Scalar(0), cv::FILLED);
-    cv::rectangle(labels, { c0, r0 }, { c1, r1 }, cv::Scalar(0), cv::FILLED);
-  };
-  wall(0, 0, w - 1, 1);
-  wall(0, h - 2, w - 1, h - 1);
-  wall(0, 0, 1, h - 1);
-  wall(w - 2, 0, w - 1, h - 1);
-  wall(79, 0, 80, 39);   // the dividing wall, broken for rows 40..59 (1 m)
-  wall(79, 60, 80, h - 1);
-  cv::line(labels, { 79, 40 }, { 79, 59 }, cv::Scalar(0));  // the ground truth closes the doorway
-  const auto dir = std::filesystem::temp_directory_path();
-  const std::string plan_path = (dir / "locale_sim_plan.png").string(), label_path = (dir / "locale_sim_label.png").string();
-  cv::imwrite(plan_path, plan);
-  cv::imwrite(label_path, labels);
+  // Two rooms split by a wall at x = 4 m, the 1 m doorway closed by a dark line of the ground truth.
+  const auto [plan_path, label_path] = twoRoomImages(0, "locale_sim");
 
   const World world = loadWorldFromImages(plan_path, label_path, ImageWorldOptions());
   EXPECT_GT(world.surfaces().size(), 8u);
