@@ -90,13 +90,14 @@ bench-delivery: locales
 # every explorable locale is mapped FLOORPLAN_RUNS times and the lab classifies each building. Writes
 # out/floorplans/ (floorplans.md, floorplans.json, per building its world, dataset and report) and the
 # table into out/report.md. A run stopped part way goes on where it stopped (finished buildings are kept);
-# FLOORPLAN_FRESH=1 builds them all again.
+# FLOORPLAN_FRESH=1 builds them all again. FLOORPLAN_ROWS=dir takes finished rows kept there too (the rows
+# of our own full run: src/locale_import/results/floorplans).
 FLOORPLAN_RUNS ?= 10
 floorplans: build
 	@if [ -z "$(FLOORPLANS)" ]; then echo "floorplans: give the folder, FLOORPLANS=dir"; exit 2; fi
 	@$(IN_WS) /usr/bin/python3 $(CURDIR)/scripts/run_floorplans.py $(FLOORPLANS) $(OUT)/floorplans \
 	  --runs $(FLOORPLAN_RUNS) --jobs $(JOBS) --seed $(SEED) --bootstrap $(BOOTSTRAP) --report $(OUT)/report.md \
-	  $(if $(FLOORPLAN_FRESH),--fresh)
+	  $(if $(FLOORPLAN_ROWS),--rows $(abspath $(FLOORPLAN_ROWS))) $(if $(FLOORPLAN_FRESH),--fresh)
 
 clean:
 	rm -rf $(WS)/build $(WS)/devel $(OUT)

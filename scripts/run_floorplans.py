@@ -8,13 +8,15 @@ mapped RUNS times; the lab classifies each building's rooms and doors. Writes OU
 building and overall, the E632 error of rooms and doors for the thesis's pipelines and the best one.
 
 usage: run_floorplans.py FOLDER OUT [--runs 10] [--jobs 2] [--seed 1] [--bootstrap 200] [--plans a,b]
-                         [--report REPORT.md] [--fresh]
+                         [--report REPORT.md] [--rows DIR] [--fresh]
 With --report, the table also goes into that report (the lab's out/report.md), as a section of its own
 that a later run replaces.
 
 The whole collection takes hours, so a run can be stopped and started again: a building whose row was
 written (OUT/<plan>_<variant>/row.json) with the same runs, seed and bootstrap, from plan images with the
 same contents, is taken as it is; one that failed or was cut off is built again. --fresh builds all.
+--rows DIR takes finished rows kept elsewhere as well (DIR/<plan>_<variant>.json, the same format; the
+repository keeps the rows of its own full run in src/locale_import/results/floorplans), under the same rule.
 """
 
 import argparse
@@ -24,6 +26,7 @@ import math
 import os
 import subprocess
 import sys
+import tempfile
 import time
 
 import roslib.packages
@@ -49,6 +52,19 @@ def plans_in(folder, wanted):
     return [n for n in names if not wanted or n in wanted]
 
 
+def doorway_count(folder, name, scratch):
+    """How many doorways (a door and a room locale each) the empty plan's world has, 0 if it cannot be
+    built: buildings are measured smallest first, so a run cut off part way has finished as many as it could."""
+    world = os.path.join(scratch, name + ".world.yaml")
+    if subprocess.run([tool("locale_sim", "image_to_world"), "--occupancy", os.path.join(folder, name + ".png"),
+                       "--labels", os.path.join(folder, name + "_gt_segmentation.png"), "--out", world],
+                      stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL).returncode:
+        return 0
+    with open(world) as f:
+        text = f.read()
+    return text[text.find("\ndoorways:"):].count("\n  - ") if "\ndoorways:" in text else 0
+
+
 def write_atomically(path, text):
     with open(path + ".tmp", "w") as f:
         f.write(text)
@@ -70,10 +86,10 @@ def content_hash(path):
         return hashlib.sha256(f.read()).hexdigest()
 
 
-def finished_row(here, inputs):
+def finished_row(path, inputs):
     """The row an earlier run wrote for these inputs, or None (none, another run's, unreadable)."""
     try:
-        with open(os.path.join(here, "row.json")) as f:
+        with open(path) as f:
             saved = json.load(f)
     except (OSError, ValueError):
         return None
@@ -86,9 +102,14 @@ def building(folder, out, name, variant, args):
     os.makedirs(here, exist_ok=True)
     inputs = inputs_of(folder, name, variant, args)
     if not args.fresh:
-        row = finished_row(here, inputs)
+        row = finished_row(os.path.join(here, "row.json"), inputs)
         if row:
-            return dict(row, resumed=True)
+            return dict(row, resumed="from the earlier run")
+        kept = os.path.join(args.rows, "%s_%s.json" % (name, variant)) if args.rows else ""
+        row = finished_row(kept, inputs) if kept else None
+        if row:
+            write_atomically(os.path.join(here, "row.json"), json.dumps({"inputs": inputs, "row": row}, indent=1))
+            return dict(row, resumed="from " + kept)
     started = time.time()
     row = measure_building(folder, here, name, variant, args)
     row["elapsed_s"] = round(time.time() - started)
@@ -174,6 +195,7 @@ def main(argv):
     p.add_argument("--bootstrap", type=int, default=200)
     p.add_argument("--plans", default="", help="comma-separated plan names (default: all)")
     p.add_argument("--report", default="", help="a report to put the table into (its own section)")
+    p.add_argument("--rows", default="", help="a folder of finished rows kept elsewhere, taken like this run's own")
     p.add_argument("--fresh", action="store_true", help="build every building again, none taken from an earlier run")
     args = p.parse_args(argv)
     if not os.path.isdir(args.folder):
@@ -185,15 +207,18 @@ def main(argv):
         return 2
     os.makedirs(args.out, exist_ok=True)
     rows, started = [], time.time()
-    for name in plans:
+    with tempfile.TemporaryDirectory() as scratch:
+        sizes = {n: doorway_count(args.folder, n, scratch) for n in plans}
+    for name in sorted(plans, key=lambda n: sizes[n]):
         for variant in ("empty", "furnished"):
             row = building(args.folder, args.out, name, variant, args)
             resumed = row.pop("resumed", False)
             rows.append(row)
             print("run_floorplans: %s %s: %s (%s; %.0f s so far)" % (name, variant, row.get("error") or "rooms %s, doors %s" % (
                 row.get("room", {}).get("best_e632"), row.get("door", {}).get("best_e632")),
-                "from the earlier run" if resumed else "%d s" % row["elapsed_s"], time.time() - started),
+                resumed or "%d s" % row["elapsed_s"], time.time() - started),
                 file=sys.stderr, flush=True)
+    rows.sort(key=lambda r: (plans.index(r["building"]), r["variant"]))  # the table in name order
     overall = {t: {pl: spread([r[t][pl if pl != "best" else "best_e632"] for r in rows if t in r])
                    for pl in PIPELINES + ("best",)} for t in ("room", "door")}
     summary = {"runs": args.runs, "seed": args.seed, "bootstrap": args.bootstrap, "buildings": rows,

@@ -66,6 +66,7 @@ Simulator::Simulator(const World& world, const RobotDescription& robot, const Po
   sonar_rng_.seed(splitmix(state));
   infrared_rng_.seed(splitmix(state));
   camera_rng_.seed(splitmix(state));
+  pixel_noise_rng_ = cv::RNG(splitmix(state));
 }
 
 void Simulator::setSwitches(const SensorSwitches& switches)
@@ -313,14 +314,18 @@ CameraImage Simulator::renderCamera(int index)
       value = world_.surfaces()[hit.surface].intensityAt(hit.along) / (1.0 + 0.03 * hit.distance);
     scanline[u] = value + flicker;
   }
+  // Drawn per pixel with std::normal_distribution, this noise was three quarters of a dataset's time
+  // (two cameras at 10 Hz, 256 x 32 pixels each); OpenCV's generator fills the whole image in one pass.
+  cv::Mat noise(c.height, c.width, CV_32F);
+  pixel_noise_rng_.fill(noise, cv::RNG::NORMAL, 0.0, c.brightness_noise);
   CameraImage image{ index, c.width, c.height, std::vector<uint8_t>(static_cast<size_t>(c.width) * c.height) };
   for (int v = 0; v < c.height; ++v)
-    for (int u = 0; u < c.width; ++u)
-    {
-      const double value = scanline[u] + gaussian(camera_rng_, c.brightness_noise);
-      image.pixels[static_cast<size_t>(v) * c.width + u] =
-          static_cast<uint8_t>(std::clamp(std::lround(value * 255.0), 0L, 255L));
-    }
+  {
+    const float* row_noise = noise.ptr<float>(v);
+    uint8_t* pixels = image.pixels.data() + static_cast<size_t>(v) * c.width;
+    for (int u = 0; u < c.width; ++u)  // rounded half up, clamped to the 8-bit range
+      pixels[u] = static_cast<uint8_t>(std::clamp((scanline[u] + row_noise[u]) * 255.0, 0.0, 255.0) + 0.5);
+  }
   return image;
 }
 

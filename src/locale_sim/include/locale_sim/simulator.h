@@ -13,6 +13,8 @@
 #include <random>
 #include <vector>
 
+#include <opencv2/core.hpp>
+
 #include "locale_sim/robot_description.h"
 #include "locale_sim/world.h"
 
@@ -142,6 +144,7 @@ private:
   bool blocked_ = false;
   // Separate streams, so enabling one sensor does not change another's noise.
   std::mt19937_64 motion_rng_, sonar_rng_, infrared_rng_, camera_rng_;
+  cv::RNG pixel_noise_rng_;  // the cameras' per-pixel noise, a whole image per call
   // When each sensor is next due.
   double next_sonar_ = 0.0, next_infrared_ = 0.0, next_bumpers_ = 0.0, next_camera_ = 0.0;
   int next_sonar_group_ = 0;
