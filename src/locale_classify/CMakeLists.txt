@@ -4,6 +4,7 @@ project(locale_classify)
 # Free of roscpp.
 find_package(catkin REQUIRED)
 find_package(Eigen3 REQUIRED)
+find_package(Threads REQUIRED)
 
 catkin_package(INCLUDE_DIRS include LIBRARIES locale_classify)
 
@@ -16,6 +17,7 @@ add_compile_options(-Wall -Wextra)
 
 add_library(locale_classify src/classifiers.cpp src/evaluation.cpp)
 target_include_directories(locale_classify PUBLIC include ${EIGEN3_INCLUDE_DIR})
+target_link_libraries(locale_classify PUBLIC Threads::Threads)
 
 install(TARGETS locale_classify
   ARCHIVE DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}

@@ -5,6 +5,8 @@ project(locale_features)
 find_package(catkin REQUIRED COMPONENTS locale_core)
 find_package(OpenCV 4 REQUIRED COMPONENTS core imgproc imgcodecs)
 find_package(Threads REQUIRED)
+# The lab (locale_classify): its worker loop here, its classifiers in the Python module.
+find_package(locale_classify REQUIRED)
 
 catkin_package(INCLUDE_DIRS include LIBRARIES locale_features CATKIN_DEPENDS locale_core)
 
@@ -18,6 +20,7 @@ add_compile_options(-Wall -Wextra)
 add_library(locale_features src/moments.cpp src/features.cpp src/shape.cpp src/map_matching.cpp)
 target_include_directories(locale_features PUBLIC include ${catkin_INCLUDE_DIRS} ${OpenCV_INCLUDE_DIRS})
 target_link_libraries(locale_features PUBLIC ${catkin_LIBRARIES} ${OpenCV_LIBS} Threads::Threads)
+target_include_directories(locale_features PRIVATE ${locale_classify_INCLUDE_DIRS})  # parallel.h only
 
 add_executable(dataset_features tools/dataset_features.cpp)
 target_link_libraries(dataset_features locale_features)
@@ -27,7 +30,6 @@ target_link_libraries(figure41 locale_features)
 # Python access: the same code as a module in the workspace's Python path (import locale_features_py).
 find_package(pybind11 CONFIG REQUIRED)
 # The lab (locale_classify) is in the same module, so Python users import one thing.
-find_package(locale_classify REQUIRED)
 pybind11_add_module(locale_features_py src/python_binding.cpp src/python_lab.cpp)
 target_include_directories(locale_features_py PRIVATE ${locale_classify_INCLUDE_DIRS})
 target_link_libraries(locale_features_py PRIVATE locale_features ${locale_classify_LIBRARIES})

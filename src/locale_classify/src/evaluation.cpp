@@ -1,4 +1,5 @@
 #include "locale_classify/evaluation.h"
+#include "locale_classify/parallel.h"
 
 #include <algorithm>
 #include <cmath>
@@ -215,9 +216,11 @@ BootstrapEstimate bootstrap(const Trainer& train, const std::vector<int>& y, int
                             const std::vector<std::vector<int>>& samples)
 {
   checkLabels(y, classes);
-  long wrong = 0, left_out = 0;
-  for (const auto& sample : samples)
-    testLeftOut(train(sample), y, sample, &wrong, &left_out);
+  std::vector<long> wrong_in(samples.size(), 0), left_out_in(samples.size(), 0);
+  parallelFor(static_cast<int>(samples.size()),
+              [&](int b, bool) { testLeftOut(train(samples[b]), y, samples[b], &wrong_in[b], &left_out_in[b]); });
+  const long wrong = std::accumulate(wrong_in.begin(), wrong_in.end(), 0L);
+  const long left_out = std::accumulate(left_out_in.begin(), left_out_in.end(), 0L);
   BootstrapEstimate out;
   out.e0 = left_out > 0 ? static_cast<double>(wrong) / left_out : 0.0;
   out.e0_tested = left_out;
@@ -272,13 +275,17 @@ SelectionBootstrapEstimate bootstrapWithSelection(const std::vector<Trainer>& ca
   if (candidates.empty())
     throw std::invalid_argument("bootstrap with selection: no candidates");
   SelectionBootstrapEstimate out;
-  long wrong = 0, left_out = 0;
-  for (const auto& sample : samples)
-  {
-    const int chosen = chooseCandidate(candidates, y, sample);
-    out.chosen_per_sample.push_back(chosen);
-    testLeftOut(candidates[chosen](sample), y, sample, &wrong, &left_out);
-  }
+  // Every sample runs a leave-one-out per candidate: the samples share the machine's threads.
+  const int count = static_cast<int>(samples.size());
+  out.chosen_per_sample.assign(samples.size(), 0);
+  std::vector<long> wrong_in(samples.size(), 0), left_out_in(samples.size(), 0);
+  parallelFor(count, [&](int b, bool) {
+    const int chosen = chooseCandidate(candidates, y, samples[b]);
+    out.chosen_per_sample[b] = chosen;
+    testLeftOut(candidates[chosen](samples[b]), y, samples[b], &wrong_in[b], &left_out_in[b]);
+  });
+  const long wrong = std::accumulate(wrong_in.begin(), wrong_in.end(), 0L);
+  const long left_out = std::accumulate(left_out_in.begin(), left_out_in.end(), 0L);
   const std::vector<int> all = allPatterns(y.size());
   out.chosen_on_all = chooseCandidate(candidates, y, all);
   out.estimate.e0 = left_out > 0 ? static_cast<double>(wrong) / left_out : 0.0;

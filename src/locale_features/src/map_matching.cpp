@@ -1,11 +1,11 @@
 #include "locale_features/map_matching.h"
+#include "locale_classify/parallel.h"
 
 #include <algorithm>
 #include <atomic>
 #include <cmath>
 #include <opencv2/imgproc.hpp>
 #include <stdexcept>
-#include <thread>
 
 namespace locale_features
 {
@@ -54,6 +54,44 @@ double normalisedCorrelation(const cv::Mat& a, const cv::Mat& b)
 size_t alignIndex(const MatchOptions& o)
 {
   return static_cast<size_t>(std::find(o.sensors.begin(), o.sensors.end(), o.align_sensor) - o.sensors.begin());
+}
+
+/// The square a padded map and a template share for their transforms: wide enough that no shift of the
+/// search wraps around.
+int spectrumSize(const cv::Mat& padded)
+{
+  return cv::getOptimalDFTSize(std::max(padded.rows, padded.cols));
+}
+
+cv::Mat spectrum(const cv::Mat& image, int size)
+{
+  cv::Mat square = cv::Mat::zeros(size, size, CV_32F), out;
+  image.copyTo(square(cv::Rect(0, 0, image.cols, image.rows)));
+  cv::dft(square, out, 0, image.rows);
+  return out;
+}
+
+/// Sum of the padded map's squares under a template of that size, at every shift of the search.
+cv::Mat windowEnergy(const cv::Mat& padded, cv::Size templ)
+{
+  cv::Mat sum, squares;
+  cv::integral(padded, sum, squares, CV_64F, CV_64F);
+  cv::Mat out(padded.rows - templ.height + 1, padded.cols - templ.width + 1, CV_64F);
+  for (int y = 0; y < out.rows; ++y)
+    for (int x = 0; x < out.cols; ++x)
+      out.at<double>(y, x) = squares.at<double>(y + templ.height, x + templ.width) -
+                             squares.at<double>(y, x + templ.width) - squares.at<double>(y + templ.height, x) +
+                             squares.at<double>(y, x);
+  return out;
+}
+
+/// Correlation over its norms, as cv::matchTemplate's TM_CCORR_NORMED does it: a value the rounding of
+/// the transforms puts just past 1 is 1, one far past it (a window with almost nothing in it) is 0.
+double normalised(double correlation, double norms)
+{
+  if (std::abs(correlation) < norms)
+    return correlation / norms;
+  return std::abs(correlation) < norms * 1.125 ? (correlation > 0 ? 1.0 : -1.0) : 0.0;
 }
 }  // namespace
 
@@ -108,6 +146,16 @@ PreparedMaps prepareMaps(const std::map<std::string, locale_core::HimmGrid>& map
     }
     out.rotated.push_back(std::move(rotated));
   }
+  const size_t s_align = alignIndex(options);
+  const cv::Mat& padded = out.padded[s_align];
+  const int size = spectrumSize(padded);
+  out.padded_spectrum = spectrum(padded, size);
+  out.window_energy = windowEnergy(padded, out.rotated[s_align].front().size());
+  for (const cv::Mat& templ : out.rotated[s_align])
+  {
+    out.rotated_spectrum.push_back(spectrum(templ, size));
+    out.rotated_energy.push_back(cv::countNonZero(templ) == 0 ? 0.0 : templ.dot(templ));
+  }
   return out;
 }
 
@@ -118,25 +166,34 @@ MatchResult matchMaps(const PreparedMaps& a, const PreparedMaps& b, const MatchO
     throw std::invalid_argument("map matching: map sets prepared with other options");
   const size_t s_align = alignIndex(options);
   const std::vector<double> rotations = angles(options);
+  if (b.rotated_spectrum.size() != rotations.size() || a.padded_spectrum.size() != b.rotated_spectrum[0].size())
+    throw std::invalid_argument("map matching: map sets prepared with other options");
   double best = -1.0;
   size_t best_angle = 0;
   cv::Point best_at;
-  cv::Mat response;
+  const cv::Mat& energy = a.window_energy;
+  cv::Mat product, correlation;
   for (size_t k = 0; k < rotations.size(); ++k)
   {
-    const cv::Mat& templ = b.rotated[s_align].at(k);
-    if (cv::countNonZero(templ) == 0)
+    if (b.rotated_energy[k] <= 0.0)
       continue;  // nothing of b left in view at this angle
-    cv::matchTemplate(a.padded[s_align], templ, response, cv::TM_CCORR_NORMED);
-    double high = 0.0;
-    cv::Point at;
-    cv::minMaxLoc(response, nullptr, &high, nullptr, &at);
-    if (std::isfinite(high) && high > best)
-    {
-      best = high;
-      best_angle = k;
-      best_at = at;
-    }
+    // The correlation at every shift is the inverse transform of one spectrum times the other's conjugate;
+    // only the response's rows are wanted.
+    cv::mulSpectrums(a.padded_spectrum, b.rotated_spectrum[k], product, 0, true);
+    cv::dft(product, correlation, cv::DFT_INVERSE | cv::DFT_SCALE | cv::DFT_REAL_OUTPUT, energy.rows);
+    const double template_energy = b.rotated_energy[k];
+    for (int y = 0; y < energy.rows; ++y)  // row-major first maximum, as cv::minMaxLoc finds it
+      for (int x = 0; x < energy.cols; ++x)
+      {
+        const double high = normalised(correlation.at<float>(y, x),
+                                       std::sqrt(std::max(energy.at<double>(y, x), 0.0) * template_energy));
+        if (high > best)
+        {
+          best = high;
+          best_angle = k;
+          best_at = { x, y };
+        }
+      }
   }
   MatchResult out;
   out.similarity.assign(sensors, 0.0);
@@ -178,24 +235,14 @@ cv::Mat matchDistanceMatrix(const std::vector<PreparedMaps>& sets, const MatchOp
                                 std::to_string(sensors) + " sensors");
   const int n = static_cast<int>(sets.size());
   cv::Mat distance = cv::Mat::zeros(n, n, CV_64F);
-  std::atomic<int> next_row{ 0 }, done_rows{ 0 };
-  auto work = [&](bool report) {
-    for (int i = next_row++; i < n; i = next_row++)
-    {
-      for (int j = i + 1; j < n; ++j)  // each thread writes its own rows' cells
-        distance.at<double>(i, j) = distance.at<double>(j, i) = matchDistance(sets[i], sets[j], options, weights);
-      ++done_rows;
-      if (report && progress)
-        progress(done_rows, n);
-    }
-  };
-  const unsigned helpers = std::max(1u, std::thread::hardware_concurrency()) - 1;
-  std::vector<std::thread> threads;
-  for (unsigned t = 0; t < helpers; ++t)
-    threads.emplace_back(work, false);
-  work(true);
-  for (auto& t : threads)
-    t.join();
+  std::atomic<int> done_rows{ 0 };
+  locale_classify::parallelFor(n, [&](int i, bool on_calling_thread) {
+    for (int j = i + 1; j < n; ++j)  // each thread writes its own rows' cells
+      distance.at<double>(i, j) = distance.at<double>(j, i) = matchDistance(sets[i], sets[j], options, weights);
+    ++done_rows;
+    if (on_calling_thread && progress)
+      progress(done_rows, n);
+  });
   if (progress)
     progress(n, n);
   return distance;

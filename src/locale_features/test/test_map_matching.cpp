@@ -1,6 +1,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <opencv2/imgproc.hpp>
 
 #include "locale_features/map_matching.h"
 
@@ -49,6 +50,61 @@ TEST(MapMatching, FindsTheRotationAndShiftOfTheSameRoom)
   EXPECT_EQ(self.rotation_deg, 0.0);
   EXPECT_EQ(self.shift_x, 0);
   EXPECT_EQ(self.shift_y, 0);
+}
+
+/// The alignment search done by cv::matchTemplate (TM_CCORR_NORMED) for every angle: the reference
+/// that the frequency-domain search of matchMaps must agree with.
+MatchResult matchTemplateSearch(const PreparedMaps& a, const PreparedMaps& b, const MatchOptions& options)
+{
+  MatchResult out;
+  double best = -1.0;
+  cv::Mat response;
+  const int steps = static_cast<int>(std::floor(options.max_rotation_deg / options.rotation_step_deg + 1e-9));
+  for (size_t k = 0; k < b.rotated[0].size(); ++k)
+  {
+    if (cv::countNonZero(b.rotated[0][k]) == 0)
+      continue;
+    cv::matchTemplate(a.padded[0], b.rotated[0][k], response, cv::TM_CCORR_NORMED);
+    double high = 0.0;
+    cv::Point at;
+    cv::minMaxLoc(response, nullptr, &high, nullptr, &at);
+    if (high > best)
+    {
+      best = high;
+      out.rotation_deg = -(static_cast<int>(k) - steps) * options.rotation_step_deg;
+      out.shift_x = at.x - options.max_shift_cells;
+      out.shift_y = at.y - options.max_shift_cells;
+    }
+  }
+  out.similarity = { std::max(best, 0.0) };
+  return out;
+}
+
+TEST(MapMatching, FrequencyDomainSearchAgreesWithMatchTemplate)
+{
+  MatchOptions options;
+  options.sensors = { "sonar" };
+  options.max_shift_cells = 20;  // the lab's search
+  cv::RNG rng(7);
+  auto noisy = [&](std::map<std::string, locale_core::HimmGrid> maps) {
+    for (int k = 0; k < 300; ++k)  // stray echoes all over the map
+      maps["sonar"].set({ rng.uniform(0, 100), rng.uniform(0, 100) }, static_cast<uint8_t>(rng.uniform(1, 16)));
+    maps.erase("vision");
+    return maps;
+  };
+  const std::vector<PreparedMaps> sets{ prepareMaps(noisy(room(40, 25, 49.5, 49.5, 0.0)), options),
+                                        prepareMaps(noisy(room(40, 25, 56.5, 44.5, 12.0)), options),
+                                        prepareMaps(noisy(room(22, 30, 40.5, 60.5, -6.0)), options),
+                                        prepareMaps(noisy(room(60, 60, 49.5, 49.5, 3.0)), options) };
+  for (const PreparedMaps& a : sets)
+    for (const PreparedMaps& b : sets)
+    {
+      const MatchResult ours = matchMaps(a, b, options), reference = matchTemplateSearch(a, b, options);
+      EXPECT_NEAR(ours.similarity[0], reference.similarity[0], 1e-5);
+      EXPECT_EQ(ours.rotation_deg, reference.rotation_deg);
+      EXPECT_EQ(ours.shift_x, reference.shift_x);
+      EXPECT_EQ(ours.shift_y, reference.shift_y);
+    }
 }
 
 TEST(MapMatching, OtherRoomsAndOtherPostersAreFartherAway)

@@ -37,6 +37,12 @@ struct PreparedMaps
 {
   std::vector<cv::Mat> padded;                ///< per sensor: blurred, bordered by max_shift_cells of zeros
   std::vector<std::vector<cv::Mat>> rotated;  ///< per sensor, per angle: rotated and cropped by the shift margin
+  /// The alignment search in the frequency domain: the normalised cross-correlation of cv::matchTemplate's
+  /// TM_CCORR_NORMED, with each map's transforms made once here instead of for every pair and angle.
+  cv::Mat padded_spectrum;                 ///< DFT of the padded alignment map (CCS-packed, zero-filled square)
+  cv::Mat window_energy;                   ///< per shift (response row, column): sum of squares under the template
+  std::vector<cv::Mat> rotated_spectrum;   ///< per angle: DFT of the rotated, cropped alignment map
+  std::vector<double> rotated_energy;      ///< per angle: its sum of squares (0: nothing of it left in view)
 };
 
 /// @throws std::invalid_argument for bad options, grids of different sizes, or a missing alignment map.

@@ -92,8 +92,8 @@ def door_room_pairs(world_file):
     import yaml
 
     try:
-        with open(world_file) as f:
-            world = yaml.safe_load(f)
+        with open(world_file) as f:  # libyaml's loader: a floor plan's world is thousands of walls
+            world = yaml.load(f, Loader=getattr(yaml, "CSafeLoader", yaml.SafeLoader))
         return {"door_" + d: "room_" + room["id"] for room in world.get("rooms", []) for d in room.get("doors", [])}
     except (OSError, yaml.YAMLError, KeyError, TypeError, AttributeError) as error:
         raise DatasetError("world file %s: cannot read its rooms and doors (%s)" % (world_file, error))
