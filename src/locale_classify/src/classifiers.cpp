@@ -104,7 +104,7 @@ void MinimumMahalanobis::fit(const Eigen::MatrixXd& X, const std::vector<int>& y
   log_determinants_.assign(classes, 0.0);
   const Eigen::Index d = X.cols();
   means_.assign(classes, Eigen::RowVectorXd::Zero(d));
-  inverses_.assign(classes, Eigen::MatrixXd());
+  lower_factors_.assign(classes, Eigen::MatrixXd());
   inverse_diagonals_.assign(classes, Eigen::RowVectorXd::Ones(d));
   for (int c = 0; c < classes; ++c)
   {
@@ -135,9 +135,13 @@ void MinimumMahalanobis::fit(const Eigen::MatrixXd& X, const std::vector<int>& y
     if (covariance_ == Covariance::kShrinkage)
       S = (1.0 - shrinkage_) * S + shrinkage_ * (S.trace() / d) * Eigen::MatrixXd::Identity(d, d);
     S += floor * Eigen::MatrixXd::Identity(d, d);  // full: a class with few patterns stays invertible
-    const Eigen::LDLT<Eigen::MatrixXd> ldlt(S);
-    inverses_[c] = ldlt.solve(Eigen::MatrixXd::Identity(d, d));
-    log_determinants_[c] = ldlt.vectorD().array().log().sum();
+    // The factor, not the inverse: a distance is then one triangular solve, and a fit (leave-one-out
+    // makes one per pattern) costs a seventh of factorising and inverting.
+    const Eigen::LLT<Eigen::MatrixXd> llt(S);
+    if (llt.info() != Eigen::Success)
+      throw std::runtime_error("Mahalanobis: class " + std::to_string(c) + "'s covariance is not positive definite");
+    lower_factors_[c] = llt.matrixL();
+    log_determinants_[c] = 2.0 * lower_factors_[c].diagonal().array().log().sum();
   }
 }
 
@@ -146,7 +150,7 @@ double MinimumMahalanobis::distance(const Eigen::RowVectorXd& x, int c) const
   const Eigen::RowVectorXd e = x - means_.at(c);
   if (covariance_ == Covariance::kDiagonal)
     return (e.array().square() * inverse_diagonals_[c].array()).sum();
-  return e * inverses_[c] * e.transpose();
+  return lower_factors_[c].triangularView<Eigen::Lower>().solve(e.transpose()).squaredNorm();
 }
 
 int MinimumMahalanobis::predict(const Eigen::RowVectorXd& x) const

@@ -97,7 +97,7 @@ private:
   Covariance covariance_;
   double shrinkage_;
   std::vector<Eigen::RowVectorXd> means_;
-  std::vector<Eigen::MatrixXd> inverses_;             // full and shrinkage
+  std::vector<Eigen::MatrixXd> lower_factors_;        // full and shrinkage: L of Sigma = L L' (Cholesky)
   std::vector<Eigen::RowVectorXd> inverse_diagonals_;  // diagonal
   std::vector<bool> present_;
   std::vector<double> log_determinants_;
