@@ -22,7 +22,7 @@ PACKAGES=(
   # MRPT 2.5, OpenCV, Eigen
   libmrpt-maps-dev libmrpt-obs-dev libmrpt-slam-dev libmrpt-kinematics-dev
   libmrpt-ros1bridge-dev libmrpt-random-dev libmrpt-config-dev libmrpt-img-dev
-  libopencv-dev libeigen3-dev libyaml-cpp-dev
+  libopencv-dev libeigen3-dev libyaml-cpp-dev libfftw3-dev
   # tests
   libgtest-dev googletest
   # Python side (from apt: a pip numpy 2 breaks Debian's cv_bridge)

@@ -5,6 +5,9 @@ project(locale_features)
 find_package(catkin REQUIRED COMPONENTS locale_core)
 find_package(OpenCV 4 REQUIRED COMPONENTS core imgproc imgcodecs)
 find_package(Threads REQUIRED)
+# FFTW: the map matcher's transforms (a third of OpenCV's dft time for them, measured in features_bench).
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(FFTW3F REQUIRED IMPORTED_TARGET fftw3f)
 # The lab (locale_classify): its worker loop here, its classifiers in the Python module.
 find_package(locale_classify REQUIRED)
 
@@ -19,7 +22,7 @@ add_compile_options(-Wall -Wextra)
 
 add_library(locale_features src/moments.cpp src/features.cpp src/shape.cpp src/map_matching.cpp)
 target_include_directories(locale_features PUBLIC include ${catkin_INCLUDE_DIRS} ${OpenCV_INCLUDE_DIRS})
-target_link_libraries(locale_features PUBLIC ${catkin_LIBRARIES} ${OpenCV_LIBS} Threads::Threads)
+target_link_libraries(locale_features PUBLIC ${catkin_LIBRARIES} ${OpenCV_LIBS} Threads::Threads PRIVATE PkgConfig::FFTW3F)
 target_include_directories(locale_features PRIVATE ${locale_classify_INCLUDE_DIRS})  # parallel.h only
 
 add_executable(dataset_features tools/dataset_features.cpp)

@@ -12,6 +12,7 @@
   <buildtool_depend>catkin</buildtool_depend>
   <depend>locale_core</depend>
   <depend>libopencv-dev</depend>
+  <depend>libfftw3-dev</depend>
   <!-- The Python binding also carries the classification lab. -->
   <build_depend>locale_classify</build_depend>
   <exec_depend>locale_classify</exec_depend>

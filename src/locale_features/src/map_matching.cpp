@@ -4,6 +4,9 @@
 #include <algorithm>
 #include <atomic>
 #include <cmath>
+#include <fftw3.h>
+#include <map>
+#include <mutex>
 #include <opencv2/imgproc.hpp>
 #include <stdexcept>
 
@@ -63,25 +66,69 @@ int spectrumSize(const cv::Mat& padded)
   return cv::getOptimalDFTSize(std::max(padded.rows, padded.cols));
 }
 
-cv::Mat spectrum(const cv::Mat& image, int size)
+/// FFTW plans for one transform size and response height. FFTW's planner is not thread-safe, running a
+/// plan on other arrays of the same alignment is (OpenCV aligns every matrix to 64 bytes). FFTW_ESTIMATE:
+/// the same plan, so the same rounding, on every run and machine of a kind.
+struct SpectrumPlans
 {
-  cv::Mat square = cv::Mat::zeros(size, size, CV_32F), out;
+  fftwf_plan forward;  ///< size x size real -> size x (size / 2 + 1) complex
+  fftwf_plan columns;  ///< the inverse along every column of the half spectrum
+  fftwf_plan rows;     ///< then complex -> real along the response's rows only (a third of them)
+};
+
+const SpectrumPlans& plansFor(int size, int response_rows)
+{
+  static std::mutex mutex;
+  static std::map<std::pair<int, int>, SpectrumPlans> made;
+  std::lock_guard<std::mutex> lock(mutex);
+  const auto key = std::make_pair(size, response_rows);
+  const auto it = made.find(key);
+  if (it != made.end())
+    return it->second;
+  const int half = size / 2 + 1, n[1] = { size };
+  float* real = fftwf_alloc_real(static_cast<size_t>(size) * size);
+  fftwf_complex* spectrum = fftwf_alloc_complex(static_cast<size_t>(size) * half);
+  fftwf_complex* columns = fftwf_alloc_complex(static_cast<size_t>(size) * half);
+  SpectrumPlans plans;
+  plans.forward = fftwf_plan_dft_r2c_2d(size, size, real, spectrum, FFTW_ESTIMATE);
+  plans.columns =
+      fftwf_plan_many_dft(1, n, half, spectrum, nullptr, half, 1, columns, nullptr, half, 1, FFTW_BACKWARD, FFTW_ESTIMATE);
+  plans.rows = fftwf_plan_many_dft_c2r(1, n, response_rows, columns, nullptr, 1, half, real, nullptr, 1, size,
+                                       FFTW_ESTIMATE);
+  fftwf_free(real);
+  fftwf_free(spectrum);
+  fftwf_free(columns);
+  if (!plans.forward || !plans.columns || !plans.rows)
+    throw std::runtime_error("map matching: FFTW made no plan for " + std::to_string(size) + " x " +
+                             std::to_string(size) + " transforms");
+  return made.emplace(key, plans).first->second;
+}
+
+fftwf_complex* complexData(cv::Mat& m)
+{
+  return reinterpret_cast<fftwf_complex*>(m.ptr<cv::Vec2f>());
+}
+
+cv::Mat spectrum(const cv::Mat& image, const SpectrumPlans& plans, int size)
+{
+  cv::Mat square = cv::Mat::zeros(size, size, CV_32F), out(size, size / 2 + 1, CV_32FC2);
   image.copyTo(square(cv::Rect(0, 0, image.cols, image.rows)));
-  cv::dft(square, out, 0, image.rows);
+  fftwf_execute_dft_r2c(plans.forward, square.ptr<float>(), complexData(out));
   return out;
 }
 
-/// Sum of the padded map's squares under a template of that size, at every shift of the search.
-cv::Mat windowEnergy(const cv::Mat& padded, cv::Size templ)
+/// Root of the sum of the padded map's squares under a template of that size, at every shift of the search.
+cv::Mat windowNorm(const cv::Mat& padded, cv::Size templ)
 {
   cv::Mat sum, squares;
   cv::integral(padded, sum, squares, CV_64F, CV_64F);
   cv::Mat out(padded.rows - templ.height + 1, padded.cols - templ.width + 1, CV_64F);
   for (int y = 0; y < out.rows; ++y)
     for (int x = 0; x < out.cols; ++x)
-      out.at<double>(y, x) = squares.at<double>(y + templ.height, x + templ.width) -
-                             squares.at<double>(y, x + templ.width) - squares.at<double>(y + templ.height, x) +
-                             squares.at<double>(y, x);
+      out.at<double>(y, x) = std::sqrt(std::max(0.0, squares.at<double>(y + templ.height, x + templ.width) -
+                                                         squares.at<double>(y, x + templ.width) -
+                                                         squares.at<double>(y + templ.height, x) +
+                                                         squares.at<double>(y, x)));
   return out;
 }
 
@@ -149,12 +196,13 @@ PreparedMaps prepareMaps(const std::map<std::string, locale_core::HimmGrid>& map
   const size_t s_align = alignIndex(options);
   const cv::Mat& padded = out.padded[s_align];
   const int size = spectrumSize(padded);
-  out.padded_spectrum = spectrum(padded, size);
-  out.window_energy = windowEnergy(padded, out.rotated[s_align].front().size());
+  out.window_norm = windowNorm(padded, out.rotated[s_align].front().size());
+  const SpectrumPlans& plans = plansFor(size, out.window_norm.rows);
+  out.padded_spectrum = spectrum(padded, plans, size);
   for (const cv::Mat& templ : out.rotated[s_align])
   {
-    out.rotated_spectrum.push_back(spectrum(templ, size));
-    out.rotated_energy.push_back(cv::countNonZero(templ) == 0 ? 0.0 : templ.dot(templ));
+    out.rotated_spectrum.push_back(spectrum(templ, plans, size));
+    out.rotated_norm.push_back(cv::countNonZero(templ) == 0 ? 0.0 : std::sqrt(templ.dot(templ)));
   }
   return out;
 }
@@ -171,22 +219,30 @@ MatchResult matchMaps(const PreparedMaps& a, const PreparedMaps& b, const MatchO
   double best = -1.0;
   size_t best_angle = 0;
   cv::Point best_at;
-  const cv::Mat& energy = a.window_energy;
-  cv::Mat product, correlation;
+  const cv::Mat& window_norm = a.window_norm;
+  const int size = a.padded_spectrum.rows, values = a.padded_spectrum.rows * a.padded_spectrum.cols;
+  const SpectrumPlans& plans = plansFor(size, window_norm.rows);
+  const double unscale = 1.0 / (static_cast<double>(size) * size);  // FFTW's inverse is not normalised
+  cv::Mat product(a.padded_spectrum.size(), CV_32FC2), columns(a.padded_spectrum.size(), CV_32FC2);
+  cv::Mat correlation(window_norm.rows, size, CV_32F);
+  const cv::Vec2f* spectrum_a = a.padded_spectrum.ptr<cv::Vec2f>();
   for (size_t k = 0; k < rotations.size(); ++k)
   {
-    if (b.rotated_energy[k] <= 0.0)
+    if (b.rotated_norm[k] <= 0.0)
       continue;  // nothing of b left in view at this angle
-    // The correlation at every shift is the inverse transform of one spectrum times the other's conjugate;
-    // only the response's rows are wanted.
-    cv::mulSpectrums(a.padded_spectrum, b.rotated_spectrum[k], product, 0, true);
-    cv::dft(product, correlation, cv::DFT_INVERSE | cv::DFT_SCALE | cv::DFT_REAL_OUTPUT, energy.rows);
-    const double template_energy = b.rotated_energy[k];
-    for (int y = 0; y < energy.rows; ++y)  // row-major first maximum, as cv::minMaxLoc finds it
-      for (int x = 0; x < energy.cols; ++x)
+    // The correlation at every shift is the inverse transform of one spectrum times the other's conjugate.
+    const cv::Vec2f* spectrum_b = b.rotated_spectrum[k].ptr<cv::Vec2f>();
+    cv::Vec2f* p = product.ptr<cv::Vec2f>();
+    for (int i = 0; i < values; ++i)
+      p[i] = { spectrum_a[i][0] * spectrum_b[i][0] + spectrum_a[i][1] * spectrum_b[i][1],
+               spectrum_a[i][1] * spectrum_b[i][0] - spectrum_a[i][0] * spectrum_b[i][1] };
+    fftwf_execute_dft(plans.columns, complexData(product), complexData(columns));
+    fftwf_execute_dft_c2r(plans.rows, complexData(columns), correlation.ptr<float>());
+    for (int y = 0; y < window_norm.rows; ++y)  // row-major first maximum, as cv::minMaxLoc finds it
+      for (int x = 0; x < window_norm.cols; ++x)
       {
-        const double high = normalised(correlation.at<float>(y, x),
-                                       std::sqrt(std::max(energy.at<double>(y, x), 0.0) * template_energy));
+        const double high =
+            normalised(correlation.at<float>(y, x) * unscale, window_norm.at<double>(y, x) * b.rotated_norm[k]);
         if (high > best)
         {
           best = high;
@@ -210,6 +266,34 @@ MatchResult matchMaps(const PreparedMaps& a, const PreparedMaps& b, const MatchO
     out.similarity[s] = s == s_align ? best : normalisedCorrelation(window, templ);
     out.similarity[s] = std::clamp(out.similarity[s], 0.0, 1.0);
   }
+  return out;
+}
+
+MatchResult matchTemplateAlignment(const PreparedMaps& a, const PreparedMaps& b, const MatchOptions& options)
+{
+  const size_t s_align = alignIndex(options);
+  const std::vector<double> rotations = angles(options);
+  MatchResult out;
+  double best = -1.0;
+  cv::Mat response;
+  for (size_t k = 0; k < rotations.size(); ++k)
+  {
+    const cv::Mat& templ = b.rotated[s_align].at(k);
+    if (cv::countNonZero(templ) == 0)
+      continue;
+    cv::matchTemplate(a.padded[s_align], templ, response, cv::TM_CCORR_NORMED);
+    double high = 0.0;
+    cv::Point at;
+    cv::minMaxLoc(response, nullptr, &high, nullptr, &at);
+    if (high > best)
+    {
+      best = high;
+      out.rotation_deg = -rotations[k];
+      out.shift_x = at.x - 2 * margin(options);
+      out.shift_y = at.y - 2 * margin(options);
+    }
+  }
+  out.similarity = { std::clamp(best, 0.0, 1.0) };
   return out;
 }
 

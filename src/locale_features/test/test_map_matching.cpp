@@ -1,7 +1,6 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
-#include <opencv2/imgproc.hpp>
 
 #include "locale_features/map_matching.h"
 
@@ -52,34 +51,6 @@ TEST(MapMatching, FindsTheRotationAndShiftOfTheSameRoom)
   EXPECT_EQ(self.shift_y, 0);
 }
 
-/// The alignment search done by cv::matchTemplate (TM_CCORR_NORMED) for every angle: the reference
-/// that the frequency-domain search of matchMaps must agree with.
-MatchResult matchTemplateSearch(const PreparedMaps& a, const PreparedMaps& b, const MatchOptions& options)
-{
-  MatchResult out;
-  double best = -1.0;
-  cv::Mat response;
-  const int steps = static_cast<int>(std::floor(options.max_rotation_deg / options.rotation_step_deg + 1e-9));
-  for (size_t k = 0; k < b.rotated[0].size(); ++k)
-  {
-    if (cv::countNonZero(b.rotated[0][k]) == 0)
-      continue;
-    cv::matchTemplate(a.padded[0], b.rotated[0][k], response, cv::TM_CCORR_NORMED);
-    double high = 0.0;
-    cv::Point at;
-    cv::minMaxLoc(response, nullptr, &high, nullptr, &at);
-    if (high > best)
-    {
-      best = high;
-      out.rotation_deg = -(static_cast<int>(k) - steps) * options.rotation_step_deg;
-      out.shift_x = at.x - options.max_shift_cells;
-      out.shift_y = at.y - options.max_shift_cells;
-    }
-  }
-  out.similarity = { std::max(best, 0.0) };
-  return out;
-}
-
 TEST(MapMatching, FrequencyDomainSearchAgreesWithMatchTemplate)
 {
   MatchOptions options;
@@ -99,7 +70,7 @@ TEST(MapMatching, FrequencyDomainSearchAgreesWithMatchTemplate)
   for (const PreparedMaps& a : sets)
     for (const PreparedMaps& b : sets)
     {
-      const MatchResult ours = matchMaps(a, b, options), reference = matchTemplateSearch(a, b, options);
+      const MatchResult ours = matchMaps(a, b, options), reference = matchTemplateAlignment(a, b, options);
       EXPECT_NEAR(ours.similarity[0], reference.similarity[0], 1e-5);
       EXPECT_EQ(ours.rotation_deg, reference.rotation_deg);
       EXPECT_EQ(ours.shift_x, reference.shift_x);

@@ -39,10 +39,10 @@ struct PreparedMaps
   std::vector<std::vector<cv::Mat>> rotated;  ///< per sensor, per angle: rotated and cropped by the shift margin
   /// The alignment search in the frequency domain: the normalised cross-correlation of cv::matchTemplate's
   /// TM_CCORR_NORMED, with each map's transforms made once here instead of for every pair and angle.
-  cv::Mat padded_spectrum;                 ///< DFT of the padded alignment map (CCS-packed, zero-filled square)
-  cv::Mat window_energy;                   ///< per shift (response row, column): sum of squares under the template
-  std::vector<cv::Mat> rotated_spectrum;   ///< per angle: DFT of the rotated, cropped alignment map
-  std::vector<double> rotated_energy;      ///< per angle: its sum of squares (0: nothing of it left in view)
+  cv::Mat padded_spectrum;                ///< FFTW half spectrum (CV_32FC2) of the padded alignment map, zero-filled square
+  cv::Mat window_norm;                    ///< per shift (response row, column): root of the sum of squares under the template
+  std::vector<cv::Mat> rotated_spectrum;  ///< per angle: half spectrum of the rotated, cropped alignment map
+  std::vector<double> rotated_norm;       ///< per angle: root of its sum of squares (0: nothing of it left in view)
 };
 
 /// @throws std::invalid_argument for bad options, grids of different sizes, or a missing alignment map.
@@ -57,6 +57,11 @@ struct MatchResult
 
 /// The alignment of b onto a and the similarities there. A sensor whose map is empty in either set: 0.
 MatchResult matchMaps(const PreparedMaps& a, const PreparedMaps& b, const MatchOptions& options);
+
+/// The same alignment search done by cv::matchTemplate (TM_CCORR_NORMED) at every angle, each pair's maps
+/// transformed anew: the reference matchMaps is tested and benchmarked against. Similarity of the
+/// alignment sensor only.
+MatchResult matchTemplateAlignment(const PreparedMaps& a, const PreparedMaps& b, const MatchOptions& options);
 
 /// The distance of two map sets: sum over sensors of weight (1 if none given) * (1 - similarity).
 double matchDistance(const PreparedMaps& a, const PreparedMaps& b, const MatchOptions& options,
