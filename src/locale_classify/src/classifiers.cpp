@@ -105,6 +105,8 @@ void MinimumMahalanobis::fit(const Eigen::MatrixXd& X, const std::vector<int>& y
   const Eigen::Index d = X.cols();
   means_.assign(classes, Eigen::RowVectorXd::Zero(d));
   lower_factors_.assign(classes, Eigen::MatrixXd());
+  low_rank_bases_.assign(classes, Eigen::MatrixXd());
+  ridges_.assign(classes, 0.0);
   inverse_diagonals_.assign(classes, Eigen::RowVectorXd::Ones(d));
   for (int c = 0; c < classes; ++c)
   {
@@ -130,6 +132,26 @@ void MinimumMahalanobis::fit(const Eigen::MatrixXd& X, const std::vector<int>& y
       log_determinants_[c] = variance.array().log().sum();
       continue;
     }
+    if (covariance_ == Covariance::kShrinkage && centred.rows() < d)
+    {
+      // Sigma = r I + U U' (r the shrinkage target plus the floor, U = sqrt((1 - a) / dof) centred'): with
+      // fewer patterns than features (a locale's ten map sets), Woodbury's identity keeps the work to
+      // patterns x patterns matrices, M = r I + U' U. The same Sigma as the dense path below, exactly.
+      const Eigen::RowVectorXd variance = centred.array().square().colwise().sum() / dof;
+      const double floor = 1e-9 * std::max(1.0, variance.maxCoeff());
+      const double ridge = shrinkage_ * variance.sum() / d + floor;
+      low_rank_bases_[c] = std::sqrt((1.0 - shrinkage_) / dof) * centred;
+      Eigen::MatrixXd M = low_rank_bases_[c] * low_rank_bases_[c].transpose();
+      M.diagonal().array() += ridge;
+      const Eigen::LLT<Eigen::MatrixXd> llt(M);
+      if (llt.info() != Eigen::Success)
+        throw std::runtime_error("Mahalanobis: class " + std::to_string(c) + "'s covariance is not positive definite");
+      lower_factors_[c] = llt.matrixL();
+      ridges_[c] = ridge;
+      log_determinants_[c] = static_cast<double>(d - centred.rows()) * std::log(ridge) +
+                             2.0 * lower_factors_[c].diagonal().array().log().sum();
+      continue;
+    }
     Eigen::MatrixXd S = centred.transpose() * centred / dof;
     const double floor = 1e-9 * std::max(1.0, S.diagonal().maxCoeff());
     if (covariance_ == Covariance::kShrinkage)
@@ -150,6 +172,10 @@ double MinimumMahalanobis::distance(const Eigen::RowVectorXd& x, int c) const
   const Eigen::RowVectorXd e = x - means_.at(c);
   if (covariance_ == Covariance::kDiagonal)
     return (e.array().square() * inverse_diagonals_[c].array()).sum();
+  if (ridges_[c] > 0.0)  // e' Sigma^-1 e = (e'e - |L_M^-1 U' e|^2) / r
+    return (e.squaredNorm() -
+            lower_factors_[c].triangularView<Eigen::Lower>().solve(low_rank_bases_[c] * e.transpose()).squaredNorm()) /
+           ridges_[c];
   return lower_factors_[c].triangularView<Eigen::Lower>().solve(e.transpose()).squaredNorm();
 }
 

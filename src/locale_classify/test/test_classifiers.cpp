@@ -81,6 +81,38 @@ TEST(MinimumMahalanobis, FullCovarianceFollowsACorrelation)
   EXPECT_LT(full.distance(x, 0), full.distance(x, 1));
 }
 
+TEST(MinimumMahalanobis, ShrinkageWithFewerPatternsThanFeaturesEqualsTheDenseCovariance)
+{
+  // Two classes of 4 and 12 patterns in 8 features: the first takes the low-rank (Woodbury) path, the
+  // second the dense one; both must be the regularised covariance written out by hand.
+  const double a = 0.3;
+  const int d = 8;
+  Eigen::MatrixXd X = Eigen::MatrixXd::Random(16, d);
+  X.col(2) *= 5.0;  // features of unequal scale
+  std::vector<int> y(16, 1);
+  std::fill(y.begin(), y.begin() + 4, 0);
+  MinimumMahalanobis model(Covariance::kShrinkage, a);
+  model.fit(X, y, 2);
+  const Eigen::MatrixXd queries = Eigen::MatrixXd::Random(5, d) * 2.0;
+  for (int c = 0; c < 2; ++c)
+  {
+    const Eigen::MatrixXd Xc = c == 0 ? Eigen::MatrixXd(X.topRows(4)) : Eigen::MatrixXd(X.bottomRows(12));
+    const Eigen::RowVectorXd mean = Xc.colwise().mean();
+    const Eigen::MatrixXd centred = Xc.rowwise() - mean;
+    Eigen::MatrixXd S = centred.transpose() * centred / (Xc.rows() - 1.0);
+    const double floor = 1e-9 * std::max(1.0, S.diagonal().maxCoeff());
+    S = (1.0 - a) * S + a * (S.trace() / d) * Eigen::MatrixXd::Identity(d, d);
+    S += floor * Eigen::MatrixXd::Identity(d, d);
+    EXPECT_NEAR(model.logDeterminant(c), std::log(S.determinant()), 1e-9) << "class " << c;
+    for (int q = 0; q < queries.rows(); ++q)
+    {
+      const Eigen::RowVectorXd e = queries.row(q) - mean;
+      const double expected = e * S.inverse() * e.transpose();
+      EXPECT_NEAR(model.distance(queries.row(q), c), expected, 1e-9 * expected) << "class " << c << ", query " << q;
+    }
+  }
+}
+
 TEST(LeaveOneOut, ErrorConfusionAndNormalisationInsideTheSplit)
 {
   // Two classes separated only in feature 0; feature 1 is large noise. kNN needs the z-score.

@@ -97,7 +97,10 @@ private:
   Covariance covariance_;
   double shrinkage_;
   std::vector<Eigen::RowVectorXd> means_;
-  std::vector<Eigen::MatrixXd> lower_factors_;        // full and shrinkage: L of Sigma = L L' (Cholesky)
+  std::vector<Eigen::MatrixXd> lower_factors_;        // full and shrinkage: L of Sigma = L L' (Cholesky),
+                                                      // or of the small matrix M of a low-rank class
+  std::vector<Eigen::MatrixXd> low_rank_bases_;       // shrinkage, fewer patterns than features: B, U = B'
+  std::vector<double> ridges_;                        // ... and the ridge r of Sigma = r I + U U' (0: dense)
   std::vector<Eigen::RowVectorXd> inverse_diagonals_;  // diagonal
   std::vector<bool> present_;
   std::vector<double> log_determinants_;
