@@ -30,6 +30,7 @@ import tempfile
 import time
 
 import roslib.packages
+import yaml
 
 ROOT = os.path.abspath(os.path.join(os.path.dirname(os.path.realpath(__file__)), ".."))
 ROBOT = os.path.join(ROOT, "src", "locale_sim", "config", "rome.yaml")
@@ -52,17 +53,30 @@ def plans_in(folder, wanted):
     return [n for n in names if not wanted or n in wanted]
 
 
-def doorway_count(folder, name, scratch):
-    """How many doorways (a door and a room locale each) the empty plan's world has, 0 if it cannot be
-    built: buildings are measured smallest first, so a run cut off part way has finished as many as it could."""
+def plan_summary(folder, name, scratch):
+    """The empty plan's world in brief: how many doorways (a door and a room locale each: buildings are
+    measured fewest first, so a run cut off part way has finished as many as it could), rooms, and rooms
+    with a look-alike (another room of the same area and perimeter within 5 %: their maps, each in its
+    own locale frame, differ only by what the walls look like). None if the world cannot be built."""
     world = os.path.join(scratch, name + ".world.yaml")
     if subprocess.run([tool("locale_sim", "image_to_world"), "--occupancy", os.path.join(folder, name + ".png"),
                        "--labels", os.path.join(folder, name + "_gt_segmentation.png"), "--out", world],
                       stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL).returncode:
-        return 0
+        return None
     with open(world) as f:
-        text = f.read()
-    return text[text.find("\ndoorways:"):].count("\n  - ") if "\ndoorways:" in text else 0
+        parsed = yaml.load(f, Loader=getattr(yaml, "CSafeLoader", yaml.SafeLoader))
+    shapes = [shape_of(r["polygon"]) for r in parsed.get("rooms") or []]
+    alike = sum(1 for i, (area, perimeter) in enumerate(shapes)
+                if any(j != i and abs(area - a) <= 0.05 * area and abs(perimeter - p) <= 0.05 * perimeter
+                       for j, (a, p) in enumerate(shapes)))
+    return {"doorways": len(parsed.get("doorways") or []), "rooms": len(shapes), "look_alike_rooms": alike}
+
+
+def shape_of(polygon):
+    """(area, perimeter) of a polygon [[x, y], ...]."""
+    pairs = list(zip(polygon, polygon[1:] + polygon[:1]))
+    area = abs(sum(x0 * y1 - x1 * y0 for (x0, y0), (x1, y1) in pairs)) / 2
+    return area, sum(math.hypot(x1 - x0, y1 - y0) for (x0, y0), (x1, y1) in pairs)
 
 
 def write_atomically(path, text):
@@ -157,31 +171,38 @@ def spread(values):
     return {"n": len(values), "mean": mean, "sd": sd, "min": min(values), "max": max(values)}
 
 
-def markdown(rows, overall, args):
+def markdown(rows, overall, args, summaries):
     pct = lambda v: "%.1f %%" % (100 * v) if v is not None else "-"
     lines = ["# The floor-plan experiment", "",
              "Each building's locales mapped %d times (seed %d), the lab's E632 error (B = %d); rooms | doors. "
-             "`best`: the lab's best pipeline on leave-one-out." % (args.runs, args.seed, args.bootstrap), "",
-             "| building | variant | rooms | MMD | 3-NN | best | doors | MMD | 3-NN | best |",
-             "| --- | --- | --- | --- | --- | --- | --- | --- | --- | --- |"]
+             "`best`: the lab's best pipeline on leave-one-out. `look-alikes`: the plan's rooms that have another "
+             "of the same area and perimeter (within 5 %%), of all its rooms with a doorway." % (
+                 args.runs, args.seed, args.bootstrap), "",
+             "| building | variant | look-alikes | rooms | MMD | 3-NN | best | doors | MMD | 3-NN | best |",
+             "| --- | --- | --- | --- | --- | --- | --- | --- | --- | --- | --- |"]
     for r in rows:
+        plan = summaries.get(r["building"])
+        alike = "%d of %d" % (plan["look_alike_rooms"], plan["rooms"]) if plan else "-"
         if "error" in r:
-            lines.append("| %s | %s | %s |  |  |  |  |  |  |  |" % (r["building"], r["variant"], r["error"]))
+            lines.append("| %s | %s | %s | %s |  |  |  |  |  |  |  |" % (r["building"], r["variant"], alike, r["error"]))
             continue
         cells = []
         for t in ("room", "door"):
             x = r.get(t)
             cells += ([str(x["classes"]), pct(x["thesis_mmd"]), pct(x["thesis_3nn"]),
                        "%s (%s)" % (pct(x["best_e632"]), x["best"])] if x else ["-", "-", "-", "-"])
-        lines.append("| %s | %s | %s |" % (r["building"], r["variant"], " | ".join(cells)))
-    lines += ["", "Overall (mean +- sd, min to max, over the buildings with that locale type):", "",
-              "| locale type | pipeline | buildings | mean | sd | min | max |", "| --- | --- | --- | --- | --- | --- | --- |"]
-    for t in ("room", "door"):
-        for p in PIPELINES + ("best",):
-            s = overall[t][p]
-            if s:
-                lines.append("| %s | %s | %d | %s | %s | %s | %s |" % (t, p, s["n"], pct(s["mean"]), pct(s["sd"]),
-                                                                      pct(s["min"]), pct(s["max"])))
+        lines.append("| %s | %s | %s | %s |" % (r["building"], r["variant"], alike, " | ".join(cells)))
+    for title, key in (("Overall (mean +- sd, min to max, over the buildings with that locale type)", "all"),
+                       ("Over the buildings where fewer than half the rooms have a look-alike", "distinct"),
+                       ("Over the buildings where half the rooms or more have a look-alike", "look_alike")):
+        lines += ["", title + ":", "", "| locale type | pipeline | buildings | mean | sd | min | max |",
+                  "| --- | --- | --- | --- | --- | --- | --- |"]
+        for t in ("room", "door"):
+            for p in PIPELINES + ("best",):
+                s = overall[key][t][p]
+                if s:
+                    lines.append("| %s | %s | %d | %s | %s | %s | %s |" % (t, p, s["n"], pct(s["mean"]), pct(s["sd"]),
+                                                                          pct(s["min"]), pct(s["max"])))
     return "\n".join(lines) + "\n"
 
 
@@ -208,8 +229,8 @@ def main(argv):
     os.makedirs(args.out, exist_ok=True)
     rows, started = [], time.time()
     with tempfile.TemporaryDirectory() as scratch:
-        sizes = {n: doorway_count(args.folder, n, scratch) for n in plans}
-    for name in sorted(plans, key=lambda n: sizes[n]):
+        summaries = {n: plan_summary(args.folder, n, scratch) for n in plans}
+    for name in sorted(plans, key=lambda n: (summaries[n] or {}).get("doorways", 0)):
         for variant in ("empty", "furnished"):
             row = building(args.folder, args.out, name, variant, args)
             resumed = row.pop("resumed", False)
@@ -219,16 +240,22 @@ def main(argv):
                 resumed or "%d s" % row["elapsed_s"], time.time() - started),
                 file=sys.stderr, flush=True)
     rows.sort(key=lambda r: (plans.index(r["building"]), r["variant"]))  # the table in name order
-    overall = {t: {pl: spread([r[t][pl if pl != "best" else "best_e632"] for r in rows if t in r])
-                   for pl in PIPELINES + ("best",)} for t in ("room", "door")}
-    summary = {"runs": args.runs, "seed": args.seed, "bootstrap": args.bootstrap, "buildings": rows,
+    def mostly_alike(r):
+        plan = summaries.get(r["building"])
+        return bool(plan and plan["rooms"] and plan["look_alike_rooms"] >= 0.5 * plan["rooms"])
+
+    groups = {"all": rows, "distinct": [r for r in rows if not mostly_alike(r)],
+              "look_alike": [r for r in rows if mostly_alike(r)]}
+    overall = {key: {t: {pl: spread([r[t][pl if pl != "best" else "best_e632"] for r in group if t in r])
+                         for pl in PIPELINES + ("best",)} for t in ("room", "door")} for key, group in groups.items()}
+    summary = {"runs": args.runs, "seed": args.seed, "bootstrap": args.bootstrap, "plans": summaries, "buildings": rows,
                "overall": overall, "elapsed_s": round(time.time() - started),
                "building_s": sum(r.get("elapsed_s", 0) for r in rows)}
     write_atomically(os.path.join(args.out, "floorplans.json"), json.dumps(summary, indent=1))
-    write_atomically(os.path.join(args.out, "floorplans.md"), markdown(rows, overall, args))
+    write_atomically(os.path.join(args.out, "floorplans.md"), markdown(rows, overall, args, summaries))
     if args.report:
-        into_report(args.report, markdown(rows, overall, args))
-    print(markdown(rows, overall, args))
+        into_report(args.report, markdown(rows, overall, args, summaries))
+    print(markdown(rows, overall, args, summaries))
     return 0
 
 

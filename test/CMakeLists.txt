@@ -21,4 +21,7 @@ if(CATKIN_ENABLE_TESTING)
   add_rostest(localizer_recognition.test)
   add_rostest(sim_kidnapped_robot.test)
   add_rostest(delivery_three_rooms.test)
+  # make floorplans (scripts/run_floorplans.py) end to end on a plan the test draws; no master needed.
+  add_test(NAME floorplans_command
+           COMMAND ${CATKIN_ENV} /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/scripts/floorplans_command_check.py -v)
 endif()
