@@ -7,7 +7,7 @@ find_package(OpenCV 4 REQUIRED COMPONENTS core imgproc imgcodecs)
 find_package(Threads REQUIRED)
 # FFTW: the map matcher's transforms (a third of OpenCV's dft time for them, measured in features_bench).
 find_package(PkgConfig REQUIRED)
-pkg_check_modules(FFTW3F REQUIRED IMPORTED_TARGET fftw3f)
+pkg_check_modules(FFTW3 REQUIRED IMPORTED_TARGET fftw3)
 # The lab (locale_classify): its worker loop here, its classifiers in the Python module.
 find_package(locale_classify REQUIRED)
 
@@ -22,7 +22,7 @@ add_compile_options(-Wall -Wextra)
 
 add_library(locale_features src/moments.cpp src/features.cpp src/shape.cpp src/map_matching.cpp)
 target_include_directories(locale_features PUBLIC include ${catkin_INCLUDE_DIRS} ${OpenCV_INCLUDE_DIRS})
-target_link_libraries(locale_features PUBLIC ${catkin_LIBRARIES} ${OpenCV_LIBS} Threads::Threads PRIVATE PkgConfig::FFTW3F)
+target_link_libraries(locale_features PUBLIC ${catkin_LIBRARIES} ${OpenCV_LIBS} Threads::Threads PRIVATE PkgConfig::FFTW3)
 target_include_directories(locale_features PRIVATE ${locale_classify_INCLUDE_DIRS})  # parallel.h only
 
 add_executable(dataset_features tools/dataset_features.cpp)
@@ -54,6 +54,7 @@ if(CATKIN_ENABLE_TESTING)
   catkin_add_gtest(locale_features_tests test/test_moments.cpp test/test_features.cpp test/test_shape.cpp
     test/test_map_matching.cpp)
   target_link_libraries(locale_features_tests locale_features ${OpenCV_LIBS} ${GTEST_MAIN_LIBRARIES})
+  target_compile_definitions(locale_features_tests PRIVATE LOCALE_FEATURES_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/test/data")
   # The binding's test, in the workspace's environment (it imports the built module).
   add_test(NAME locale_features_python
            COMMAND ${CATKIN_ENV} /usr/bin/python3 -m unittest discover -v -s ${CMAKE_CURRENT_SOURCE_DIR}/test -p "test_*.py")

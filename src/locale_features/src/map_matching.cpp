@@ -68,12 +68,15 @@ int spectrumSize(const cv::Mat& padded)
 
 /// FFTW plans for one transform size and response height. FFTW's planner is not thread-safe, running a
 /// plan on other arrays of the same alignment is (OpenCV aligns every matrix to 64 bytes). FFTW_ESTIMATE:
-/// the same plan, so the same rounding, on every run and machine of a kind.
+/// the same plan, so the same rounding, on every run and machine of a kind. Double precision, as
+/// cv::matchTemplate's own transforms of float images: in single precision the rounding of a
+/// correlation is larger than the correlation of a nearly empty window (a room map's corner off the
+/// room), whose normalised value then came out near 1 (NLB's rooms: 71 of 2850 pairs misaligned).
 struct SpectrumPlans
 {
-  fftwf_plan forward;  ///< size x size real -> size x (size / 2 + 1) complex
-  fftwf_plan columns;  ///< the inverse along every column of the half spectrum
-  fftwf_plan rows;     ///< then complex -> real along the response's rows only (a third of them)
+  fftw_plan forward;  ///< size x size real -> size x (size / 2 + 1) complex
+  fftw_plan columns;  ///< the inverse along every column of the half spectrum
+  fftw_plan rows;     ///< then complex -> real along the response's rows only (a third of them)
 };
 
 const SpectrumPlans& plansFor(int size, int response_rows)
@@ -86,34 +89,35 @@ const SpectrumPlans& plansFor(int size, int response_rows)
   if (it != made.end())
     return it->second;
   const int half = size / 2 + 1, n[1] = { size };
-  float* real = fftwf_alloc_real(static_cast<size_t>(size) * size);
-  fftwf_complex* spectrum = fftwf_alloc_complex(static_cast<size_t>(size) * half);
-  fftwf_complex* columns = fftwf_alloc_complex(static_cast<size_t>(size) * half);
+  double* real = fftw_alloc_real(static_cast<size_t>(size) * size);
+  fftw_complex* spectrum = fftw_alloc_complex(static_cast<size_t>(size) * half);
+  fftw_complex* columns = fftw_alloc_complex(static_cast<size_t>(size) * half);
   SpectrumPlans plans;
-  plans.forward = fftwf_plan_dft_r2c_2d(size, size, real, spectrum, FFTW_ESTIMATE);
+  plans.forward = fftw_plan_dft_r2c_2d(size, size, real, spectrum, FFTW_ESTIMATE);
   plans.columns =
-      fftwf_plan_many_dft(1, n, half, spectrum, nullptr, half, 1, columns, nullptr, half, 1, FFTW_BACKWARD, FFTW_ESTIMATE);
-  plans.rows = fftwf_plan_many_dft_c2r(1, n, response_rows, columns, nullptr, 1, half, real, nullptr, 1, size,
+      fftw_plan_many_dft(1, n, half, spectrum, nullptr, half, 1, columns, nullptr, half, 1, FFTW_BACKWARD, FFTW_ESTIMATE);
+  plans.rows = fftw_plan_many_dft_c2r(1, n, response_rows, columns, nullptr, 1, half, real, nullptr, 1, size,
                                        FFTW_ESTIMATE);
-  fftwf_free(real);
-  fftwf_free(spectrum);
-  fftwf_free(columns);
+  fftw_free(real);
+  fftw_free(spectrum);
+  fftw_free(columns);
   if (!plans.forward || !plans.columns || !plans.rows)
     throw std::runtime_error("map matching: FFTW made no plan for " + std::to_string(size) + " x " +
                              std::to_string(size) + " transforms");
   return made.emplace(key, plans).first->second;
 }
 
-fftwf_complex* complexData(cv::Mat& m)
+fftw_complex* complexData(cv::Mat& m)
 {
-  return reinterpret_cast<fftwf_complex*>(m.ptr<cv::Vec2f>());
+  return reinterpret_cast<fftw_complex*>(m.ptr<cv::Vec2d>());
 }
 
 cv::Mat spectrum(const cv::Mat& image, const SpectrumPlans& plans, int size)
 {
-  cv::Mat square = cv::Mat::zeros(size, size, CV_32F), out(size, size / 2 + 1, CV_32FC2);
-  image.copyTo(square(cv::Rect(0, 0, image.cols, image.rows)));
-  fftwf_execute_dft_r2c(plans.forward, square.ptr<float>(), complexData(out));
+  cv::Mat square = cv::Mat::zeros(size, size, CV_64F), out(size, size / 2 + 1, CV_64FC2);
+  cv::Mat corner = square(cv::Rect(0, 0, image.cols, image.rows));
+  image.convertTo(corner, CV_64F);
+  fftw_execute_dft_r2c(plans.forward, square.ptr<double>(), complexData(out));
   return out;
 }
 
@@ -223,26 +227,26 @@ MatchResult matchMaps(const PreparedMaps& a, const PreparedMaps& b, const MatchO
   const int size = a.padded_spectrum.rows, values = a.padded_spectrum.rows * a.padded_spectrum.cols;
   const SpectrumPlans& plans = plansFor(size, window_norm.rows);
   const double unscale = 1.0 / (static_cast<double>(size) * size);  // FFTW's inverse is not normalised
-  cv::Mat product(a.padded_spectrum.size(), CV_32FC2), columns(a.padded_spectrum.size(), CV_32FC2);
-  cv::Mat correlation(window_norm.rows, size, CV_32F);
-  const cv::Vec2f* spectrum_a = a.padded_spectrum.ptr<cv::Vec2f>();
+  cv::Mat product(a.padded_spectrum.size(), CV_64FC2), columns(a.padded_spectrum.size(), CV_64FC2);
+  cv::Mat correlation(window_norm.rows, size, CV_64F);
+  const cv::Vec2d* spectrum_a = a.padded_spectrum.ptr<cv::Vec2d>();
   for (size_t k = 0; k < rotations.size(); ++k)
   {
     if (b.rotated_norm[k] <= 0.0)
       continue;  // nothing of b left in view at this angle
     // The correlation at every shift is the inverse transform of one spectrum times the other's conjugate.
-    const cv::Vec2f* spectrum_b = b.rotated_spectrum[k].ptr<cv::Vec2f>();
-    cv::Vec2f* p = product.ptr<cv::Vec2f>();
+    const cv::Vec2d* spectrum_b = b.rotated_spectrum[k].ptr<cv::Vec2d>();
+    cv::Vec2d* p = product.ptr<cv::Vec2d>();
     for (int i = 0; i < values; ++i)
       p[i] = { spectrum_a[i][0] * spectrum_b[i][0] + spectrum_a[i][1] * spectrum_b[i][1],
                spectrum_a[i][1] * spectrum_b[i][0] - spectrum_a[i][0] * spectrum_b[i][1] };
-    fftwf_execute_dft(plans.columns, complexData(product), complexData(columns));
-    fftwf_execute_dft_c2r(plans.rows, complexData(columns), correlation.ptr<float>());
+    fftw_execute_dft(plans.columns, complexData(product), complexData(columns));
+    fftw_execute_dft_c2r(plans.rows, complexData(columns), correlation.ptr<double>());
     for (int y = 0; y < window_norm.rows; ++y)  // row-major first maximum, as cv::minMaxLoc finds it
       for (int x = 0; x < window_norm.cols; ++x)
       {
         const double high =
-            normalised(correlation.at<float>(y, x) * unscale, window_norm.at<double>(y, x) * b.rotated_norm[k]);
+            normalised(correlation.at<double>(y, x) * unscale, window_norm.at<double>(y, x) * b.rotated_norm[k]);
         if (high > best)
         {
           best = high;

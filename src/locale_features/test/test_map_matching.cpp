@@ -2,6 +2,7 @@
 
 #include <cmath>
 
+#include "locale_core/locale_map_io.h"
 #include "locale_features/map_matching.h"
 
 using namespace locale_features;
@@ -63,10 +64,19 @@ TEST(MapMatching, FrequencyDomainSearchAgreesWithMatchTemplate)
     maps.erase("vision");
     return maps;
   };
+  auto clean = [](std::map<std::string, locale_core::HimmGrid> maps) {
+    maps.erase("vision");
+    return maps;
+  };
+  // Noisy maps, and clean rooms off the grid's centre as a room locale's grid has them (18 m into the
+  // room): a shift that leaves the template over the empty part has a window with next to nothing in it.
   const std::vector<PreparedMaps> sets{ prepareMaps(noisy(room(40, 25, 49.5, 49.5, 0.0)), options),
                                         prepareMaps(noisy(room(40, 25, 56.5, 44.5, 12.0)), options),
                                         prepareMaps(noisy(room(22, 30, 40.5, 60.5, -6.0)), options),
-                                        prepareMaps(noisy(room(60, 60, 49.5, 49.5, 3.0)), options) };
+                                        prepareMaps(noisy(room(60, 60, 49.5, 49.5, 3.0)), options),
+                                        prepareMaps(clean(room(30, 24, 49.5, 80.5, 0.0)), options),
+                                        prepareMaps(clean(room(26, 20, 47.5, 84.5, 4.0)), options),
+                                        prepareMaps(clean(room(16, 16, 80.5, 82.5, -8.0)), options) };
   for (const PreparedMaps& a : sets)
     for (const PreparedMaps& b : sets)
     {
@@ -76,6 +86,27 @@ TEST(MapMatching, FrequencyDomainSearchAgreesWithMatchTemplate)
       EXPECT_EQ(ours.shift_x, reference.shift_x);
       EXPECT_EQ(ours.shift_y, reference.shift_y);
     }
+}
+
+TEST(MapMatching, NearlyEmptyWindowsOfARealRoomMapDoNotWin)
+{
+  // Two room map sets of the NLB floor plan (test/data). In single precision the transforms' rounding
+  // gave the window at shift (-20, 20), which holds next to nothing of room 2's map, a similarity of 1.
+  MatchOptions options;
+  options.max_shift_cells = 20;
+  auto load = [](const std::string& name) {
+    std::map<std::string, locale_core::HimmGrid> maps;
+    for (const auto& g : locale_core::loadLocaleMaps(LOCALE_FEATURES_TEST_DATA, name))
+      maps[g.sensor] = g.grid;
+    return maps;
+  };
+  const PreparedMaps a = prepareMaps(load("room_room2_run04"), options), b = prepareMaps(load("room_room3_run01"), options);
+  const MatchResult ours = matchMaps(a, b, options), reference = matchTemplateAlignment(a, b, options);
+  EXPECT_NEAR(ours.similarity[0], reference.similarity[0], 1e-5);
+  EXPECT_LT(ours.similarity[0], 0.8);
+  EXPECT_EQ(ours.rotation_deg, reference.rotation_deg);
+  EXPECT_EQ(ours.shift_x, reference.shift_x);
+  EXPECT_EQ(ours.shift_y, reference.shift_y);
 }
 
 TEST(MapMatching, OtherRoomsAndOtherPostersAreFartherAway)

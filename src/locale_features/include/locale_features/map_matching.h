@@ -39,7 +39,7 @@ struct PreparedMaps
   std::vector<std::vector<cv::Mat>> rotated;  ///< per sensor, per angle: rotated and cropped by the shift margin
   /// The alignment search in the frequency domain: the normalised cross-correlation of cv::matchTemplate's
   /// TM_CCORR_NORMED, with each map's transforms made once here instead of for every pair and angle.
-  cv::Mat padded_spectrum;                ///< FFTW half spectrum (CV_32FC2) of the padded alignment map, zero-filled square
+  cv::Mat padded_spectrum;                ///< FFTW half spectrum (CV_64FC2) of the padded alignment map, zero-filled square
   cv::Mat window_norm;                    ///< per shift (response row, column): root of the sum of squares under the template
   std::vector<cv::Mat> rotated_spectrum;  ///< per angle: half spectrum of the rotated, cropped alignment map
   std::vector<double> rotated_norm;       ///< per angle: root of its sum of squares (0: nothing of it left in view)
