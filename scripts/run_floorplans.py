@@ -14,7 +14,8 @@ that a later run replaces.
 
 The whole collection takes hours, so a run can be stopped and started again: a building whose row was
 written (OUT/<plan>_<variant>/row.json) with the same runs, seed and bootstrap, from plan images with the
-same contents, is taken as it is; one that failed or was cut off is built again. --fresh builds all.
+same contents and by the same code (the sources of the packages it runs), is taken as it is; one that
+failed or was cut off is built again. --fresh builds all.
 --rows DIR takes finished rows kept elsewhere as well (DIR/<plan>_<variant>.json, the same format; the
 repository keeps the rows of its own full run in src/locale_import/results/floorplans), under the same rule.
 """
@@ -85,11 +86,34 @@ def write_atomically(path, text):
     os.replace(path + ".tmp", path)
 
 
+# The code a row comes from: the sources of every package the experiment runs and the robot, so that a
+# row made before a fix is built again (documentation and tests are left out).
+CODE_PACKAGES = ("locale_core", "locale_vision", "locale_sim", "locale_features", "locale_classify", "locale_lab")
+CODE_FOLDERS = ("include", "src", "scripts", "tools", "config")
+
+
+def code_fingerprint():
+    digest = hashlib.sha256()
+    for package in CODE_PACKAGES:
+        for folder in CODE_FOLDERS:
+            top = os.path.join(ROOT, "src", package, folder)
+            for here, dirs, files in sorted(os.walk(top)):
+                dirs.sort()
+                for f in sorted(files):
+                    if f.endswith((".pyc", ".md")):
+                        continue
+                    path = os.path.join(here, f)
+                    digest.update(os.path.relpath(path, ROOT).encode() + b"\0")
+                    with open(path, "rb") as source:
+                        digest.update(source.read())
+    return digest.hexdigest()
+
+
 def inputs_of(folder, name, variant, args):
-    """What a building's row depends on: the options and the plan images' contents (SHA-256; not their
-    modification times, which a copy of the folder changes)."""
+    """What a building's row depends on: the options, the plan images' contents (SHA-256; not their
+    modification times, which a copy of the folder changes) and the code (code_fingerprint)."""
     images = [name + (".png" if variant == "empty" else "_furnitures.png"), name + "_gt_segmentation.png"]
-    return {"runs": args.runs, "seed": args.seed, "bootstrap": args.bootstrap,
+    return {"runs": args.runs, "seed": args.seed, "bootstrap": args.bootstrap, "code": args.code,
             "images": {i: content_hash(os.path.join(folder, i)) for i in images}}
 
 
@@ -227,6 +251,7 @@ def main(argv):
         print("run_floorplans: no NAME_gt_segmentation.png in %s" % args.folder, file=sys.stderr)
         return 2
     os.makedirs(args.out, exist_ok=True)
+    args.code = code_fingerprint()
     rows, started = [], time.time()
     with tempfile.TemporaryDirectory() as scratch:
         summaries = {n: plan_summary(args.folder, n, scratch) for n in plans}

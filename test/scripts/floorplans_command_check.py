@@ -1,7 +1,8 @@
 #!/usr/bin/python3
 """`scripts/run_floorplans.py` (make floorplans) end to end on a floor plan the test draws: three rooms in a
 row, the outer two alike, empty and furnished. The table and its rows, the report section, a resumed run,
-rows taken from a kept folder, a plan image that changed, and a folder without plans."""
+rows taken from a kept folder, a plan image that changed, a row made by other code, and a folder
+without plans."""
 
 import json
 import os
@@ -109,6 +110,22 @@ class FloorplansCommand(unittest.TestCase):
         self.assertIn("from " + os.path.join(kept, "three_rooms_empty.json"), lines[0])
         self.assertNotIn("from ", lines[1], "the furnished plan changed: built again")
         self.assertTrue(os.path.isfile(os.path.join(fresh, "three_rooms_empty", "row.json")))
+
+    def test_kept_rows_of_other_code_are_built_again(self):
+        kept = os.path.join(self.scratch, "kept_other_code")
+        os.makedirs(kept)
+        for variant in ("empty", "furnished"):
+            with open(os.path.join(self.out, "three_rooms_%s" % variant, "row.json")) as f:
+                saved = json.load(f)
+            if variant == "empty":
+                saved["inputs"]["code"] = "0" * 64  # made before some fix
+            with open(os.path.join(kept, "three_rooms_%s.json" % variant), "w") as f:
+                json.dump(saved, f)
+        result = run(self.plans, os.path.join(self.scratch, "fresh_other_code"), "--rows", kept)
+        self.assertEqual(result.returncode, 0, result.stderr)
+        lines = [l for l in result.stderr.splitlines() if l.startswith("run_floorplans: three_rooms")]
+        self.assertNotIn("from ", lines[0], "the empty row came from other code: built again")
+        self.assertIn("from " + os.path.join(kept, "three_rooms_furnished.json"), lines[1])
 
     def test_a_folder_without_plans_is_refused_by_name(self):
         empty = os.path.join(self.scratch, "no_plans")
