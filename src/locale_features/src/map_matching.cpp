@@ -12,6 +12,19 @@
 
 namespace locale_features
 {
+/// FFTW plans for one transform size and response height. FFTW's planner is not thread-safe, running a
+/// plan on other arrays of the same alignment is (OpenCV aligns every matrix to 64 bytes). FFTW_ESTIMATE:
+/// the same plan, so the same rounding, on every run and machine of a kind. Double precision, as
+/// cv::matchTemplate's own transforms of float images: in single precision the rounding of a
+/// correlation is larger than the correlation of a nearly empty window (a room map's corner off the
+/// room), whose normalised value then came out near 1 (NLB's rooms: 71 of 2850 pairs misaligned).
+struct SpectrumPlans
+{
+  fftw_plan forward;  ///< size x size real -> size x (size / 2 + 1) complex
+  fftw_plan columns;  ///< the inverse along every column of the half spectrum
+  fftw_plan rows;     ///< then complex -> real along the response's rows only (a third of them)
+};
+
 namespace
 {
 int defaultThreshold(const std::string& sensor)
@@ -65,19 +78,6 @@ int spectrumSize(const cv::Mat& padded)
 {
   return cv::getOptimalDFTSize(std::max(padded.rows, padded.cols));
 }
-
-/// FFTW plans for one transform size and response height. FFTW's planner is not thread-safe, running a
-/// plan on other arrays of the same alignment is (OpenCV aligns every matrix to 64 bytes). FFTW_ESTIMATE:
-/// the same plan, so the same rounding, on every run and machine of a kind. Double precision, as
-/// cv::matchTemplate's own transforms of float images: in single precision the rounding of a
-/// correlation is larger than the correlation of a nearly empty window (a room map's corner off the
-/// room), whose normalised value then came out near 1 (NLB's rooms: 71 of 2850 pairs misaligned).
-struct SpectrumPlans
-{
-  fftw_plan forward;  ///< size x size real -> size x (size / 2 + 1) complex
-  fftw_plan columns;  ///< the inverse along every column of the half spectrum
-  fftw_plan rows;     ///< then complex -> real along the response's rows only (a third of them)
-};
 
 const SpectrumPlans& plansFor(int size, int response_rows)
 {
@@ -201,11 +201,11 @@ PreparedMaps prepareMaps(const std::map<std::string, locale_core::HimmGrid>& map
   const cv::Mat& padded = out.padded[s_align];
   const int size = spectrumSize(padded);
   out.window_norm = windowNorm(padded, out.rotated[s_align].front().size());
-  const SpectrumPlans& plans = plansFor(size, out.window_norm.rows);
-  out.padded_spectrum = spectrum(padded, plans, size);
+  out.plans = &plansFor(size, out.window_norm.rows);
+  out.padded_spectrum = spectrum(padded, *out.plans, size);
   for (const cv::Mat& templ : out.rotated[s_align])
   {
-    out.rotated_spectrum.push_back(spectrum(templ, plans, size));
+    out.rotated_spectrum.push_back(spectrum(templ, *out.plans, size));
     out.rotated_norm.push_back(cv::countNonZero(templ) == 0 ? 0.0 : std::sqrt(templ.dot(templ)));
   }
   return out;
@@ -218,14 +218,15 @@ MatchResult matchMaps(const PreparedMaps& a, const PreparedMaps& b, const MatchO
     throw std::invalid_argument("map matching: map sets prepared with other options");
   const size_t s_align = alignIndex(options);
   const std::vector<double> rotations = angles(options);
-  if (b.rotated_spectrum.size() != rotations.size() || a.padded_spectrum.size() != b.rotated_spectrum[0].size())
+  if (!a.plans || b.rotated_spectrum.size() != rotations.size() ||
+      a.padded_spectrum.size() != b.rotated_spectrum[0].size())
     throw std::invalid_argument("map matching: map sets prepared with other options");
   double best = -1.0;
   size_t best_angle = 0;
   cv::Point best_at;
   const cv::Mat& window_norm = a.window_norm;
   const int size = a.padded_spectrum.rows, values = a.padded_spectrum.rows * a.padded_spectrum.cols;
-  const SpectrumPlans& plans = plansFor(size, window_norm.rows);
+  const SpectrumPlans& plans = *a.plans;  // made in prepareMaps: no planner lock in the pair loop
   const double unscale = 1.0 / (static_cast<double>(size) * size);  // FFTW's inverse is not normalised
   cv::Mat product(a.padded_spectrum.size(), CV_64FC2), columns(a.padded_spectrum.size(), CV_64FC2);
   cv::Mat correlation(window_norm.rows, size, CV_64F);

@@ -32,6 +32,8 @@ struct MatchOptions
   double blur_sigma_cells = 1.5;   ///< Gaussian blur before correlating: tolerance of small misplacement
 };
 
+struct SpectrumPlans;  ///< FFTW plans of one transform size (map_matching.cpp)
+
 /// One map set, blurred and rotated once for every searched angle.
 struct PreparedMaps
 {
@@ -43,6 +45,7 @@ struct PreparedMaps
   cv::Mat window_norm;                    ///< per shift (response row, column): root of the sum of squares under the template
   std::vector<cv::Mat> rotated_spectrum;  ///< per angle: half spectrum of the rotated, cropped alignment map
   std::vector<double> rotated_norm;       ///< per angle: root of its sum of squares (0: nothing of it left in view)
+  const SpectrumPlans* plans = nullptr;   ///< the plans of its spectra's size, made once per size and kept
 };
 
 /// @throws std::invalid_argument for bad options, grids of different sizes, or a missing alignment map.
