@@ -3,6 +3,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <functional>
 #include <limits>
 #include <numeric>
 #include <random>
@@ -20,7 +21,7 @@ void checkLabels(const std::vector<int>& y, int classes)
   checkLabelRange(y, classes);
 }
 
-/// Adds to `wrong` and `left_out` the errors on the patterns a bootstrap sample left out.
+/// The errors on the patterns a bootstrap sample left out.
 void testLeftOut(const Predictor& predict, const std::vector<int>& y, const std::vector<int>& sample, long* wrong,
                  long* left_out)
 {
@@ -33,6 +34,26 @@ void testLeftOut(const Predictor& predict, const std::vector<int>& y, const std:
       *wrong += predict(static_cast<int>(i)) != y[i];
       ++*left_out;
     }
+}
+
+/**
+ * E0 and E632 of `predictorFor(b)`, the predictor trained on sample b: the errors on the patterns each
+ * sample left out, pooled over the samples (section 5.2), which share the machine's threads.
+ */
+BootstrapEstimate pooledBootstrap(const std::vector<std::vector<int>>& samples, const std::vector<int>& y,
+                                  const std::function<Predictor(int)>& predictorFor, double apparent)
+{
+  // Per-sample counts, added up afterwards: the threads never write the same counter.
+  std::vector<long> wrong_in(samples.size(), 0), left_out_in(samples.size(), 0);
+  parallelFor(static_cast<int>(samples.size()),
+              [&](int b, bool) { testLeftOut(predictorFor(b), y, samples[b], &wrong_in[b], &left_out_in[b]); });
+  const long wrong = std::accumulate(wrong_in.begin(), wrong_in.end(), 0L);
+  BootstrapEstimate out;
+  out.e0_tested = std::accumulate(left_out_in.begin(), left_out_in.end(), 0L);
+  out.e0 = out.e0_tested > 0 ? static_cast<double>(wrong) / out.e0_tested : 0.0;
+  out.apparent = apparent;
+  out.e632 = 0.368 * out.apparent + 0.632 * out.e0;
+  return out;
 }
 
 ErrorEstimate test(const Predictor& predict, const std::vector<int>& y, int classes, const std::vector<int>& testing)
@@ -216,17 +237,8 @@ BootstrapEstimate bootstrap(const Trainer& train, const std::vector<int>& y, int
                             const std::vector<std::vector<int>>& samples)
 {
   checkLabels(y, classes);
-  std::vector<long> wrong_in(samples.size(), 0), left_out_in(samples.size(), 0);
-  parallelFor(static_cast<int>(samples.size()),
-              [&](int b, bool) { testLeftOut(train(samples[b]), y, samples[b], &wrong_in[b], &left_out_in[b]); });
-  const long wrong = std::accumulate(wrong_in.begin(), wrong_in.end(), 0L);
-  const long left_out = std::accumulate(left_out_in.begin(), left_out_in.end(), 0L);
-  BootstrapEstimate out;
-  out.e0 = left_out > 0 ? static_cast<double>(wrong) / left_out : 0.0;
-  out.e0_tested = left_out;
-  out.apparent = resubstitution(train, y, classes).error;
-  out.e632 = 0.368 * out.apparent + 0.632 * out.e0;
-  return out;
+  return pooledBootstrap(samples, y, [&](int b) { return train(samples[b]); },
+                         resubstitution(train, y, classes).error);
 }
 
 namespace
@@ -275,23 +287,16 @@ SelectionBootstrapEstimate bootstrapWithSelection(const std::vector<Trainer>& ca
   if (candidates.empty())
     throw std::invalid_argument("bootstrap with selection: no candidates");
   SelectionBootstrapEstimate out;
-  // Every sample runs a leave-one-out per candidate: the samples share the machine's threads.
-  const int count = static_cast<int>(samples.size());
+  out.chosen_on_all = chooseCandidate(candidates, y, allPatterns(y.size()));
+  // Every sample runs a leave-one-out per candidate to choose, then tests the one it chose.
   out.chosen_per_sample.assign(samples.size(), 0);
-  std::vector<long> wrong_in(samples.size(), 0), left_out_in(samples.size(), 0);
-  parallelFor(count, [&](int b, bool) {
-    const int chosen = chooseCandidate(candidates, y, samples[b]);
-    out.chosen_per_sample[b] = chosen;
-    testLeftOut(candidates[chosen](samples[b]), y, samples[b], &wrong_in[b], &left_out_in[b]);
-  });
-  const long wrong = std::accumulate(wrong_in.begin(), wrong_in.end(), 0L);
-  const long left_out = std::accumulate(left_out_in.begin(), left_out_in.end(), 0L);
-  const std::vector<int> all = allPatterns(y.size());
-  out.chosen_on_all = chooseCandidate(candidates, y, all);
-  out.estimate.e0 = left_out > 0 ? static_cast<double>(wrong) / left_out : 0.0;
-  out.estimate.e0_tested = left_out;
-  out.estimate.apparent = resubstitution(candidates[out.chosen_on_all], y, classes).error;
-  out.estimate.e632 = 0.368 * out.estimate.apparent + 0.632 * out.estimate.e0;
+  out.estimate = pooledBootstrap(
+      samples, y,
+      [&](int b) {
+        out.chosen_per_sample[b] = chooseCandidate(candidates, y, samples[b]);
+        return candidates[out.chosen_per_sample[b]](samples[b]);
+      },
+      resubstitution(candidates[out.chosen_on_all], y, classes).error);
   return out;
 }
 
