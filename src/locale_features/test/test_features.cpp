@@ -51,8 +51,12 @@ TEST(Features, ValuesFollowTheMaps)
   logged.log_scale = true;
   const FeatureVector g = computeFeatures(maps, logged);
   for (size_t k = 0; k < f.values.size(); ++k)
+  {
     if (f.values[k] != 0.0)
+    {
       EXPECT_NEAR(g.values[k], std::copysign(std::log10(std::abs(f.values[k])), f.values[k]), 1e-12) << f.names[k];
+    }
+  }
 }
 
 TEST(Features, EmptyOrMissingMapsGiveZerosAndAFlagNeverNaN)

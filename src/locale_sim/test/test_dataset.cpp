@@ -51,7 +51,9 @@ TEST(Exploration, EveryLocaleOfTheDefaultWorldIsExploredWithinItsRegion)
     const Vec2 last = locale.frame.compose(Pose{ record.route.back().x, record.route.back().y, 0.0 }).position();
     EXPECT_NEAR((last - plan.waypoints.back()).norm(), 0.0, 1e-9) << locale.id;
     if (locale.type == LocaleType::kRoom)
+    {
       EXPECT_GT(record.route[0].y, 0.0) << locale.id << ": a room's route starts inside, y into the room";
+    }
   }
   EXPECT_EQ(routeField({ Vec2{ 0.1, 0.75 }, Vec2{ -1.234, 2.0 } }), "0.10 0.75;-1.23 2.00");
 }

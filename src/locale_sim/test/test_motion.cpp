@@ -179,8 +179,12 @@ TEST(Simulator, SwitchesNarrowTheSonarScanAndMuteSensors)
   for (int k : sink.fired)
     EXPECT_TRUE(k == 0 || k == 1 || k == 23) << k;
   for (size_t i = 0; i < sink.fired.size(); ++i)
+  {
     if (sink.fired[i] == 0)
+    {
       EXPECT_TRUE(std::isinf(sink.ranges[i])) << "the east wall at 4.7 m is beyond the 4 m timeout";
+    }
+  }
   EXPECT_EQ(sink.infrared, 0);
   EXPECT_EQ(sink.cameras, 0);
   switches.sonar_active = 25;

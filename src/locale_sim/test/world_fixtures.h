@@ -3,6 +3,8 @@
 
 #include "locale_sim/world.h"
 
+#include <utility>
+
 namespace locale_sim
 {
 namespace fixtures
@@ -20,13 +22,21 @@ inline Surface box(const std::string& id, double x0, double y0, double x1, doubl
   return s;
 }
 
+/// An open wall polyline through `points`.
+inline Surface wall(const std::string& id, std::vector<Vec2> points)
+{
+  Surface s;
+  s.id = id;
+  s.points = std::move(points);
+  return s;
+}
+
 /// A 10 m x 6 m room with one doorway in its south wall, nothing else.
 inline World emptyRoom(std::vector<Surface> extra = {})
 {
-  Surface south_west{ "south_west", "wall", { { 0, 0 }, { 4.5, 0 } } };
-  Surface south_east{ "south_east", "wall", { { 5.5, 0 }, { 10, 0 } } };
-  Surface rest{ "rest", "wall", { { 10, 0 }, { 10, 6 }, { 0, 6 }, { 0, 0 } } };
-  std::vector<Surface> surfaces{ south_west, south_east, rest };
+  std::vector<Surface> surfaces{ wall("south_west", { { 0, 0 }, { 4.5, 0 } }),
+                                 wall("south_east", { { 5.5, 0 }, { 10, 0 } }),
+                                 wall("rest", { { 10, 0 }, { 10, 6 }, { 0, 6 }, { 0, 0 } }) };
   surfaces.insert(surfaces.end(), extra.begin(), extra.end());
   Room room{ "r1", "Room 1", { { 0, 0 }, { 10, 0 }, { 10, 6 }, { 0, 6 } }, { "d1" } };
   Doorway door{ "d1", { 4.5, 0 }, { 5.5, 0 }, "r1", true };

@@ -69,12 +69,13 @@ TEST(LocaleDatabase, EditsAndBadRequestsNameTheLocale)
   {
     EXPECT_NE(std::string(e.what()).find("door_9"), std::string::npos);
   }
-  EXPECT_THROW(db.addLocale(Locale{ "door_0", "", LocaleType::kDoor, {}, "", {}, 0.0 }), std::invalid_argument);
+  EXPECT_THROW(db.addLocale(Locale{ "door_0", "", LocaleType::kDoor, {}, "", {}, 0.0, {} }), std::invalid_argument);
   EXPECT_THROW(db.relate("door_0", "room_0", RelationKind::kCorridor), std::invalid_argument);
   EXPECT_THROW(db.relate("door_0", "door_0", RelationKind::kCorridor), std::invalid_argument);
   EXPECT_THROW(db.renameLocale("door_0", ""), std::invalid_argument);
   EXPECT_THROW(db.retrainLocale("door_0", {}, -1.0), std::invalid_argument);
-  EXPECT_THROW(db.addLocale(Locale{ "room_9", "", LocaleType::kRoom, {}, "door_9", {}, 0.0 }), std::invalid_argument);
+  EXPECT_THROW(db.addLocale(Locale{ "room_9", "", LocaleType::kRoom, {}, "door_9", {}, 0.0, {} }),
+               std::invalid_argument);
   EXPECT_FALSE(db.contains("room_9")) << "all or nothing";
 }
 

@@ -31,7 +31,7 @@ TEST(RoutePlanner, UnknownOrUnreachableLocalesAreNamed)
 {
   LocaleDatabase db = corridorDatabase();
   EXPECT_THROW(planRoute(db, "door_0", "room_9"), UnknownLocale);
-  db.addLocale(Locale{ "door_far", "", LocaleType::kDoor, Pose2D{ 100, 0, 0 }, "", {}, 0.0 });
+  db.addLocale(Locale{ "door_far", "", LocaleType::kDoor, Pose2D{ 100, 0, 0 }, "", {}, 0.0, {} });
   try
   {
     planRoute(db, "door_0", "door_far");
