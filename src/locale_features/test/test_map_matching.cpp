@@ -95,10 +95,7 @@ TEST(MapMatching, NearlyEmptyWindowsOfARealRoomMapDoNotWin)
   MatchOptions options;
   options.max_shift_cells = 20;
   auto load = [](const std::string& name) {
-    std::map<std::string, locale_core::HimmGrid> maps;
-    for (const auto& g : locale_core::loadLocaleMaps(LOCALE_FEATURES_TEST_DATA, name))
-      maps[g.sensor] = g.grid;
-    return maps;
+    return locale_core::loadLocaleMapSet(std::string(LOCALE_FEATURES_TEST_DATA) + "/" + name);
   };
   const PreparedMaps a = prepareMaps(load("room_room2_run04"), options), b = prepareMaps(load("room_room3_run01"), options);
   const MatchResult ours = matchMaps(a, b, options), reference = matchTemplateAlignment(a, b, options);

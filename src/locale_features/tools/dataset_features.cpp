@@ -88,11 +88,7 @@ int main(int argc, char** argv)
         continue;
       const auto f = locale_core::splitCsvLine(line);
       const std::string map = f.at(c_map);  // <locale id>/<map name>
-      const auto slash = map.find('/');
-      const auto grids = locale_core::loadLocaleMaps(dataset + "/" + map.substr(0, slash), map.substr(slash + 1));
-      std::map<std::string, locale_core::HimmGrid> maps;
-      for (const auto& g : grids)
-        maps.emplace(g.sensor, g.grid);
+      const auto maps = locale_core::loadLocaleMapSet(dataset + "/" + map);
       const auto features = locale_features::computeFeatures(maps, options);
       csv << f[c_id] << ",\"" << f[c_name] << "\"," << f[c_type] << "," << f[c_run];
       char number[32];
