@@ -31,7 +31,7 @@ import tempfile
 import time
 
 import roslib.packages
-import yaml
+from locale_world import load_world
 
 ROOT = os.path.abspath(os.path.join(os.path.dirname(os.path.realpath(__file__)), ".."))
 ROBOT = os.path.join(ROOT, "src", "locale_sim", "config", "rome.yaml")
@@ -60,17 +60,16 @@ def plan_summary(folder, name, scratch):
     with a look-alike (another room of the same area and perimeter within 5 %: their maps, each in its
     own locale frame, differ only by what the walls look like). None if the world cannot be built."""
     world = os.path.join(scratch, name + ".world.yaml")
-    if subprocess.run([tool("locale_sim", "image_to_world"), "--occupancy", os.path.join(folder, name + ".png"),
+    if subprocess.run([tool("locale_world", "image_to_world"), "--occupancy", os.path.join(folder, name + ".png"),
                        "--labels", os.path.join(folder, name + "_gt_segmentation.png"), "--out", world],
                       stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL).returncode:
         return None
-    with open(world) as f:
-        parsed = yaml.load(f, Loader=getattr(yaml, "CSafeLoader", yaml.SafeLoader))
-    shapes = [shape_of(r["polygon"]) for r in parsed.get("rooms") or []]
+    parsed = load_world(world)
+    shapes = [shape_of(r.polygon) for r in parsed.rooms]
     alike = sum(1 for i, (area, perimeter) in enumerate(shapes)
                 if any(j != i and abs(area - a) <= 0.05 * area and abs(perimeter - p) <= 0.05 * perimeter
                        for j, (a, p) in enumerate(shapes)))
-    return {"doorways": len(parsed.get("doorways") or []), "rooms": len(shapes), "look_alike_rooms": alike}
+    return {"doorways": len(parsed.doorways), "rooms": len(shapes), "look_alike_rooms": alike}
 
 
 def shape_of(polygon):
@@ -88,7 +87,8 @@ def write_atomically(path, text):
 
 # The code a row comes from: the sources of every package the experiment runs and the robot, so that a
 # row made before a fix is built again (documentation and tests are left out).
-CODE_PACKAGES = ("locale_core", "locale_vision", "locale_sim", "locale_features", "locale_classify", "locale_lab")
+CODE_PACKAGES = ("locale_core", "locale_world", "locale_vision", "locale_sim", "locale_features", "locale_classify",
+                 "locale_lab")
 CODE_FOLDERS = ("include", "src", "scripts", "tools", "config")
 
 
@@ -164,7 +164,7 @@ def measure_building(folder, here, name, variant, args):
     if not os.path.isfile(plan):
         return dict(row, error="no " + os.path.basename(plan))
     world = os.path.join(here, "world.yaml")
-    if run([tool("locale_sim", "image_to_world"), "--occupancy", plan, "--labels",
+    if run([tool("locale_world", "image_to_world"), "--occupancy", plan, "--labels",
             os.path.join(folder, name + "_gt_segmentation.png"), "--out", world], log):
         return dict(row, error="image_to_world failed (see %s)" % log)
     dataset = os.path.join(here, "dataset")

@@ -11,5 +11,6 @@
 
   <buildtool_depend>catkin</buildtool_depend>
   <depend>eigen</depend>
+  <depend>locale_core</depend>
   <test_depend>gtest</test_depend>
 </package>

@@ -28,8 +28,10 @@ add_library(locale_core
   src/reading_checks.cpp
   src/occupancy_values.cpp
   src/atomic_file.cpp
-  src/csv_line.cpp
+  src/csv.cpp
+  src/dataset_index.cpp
   src/locale_map_io.cpp
+  src/grid_builder.cpp
   src/himm_metric_map.cpp
 )
 target_include_directories(locale_core PUBLIC include ${EIGEN3_INCLUDE_DIR} ${OpenCV_INCLUDE_DIRS})
@@ -56,6 +58,9 @@ if(CATKIN_ENABLE_TESTING)
     test/test_occupancy_values.cpp
     test/test_locale_map_io.cpp
     test/test_himm_metric_map.cpp
+    test/test_grid_builder.cpp
+    test/test_csv.cpp
+    test/test_pose2d.cpp
     WORKING_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR}/test)
   target_link_libraries(locale_core_tests locale_core ${GTEST_MAIN_LIBRARIES})
   target_compile_definitions(locale_core_tests PRIVATE LOCALE_CORE_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/test/data")

@@ -14,6 +14,7 @@
   <exec_depend>rospy</exec_depend>
   <exec_depend>actionlib</exec_depend>
   <exec_depend>locale_msgs</exec_depend>
+  <exec_depend>locale_world</exec_depend>
   <exec_depend>locale_manager</exec_depend>
   <exec_depend>locale_localization</exec_depend>
   <exec_depend>locale_mapping</exec_depend>

@@ -13,9 +13,5 @@
   <depend>locale_core</depend>
   <depend>libopencv-dev</depend>
   <depend>libfftw3-dev</depend>
-  <!-- The Python binding also carries the classification lab. -->
-  <build_depend>locale_classify</build_depend>
-  <exec_depend>locale_classify</exec_depend>
-  <exec_depend>python3-sklearn</exec_depend>
   <test_depend>gtest</test_depend>
 </package>

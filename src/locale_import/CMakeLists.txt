@@ -2,11 +2,11 @@ cmake_minimum_required(VERSION 3.16)
 project(locale_import)
 
 # Free of roscpp, like locale_core: logs are replayed through the same sensor models the nodes run.
-find_package(catkin REQUIRED COMPONENTS locale_core locale_sim)
+find_package(catkin REQUIRED COMPONENTS locale_core locale_world)
 find_package(mrpt-obs REQUIRED)  # rawlogs: MRPT's own reader and observation classes
 find_package(yaml-cpp REQUIRED)  # the locales of a drive
 
-catkin_package(INCLUDE_DIRS include LIBRARIES locale_import CATKIN_DEPENDS locale_core locale_sim)
+catkin_package(INCLUDE_DIRS include LIBRARIES locale_import CATKIN_DEPENDS locale_core locale_world)
 
 set(CMAKE_CXX_STANDARD 17)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
@@ -22,10 +22,8 @@ target_link_libraries(locale_import PUBLIC ${catkin_LIBRARIES} mrpt::obs yaml-cp
 
 add_executable(log_to_maps src/log_to_maps.cpp)
 target_link_libraries(log_to_maps locale_import)
-add_executable(sim_drive_logs src/sim_drive_logs.cpp)
-target_link_libraries(sim_drive_logs locale_import)
 
-install(TARGETS locale_import log_to_maps sim_drive_logs
+install(TARGETS locale_import log_to_maps
   ARCHIVE DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
   LIBRARY DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
   RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
@@ -36,7 +34,8 @@ if(CATKIN_ENABLE_TESTING)
     test/test_rawlog_replay.cpp test/test_visits.cpp)
   target_link_libraries(locale_import_tests locale_import ${GTEST_MAIN_LIBRARIES})
   target_compile_definitions(locale_import_tests PRIVATE
-    LOCALE_IMPORT_TEST_WORLD="${CMAKE_CURRENT_SOURCE_DIR}/../../maps/eb_floor3.world.yaml")
+    LOCALE_IMPORT_TEST_WORLD="${CMAKE_CURRENT_SOURCE_DIR}/../../maps/eb_floor3.world.yaml"
+    LOCALE_IMPORT_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/test/data")
   # The command end to end (ctest runs it with the gtests).
   add_test(NAME log_to_maps_command
     COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/test/test_log_to_maps.sh $<TARGET_FILE:log_to_maps>

@@ -11,7 +11,7 @@
 
   <buildtool_depend>catkin</buildtool_depend>
   <depend>locale_core</depend>
-  <depend>locale_sim</depend>
+  <depend>locale_world</depend>
   <depend>mrpt2</depend>
   <depend>yaml-cpp</depend>
   <test_depend>gtest</test_depend>

@@ -11,13 +11,17 @@
   <license>BSD-3-Clause</license>
 
   <buildtool_depend>catkin</buildtool_depend>
+  <depend>locale_core</depend>
   <depend>locale_features</depend>
   <depend>locale_classify</depend>
+  <depend>locale_world</depend>
+  <build_depend>pybind11-dev</build_depend>
   <exec_depend>python3-numpy</exec_depend>
   <exec_depend>python3-yaml</exec_depend>
   <exec_depend>python3-matplotlib</exec_depend>
   <test_depend>python3-sklearn</test_depend>
   <test_depend>locale_sim</test_depend>
   <test_depend>locale_import</test_depend>
+  <test_depend>locale_manager</test_depend>
   <test_depend>python3-roslib</test_depend>
 </package>

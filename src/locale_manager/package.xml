@@ -17,5 +17,5 @@
   <depend>geometry_msgs</depend>
   <depend>locale_msgs</depend>
   <depend>locale_topology</depend>
-  <depend>locale_sim</depend>
+  <depend>locale_world</depend>
 </package>

@@ -2,15 +2,16 @@ cmake_minimum_required(VERSION 3.16)
 project(locale_sim)
 
 # Like locale_core, free of roscpp: catkin only exports it.
-find_package(catkin REQUIRED COMPONENTS locale_core locale_vision)
+find_package(catkin REQUIRED COMPONENTS locale_core locale_world locale_vision)
 find_package(OpenCV 4 REQUIRED COMPONENTS core imgproc imgcodecs)
 find_package(yaml-cpp REQUIRED)
 find_package(mrpt-maps REQUIRED)
+find_package(mrpt-obs REQUIRED)  # sim_drive_logs writes rawlogs
 
 catkin_package(
   INCLUDE_DIRS include
   LIBRARIES locale_sim
-  CATKIN_DEPENDS locale_core locale_vision
+  CATKIN_DEPENDS locale_core locale_world locale_vision
 )
 
 set(CMAKE_CXX_STANDARD 17)
@@ -21,9 +22,6 @@ endif()
 add_compile_options(-Wall -Wextra)
 
 add_library(locale_sim
-  src/world.cpp
-  src/world_yaml.cpp
-  src/world_image.cpp
   src/robot_description.cpp
   src/simulator.cpp
   src/exploration.cpp
@@ -34,8 +32,9 @@ target_link_libraries(locale_sim PUBLIC ${catkin_LIBRARIES} ${OpenCV_LIBS} yaml-
 
 add_executable(build_dataset tools/build_dataset.cpp)
 target_link_libraries(build_dataset locale_sim)
-add_executable(image_to_world tools/image_to_world.cpp)
-target_link_libraries(image_to_world locale_sim)
+# A simulated drive written as a CARMEN log and an MRPT rawlog, for the import tests.
+add_executable(sim_drive_logs tools/sim_drive_logs.cpp)
+target_link_libraries(sim_drive_logs locale_sim mrpt::obs)
 
 # Benchmark (make bench), not a test.
 add_executable(sim_bench bench/sim_bench.cpp)
@@ -43,7 +42,7 @@ target_link_libraries(sim_bench locale_sim mrpt::maps)
 add_executable(vision_bench bench/vision_bench.cpp)
 target_link_libraries(vision_bench locale_sim ${OpenCV_LIBS})
 
-install(TARGETS locale_sim build_dataset image_to_world sim_bench vision_bench
+install(TARGETS locale_sim build_dataset sim_drive_logs sim_bench vision_bench
   ARCHIVE DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
   LIBRARY DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
   RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
@@ -52,12 +51,14 @@ install(DIRECTORY config DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION})
 
 if(CATKIN_ENABLE_TESTING)
   catkin_add_gtest(locale_sim_tests
-    test/test_world.cpp
+    test/test_default_world.cpp
     test/test_sensors.cpp
     test/test_motion.cpp
     test/test_dataset.cpp
     WORKING_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR}/test)
   target_link_libraries(locale_sim_tests locale_sim ${GTEST_MAIN_LIBRARIES})
+  # The small worlds built in code (world_fixtures.h) are locale_world's test fixtures.
+  target_include_directories(locale_sim_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/../locale_world/test)
   # Issue 5's check of the features on simulated maps: locale_features is a test dependency only.
   find_package(locale_features REQUIRED)
   catkin_add_gtest(locale_sim_feature_tests test/test_features_on_simulated_maps.cpp)

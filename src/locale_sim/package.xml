@@ -12,6 +12,7 @@
 
   <buildtool_depend>catkin</buildtool_depend>
   <depend>locale_core</depend>
+  <depend>locale_world</depend>
   <depend>locale_vision</depend>
   <depend>libopencv-dev</depend>
   <depend>yaml-cpp</depend>

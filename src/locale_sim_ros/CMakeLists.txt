@@ -2,7 +2,7 @@ cmake_minimum_required(VERSION 3.16)
 project(locale_sim_ros)
 
 set(CATKIN_DEPS roscpp tf2 tf2_ros geometry_msgs nav_msgs sensor_msgs std_msgs std_srvs rosgraph_msgs visualization_msgs
-                locale_msgs locale_sim)
+                locale_msgs locale_world locale_sim)
 find_package(catkin REQUIRED COMPONENTS ${CATKIN_DEPS})
 catkin_package(CATKIN_DEPENDS ${CATKIN_DEPS})
 

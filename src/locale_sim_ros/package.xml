@@ -11,6 +11,7 @@
   <license>BSD-3-Clause</license>
 
   <buildtool_depend>catkin</buildtool_depend>
+  <depend>locale_world</depend>
   <depend>locale_sim</depend>
   <depend>locale_msgs</depend>
   <depend>roscpp</depend>

@@ -179,7 +179,7 @@ class ImportBagMatchesLogs(unittest.TestCase):
 
     def test_2_a_simulated_drive_as_a_bag_a_carmen_log_and_a_rawlog(self):
         prefix = os.path.join(self.tmp, "eb312")
-        tool = roslib.packages.find_node("locale_import", "sim_drive_logs")[0]
+        tool = roslib.packages.find_node("locale_sim", "sim_drive_logs")[0]
         run = subprocess.run([tool, "--world", os.path.join(ROOT, "maps", "eb_floor3.world.yaml"), "--robot",
                               os.path.join(ROOT, "src", "locale_sim", "config", "rome.yaml"), "--locale", "room_eb312",
                               "--seed", "5", "--out", prefix], capture_output=True, text=True, timeout=120)

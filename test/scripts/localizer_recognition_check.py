@@ -163,7 +163,7 @@ class LocalizerRecognition(unittest.TestCase):
     def test_6_recognises_when_the_mapper_finishes(self):
         # The mapper's grids of a locale (a saved map set, as the mapper would publish it), then Scan off.
         import numpy as np
-        import locale_features_py as lf
+        import locale_lab_py as lf
         from locale_msgs.msg import MapperStatus
         from nav_msgs.msg import OccupancyGrid
         self.assertTrue(self.reset().success)

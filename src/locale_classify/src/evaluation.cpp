@@ -1,5 +1,5 @@
 #include "locale_classify/evaluation.h"
-#include "locale_classify/parallel.h"
+#include "locale_core/parallel.h"
 
 #include <algorithm>
 #include <cmath>
@@ -45,7 +45,7 @@ BootstrapEstimate pooledBootstrap(const std::vector<std::vector<int>>& samples, 
 {
   // Per-sample counts, added up afterwards: the threads never write the same counter.
   std::vector<long> wrong_in(samples.size(), 0), left_out_in(samples.size(), 0);
-  parallelFor(static_cast<int>(samples.size()),
+  locale_core::parallelFor(static_cast<int>(samples.size()),
               [&](int b, bool) { testLeftOut(predictorFor(b), y, samples[b], &wrong_in[b], &left_out_in[b]); });
   const long wrong = std::accumulate(wrong_in.begin(), wrong_in.end(), 0L);
   BootstrapEstimate out;

@@ -12,6 +12,7 @@
 #include <filesystem>
 #include <sstream>
 
+#include "locale_core/grid_builder.h"
 #include "locale_core/locale_map_io.h"
 
 namespace locale_core
@@ -100,21 +101,24 @@ bool CHimmGridMap::internal_insertObservation(const mrpt::obs::CObservation& obs
   if (ranges == nullptr)
     return false;
   const mrpt::poses::CPose3D robot = robotPose ? *robotPose : mrpt::poses::CPose3D();
-  const SonarModel sonar(insertionOptions.rules);
-  const InfraredModel infrared(insertionOptions.infrared);
+  SensorGridSpec spec;
+  spec.name = "himm";
+  spec.model = insertionOptions.sensor_model == SensorKind::kSonar ? SensorModelKind::kRange : SensorModelKind::kProximity;
+  spec.rules = insertionOptions.rules;
+  spec.infrared = insertionOptions.infrared;
+  spec.line_length = insertionOptions.ir_line_length;
+  const SensorGridInserter inserter(spec);
   for (const auto& m : ranges->sensedData)
   {
     const mrpt::poses::CPose3D sensor = robot + mrpt::poses::CPose3D(m.sensorPose);
     const Pose2D pose{ sensor.x(), sensor.y(), sensor.yaw() };
     // MRPT's convention: 0 means no echo.
     const bool echo = m.sensedDistance > 0.0f && m.sensedDistance < ranges->maxSensorDistance;
-    if (insertionOptions.sensor_model == SensorKind::kSonar)
-      sonar.insert(RangeReading{ pose, echo ? m.sensedDistance : ranges->maxSensorDistance,
-                                 ranges->maxSensorDistance },
-                   &grid_);
-    else
-      infrared.insert(ProximityReading{ pose, echo, ranges->minSensorDistance, insertionOptions.ir_line_length },
-                      &grid_);
+    inserter.insert(pose,
+                    spec.model == SensorModelKind::kRange ?
+                        logRangeReading(echo ? m.sensedDistance : ranges->maxSensorDistance, ranges->maxSensorDistance) :
+                        proximityReading(echo, ranges->minSensorDistance, insertionOptions.ir_line_length),
+                    &grid_);
   }
   return true;
 }

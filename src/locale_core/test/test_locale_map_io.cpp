@@ -5,7 +5,6 @@
 #include <random>
 #include <stdexcept>
 
-#include "locale_core/csv_line.h"
 #include "locale_core/locale_map_io.h"
 #include "locale_core/occupancy_values.h"
 
@@ -159,13 +158,4 @@ TEST(LocaleMapIo, ReadsTheCommittedFixture)
   EXPECT_EQ(grids[0].grid.at(55, 50), 3);
   EXPECT_EQ(grids[0].grid.at(54, 50), 1);
   EXPECT_EQ(grids[0].grid.countSensed(), 6);
-}
-
-TEST(CsvLine, QuotedFieldsKeepTheirCommas)
-{
-  const auto f = locale_core::splitCsvLine("door_d312,\"EB 312, door\",door,0\r");
-  ASSERT_EQ(f.size(), 4u);
-  EXPECT_EQ(f[1], "EB 312, door");
-  EXPECT_EQ(f[3], "0") << "a Windows line end is not part of the last field";
-  EXPECT_EQ(locale_core::splitCsvLine("").size(), 1u);
 }

@@ -24,11 +24,11 @@ import time
 
 import actionlib
 import rospy
-import yaml
 from locale_msgs.msg import BumperState, DeliverAction, DeliverGoal
 from locale_msgs.srv import SetPose
 from nav_msgs.msg import Odometry
 from locale_delivery.geometry import inside_polygon
+from locale_world import WorldFileError, load_world
 from std_srvs.srv import Trigger
 
 
@@ -91,9 +91,10 @@ def main():
     args = parser.parse_args(rospy.myargv()[1:])
     if args.runs < 1:
         sys.exit("delivery_bench: --runs must be at least 1")
-    with open(args.world) as f:
-        world = yaml.safe_load(f)
-    rooms = {r["id"]: r for r in world["rooms"]}
+    try:
+        rooms = {r.id: r for r in load_world(args.world).rooms}
+    except WorldFileError as error:
+        sys.exit("delivery_bench: %s" % error)
     corridor_x = (1.0, 42.0)  # the default building's corridor: y 0 .. 2.4
 
     rospy.init_node("delivery_bench")
@@ -121,13 +122,13 @@ def main():
         reset_belief()
         rospy.sleep(1.0)
         bumps_before = truth.contacts
-        client.send_goal(DeliverGoal(room=rooms[room_id]["name"], relocalize=True))
+        client.send_goal(DeliverGoal(room=rooms[room_id].name, relocalize=True))
         if not client.wait_for_result(rospy.Duration(args.timeout)):
             client.cancel_goal()
             client.wait_for_result(rospy.Duration(30.0))
         result = client.get_result()
         end = truth.latest()
-        in_target = end is not None and inside_polygon(rooms[room_id]["polygon"], *end)
+        in_target = end is not None and inside_polygon(rooms[room_id].polygon, *end)
         delivered = result is not None and result.delivered
         outcome = ("delivered" if in_target else "wrong") if delivered else "failed"
         counts[outcome] += 1
@@ -135,11 +136,11 @@ def main():
         for believed, nearest, stamp, unknown in (zip(result.recognised, result.nearest, result.observed_at,
                                                        result.rejected) if result else []):
             where = truth.at(stamp.to_sec())
-            true_room = next((r for r in rooms.values() if where and inside_polygon(r["polygon"], *where)), None)
+            true_room = next((r for r in rooms.values() if where and inside_polygon(r.polygon, *where)), None)
             if true_room is None:
                 continue  # not inside any room: nothing to judge against
             is_room = believed.startswith("room_") or nearest.startswith("room_")
-            true_id = "room_" + true_room["id"] if is_room else "door_" + true_room["doors"][0]
+            true_id = "room_" + true_room.id if is_room else "door_" + true_room.doors[0]
             judged.append((true_id, believed, nearest))
             recognitions += 1
             rejected += unknown

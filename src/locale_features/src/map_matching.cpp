@@ -1,5 +1,5 @@
 #include "locale_features/map_matching.h"
-#include "locale_classify/parallel.h"
+#include "locale_core/parallel.h"
 
 #include <algorithm>
 #include <atomic>
@@ -325,7 +325,7 @@ cv::Mat matchDistanceMatrix(const std::vector<PreparedMaps>& sets, const MatchOp
   const int n = static_cast<int>(sets.size());
   cv::Mat distance = cv::Mat::zeros(n, n, CV_64F);
   std::atomic<int> done_rows{ 0 };
-  locale_classify::parallelFor(n, [&](int i, bool on_calling_thread) {
+  locale_core::parallelFor(n, [&](int i, bool on_calling_thread) {
     for (int j = i + 1; j < n; ++j)  // each thread writes its own rows' cells
       distance.at<double>(i, j) = distance.at<double>(j, i) = matchDistance(sets[i], sets[j], options, weights);
     ++done_rows;

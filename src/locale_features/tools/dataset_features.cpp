@@ -1,13 +1,13 @@
 // dataset_features: a dataset directory (build_dataset's index.csv and maps) to one CSV row of labels
 // and named features per map set.
 #include <cstdio>
-#include <fstream>
 #include <sstream>
 #include <string>
 #include <vector>
 
 #include "locale_core/atomic_file.h"
-#include "locale_core/csv_line.h"
+#include "locale_core/csv.h"
+#include "locale_core/dataset_index.h"
 #include "locale_core/locale_map_io.h"
 #include "locale_features/features.h"
 
@@ -51,56 +51,34 @@ int main(int argc, char** argv)
     std::fprintf(stderr, "dataset_features: --dataset and --out are required\n");
     return 2;
   }
-  const std::string index_path = dataset + "/index.csv";
-  std::ifstream index(index_path);
-  std::string header_line;
-  if (!index || !std::getline(index, header_line))
-  {
-    std::fprintf(stderr, "dataset_features: %s: missing or empty\n", index_path.c_str());
-    return 1;
-  }
-  const auto header = locale_core::splitCsvLine(header_line);
-  auto column = [&](const std::string& name) {
-    for (size_t k = 0; k < header.size(); ++k)
-      if (header[k] == name)
-        return static_cast<int>(k);
-    return -1;
-  };
-  const int c_id = column("locale_id"), c_name = column("locale_name"), c_type = column("locale_type"),
-            c_run = column("run"), c_map = column("map_name");
-  if (c_id < 0 || c_name < 0 || c_type < 0 || c_run < 0 || c_map < 0)
-  {
-    std::fprintf(stderr, "dataset_features: %s lacks a column of locale_id, locale_name, locale_type, run, map_name\n",
-                 index_path.c_str());
-    return 1;
-  }
   std::ostringstream csv;
-  csv << "locale_id,locale_name,locale_type,run";
-  for (const std::string& n : locale_features::featureNames(options))
-    csv << "," << n;
-  csv << ",empty_sensors\n";
   int rows = 0;
   try
   {
-    for (std::string line; std::getline(index, line);)
+    const locale_core::DatasetIndex index = locale_core::readDatasetIndex(dataset + "/index.csv");
+    for (const std::string& problem : index.problems)
+      std::fprintf(stderr, "dataset_features: %s/index.csv %s: skipped\n", dataset.c_str(), problem.c_str());
+    std::vector<std::string> header{ "locale_id", "locale_name", "locale_type", "run" };
+    for (const std::string& n : locale_features::featureNames(options))
+      header.push_back(n);
+    header.push_back("empty_sensors");
+    csv << locale_core::csvRecord(header) << "\n";
+    for (const locale_core::DatasetIndexRow& row : index.rows)
     {
-      if (line.empty())
-        continue;
-      const auto f = locale_core::splitCsvLine(line);
-      const std::string map = f.at(c_map);  // <locale id>/<map name>
-      const auto maps = locale_core::loadLocaleMapSet(dataset + "/" + map);
+      const auto maps = locale_core::loadLocaleMapSet(dataset + "/" + row.map_name);
       const auto features = locale_features::computeFeatures(maps, options);
-      csv << f[c_id] << ",\"" << f[c_name] << "\"," << f[c_type] << "," << f[c_run];
+      std::vector<std::string> fields{ row.locale_id, row.locale_name, row.locale_type, std::to_string(row.run) };
       char number[32];
       for (double v : features.values)
       {
         std::snprintf(number, sizeof(number), "%.17g", v);
-        csv << "," << number;
+        fields.push_back(number);
       }
-      csv << ",";
+      std::string empty;
       for (size_t k = 0; k < features.empty_sensors.size(); ++k)
-        csv << (k ? ";" : "") << features.empty_sensors[k];
-      csv << "\n";
+        empty += (k ? ";" : "") + features.empty_sensors[k];
+      fields.push_back(empty);
+      csv << locale_core::csvRecord(fields) << "\n";
       ++rows;
     }
   }

@@ -5,7 +5,6 @@
 //    per visit in its locale's frame, and the dataset's index.csv (written last, atomically).
 // A CARMEN log's malformed lines are reported with their number and skipped; a rawlog's corrupt record
 // ends the reading there.
-#include <cstdio>
 #include <cstdlib>
 #include <fstream>
 #include <iostream>
@@ -16,7 +15,7 @@
 #include <string>
 #include <vector>
 
-#include "locale_core/atomic_file.h"
+#include "locale_core/dataset_index.h"
 #include "locale_core/himm_grid.h"
 #include "locale_core/locale_map_io.h"
 #include "locale_import/carmen_log.h"
@@ -85,7 +84,7 @@ public:
       locale_import::RawlogReplayOptions all;
       all.frame = locale_core::Pose2D{};
       all.trajectory = corrected_;
-      const locale_import::RawlogReplay r = locale_import::replayRawlog(*rawlog_, all, model_);
+      const locale_import::RawlogReplay r = locale_import::replayRawlog(*rawlog_, all);
       trajectory_ = r.trajectory;
       std::cout << path_ << ": " << r.records << " records: " << r.scans << " laser scans, " << r.range_readings
                 << " range readings, " << r.odometry << " odometry observations, " << r.other << " other objects\n";
@@ -128,8 +127,8 @@ public:
       o.frame = frame;
       o.geometry = geometry;
       o.trajectory = corrected_;
-      const locale_import::RawlogReplay r = locale_import::replayRawlog(*rawlog_, o, model_);
-      report(r.scans, r.outside, r.without_pose, r.frame, r.laser.countSensed() + r.sonar.countSensed());
+      const locale_import::RawlogReplay r = locale_import::replayRawlog(*rawlog_, o);
+      report(r.scans, r.outside, r.without_pose, r.refused, r.frame, r.laser.countSensed() + r.sonar.countSensed());
       if (r.scans > 0)
         out.push_back({ "laser", r.laser });
       if (r.range_readings > 0)
@@ -141,35 +140,31 @@ public:
     o.end_time = end;
     o.frame = frame;
     locale_core::HimmGrid grid(geometry);
-    const locale_import::ReplayResult r = locale_import::replayScans(carmen_, o, model_, &grid);
-    report(r.scans_used, r.scans_outside, r.scans_without_pose, r.frame, grid.countSensed());
+    const locale_import::ReplayResult r = locale_import::replayScans(carmen_, o, &grid);
+    report(r.scans_used, r.scans_outside, r.scans_without_pose, r.beams_refused, r.frame, grid.countSensed());
     if (r.scans_used > 0)
       out.push_back({ "laser", grid });
     return out;
   }
 
 private:
-  static void report(std::size_t used, std::size_t outside, std::size_t without_pose, const locale_core::Pose2D& f,
-                     int sensed)
+  static void report(std::size_t used, std::size_t outside, std::size_t without_pose, std::size_t refused,
+                     const locale_core::Pose2D& f, int sensed)
   {
     std::cout << "inserted " << used << " scans (" << outside << " outside the time window, " << without_pose
               << " without a pose) in the frame (" << f.x << ", " << f.y << ", " << f.theta << "); " << sensed
               << " cells sensed\n";
+    if (refused > 0)
+      std::cerr << "  refused " << refused << " readings whose pose or range is not finite\n";
   }
 
   std::string path_;
   locale_import::ReplayOptions options_;
   std::optional<locale_import::Trajectory> corrected_;
   std::optional<locale_import::Rawlog> rawlog_;  // read once: a dataset replays one window per visit
-  locale_core::SonarModel model_;
   locale_import::CarmenLog carmen_;
   locale_import::Trajectory trajectory_;
 };
-
-std::string csvField(const std::string& s)
-{
-  return s.find(',') == std::string::npos ? s : "\"" + s + "\"";
-}
 
 void writeDataset(const Log& log, const std::string& out_dir, const std::vector<locale_import::LocaleRegion>& regions,
                   double min_visit, double start, double end)
@@ -180,11 +175,8 @@ void writeDataset(const Log& log, const std::string& out_dir, const std::vector<
       window.push_back(sample);
   const std::vector<locale_import::Visit> visits = locale_import::findVisits(window, regions, min_visit);
   std::cout << visits.size() << " visits of " << min_visit << " s or more to " << regions.size() << " locales\n";
-  std::ostringstream csv;
-  csv << "locale_id,locale_name,locale_type,run,seed,path_length_m,duration_s,map_error_x_m,map_error_y_m,"
-         "map_error_yaw_deg,map_name,cells_laser,cells_sonar,route\n";
   std::map<std::size_t, int> runs;
-  std::size_t written = 0;
+  std::vector<locale_core::DatasetIndexRow> rows;
   for (const locale_import::Visit& v : visits)
   {
     const locale_import::LocaleRegion& region = regions[v.locale];
@@ -199,19 +191,28 @@ void writeDataset(const Log& log, const std::string& out_dir, const std::vector<
       continue;
     const std::string name = region.id + "_visit" + std::to_string(run);
     locale_core::saveLocaleMaps(out_dir + "/" + region.id, name, grids);
-    std::map<std::string, int> cells;
-    for (const auto& g : grids)
-      cells[g.sensor] = g.grid.countSensed();
-    char numbers[128];
-    std::snprintf(numbers, sizeof(numbers), "%d,,%.3f,%.3f,,,", run, v.path_length, v.end - v.start);
-    csv << csvField(region.id) << "," << csvField(region.name) << "," << region.type << "," << numbers << ","
-        << region.id << "/" << name << "," << cells["laser"] << "," << cells["sonar"] << ",\n";
-    ++written;
+    locale_core::DatasetIndexRow row;
+    row.locale_id = region.id;
+    row.locale_name = region.name;
+    row.locale_type = region.type;
+    row.run = run;
+    row.path_length = v.path_length;
+    row.duration = v.end - v.start;
+    row.map_name = region.id + "/" + name;
+    for (const char* sensor : { "laser", "sonar" })
+    {
+      int cells = 0;
+      for (const auto& g : grids)
+        if (g.sensor == sensor)
+          cells = g.grid.countSensed();
+      row.cells.emplace_back(sensor, cells);
+    }
+    rows.push_back(row);
   }
-  if (written == 0)
+  if (rows.empty())
     throw std::runtime_error("no visit with anything to map: no index written");
-  locale_core::writeTextFileAtomically(out_dir + "/index.csv", csv.str());
-  std::cout << "wrote " << written << " map sets and " << out_dir << "/index.csv\n";
+  locale_core::writeDatasetIndex(out_dir + "/index.csv", rows);
+  std::cout << "wrote " << rows.size() << " map sets and " << out_dir << "/index.csv\n";
 }
 }  // namespace
 

@@ -125,10 +125,14 @@ Rawlog readRawlog(const std::string& path)
   return out;
 }
 
-RawlogReplay replayRawlog(const Rawlog& log, const RawlogReplayOptions& options, const locale_core::SonarModel& model)
+RawlogReplay replayRawlog(const Rawlog& log, const RawlogReplayOptions& options)
 {
   if (options.beam_step < 1)
     throw std::invalid_argument("beam_step must be >= 1, got " + std::to_string(options.beam_step));
+  const locale_core::SensorGridInserter laser(laserGridSpec(options.rules));
+  locale_core::SensorGridSpec sonar_spec = laserGridSpec(options.rules);
+  sonar_spec.name = "sonar";
+  const locale_core::SensorGridInserter sonar(sonar_spec);
   RawlogReplay out;
   out.laser = out.sonar = locale_core::HimmGrid(options.geometry);
   out.records = log.records;
@@ -176,10 +180,10 @@ RawlogReplay replayRawlog(const Rawlog& log, const RawlogReplayOptions& options,
       if (e.scan.ranges.size() < 2)
         continue;
       Scan2D scan = e.scan;
-      scan.laser = compose(robot, e.scan.laser);
+      scan.laser = robot.compose(e.scan.laser);
       if (!frame)
         frame = scan.laser;
-      insertScan(*frame, scan, options.beam_step, model, &out.laser);
+      out.refused += insertScan(*frame, scan, options.beam_step, laser, &out.laser);
       ++out.scans;
       continue;
     }
@@ -187,8 +191,9 @@ RawlogReplay replayRawlog(const Rawlog& log, const RawlogReplayOptions& options,
       frame = robot;
     for (const auto& [mount, distance] : e.ranges)
     {
-      const Pose2D sensor = relativeTo(*frame, compose(robot, mount));
-      model.insert(locale_core::RangeReading{ sensor, distance, e.max_range }, &out.sonar);
+      const Pose2D sensor = frame->relative(robot.compose(mount));
+      out.refused += sonar.insert(sensor, locale_core::logRangeReading(distance, e.max_range), &out.sonar) !=
+                     locale_core::InsertOutcome::kInserted;
       ++out.range_readings;
     }
   }
@@ -196,12 +201,11 @@ RawlogReplay replayRawlog(const Rawlog& log, const RawlogReplayOptions& options,
   return out;
 }
 
-RawlogReplay replayRawlog(const std::string& path, const RawlogReplayOptions& options,
-                          const locale_core::SonarModel& model)
+RawlogReplay replayRawlog(const std::string& path, const RawlogReplayOptions& options)
 {
   if (options.beam_step < 1)  // before reading the whole file
     throw std::invalid_argument("beam_step must be >= 1, got " + std::to_string(options.beam_step));
-  return replayRawlog(readRawlog(path), options, model);
+  return replayRawlog(readRawlog(path), options);
 }
 
 }  // namespace locale_import

@@ -5,15 +5,12 @@
 #include <cstdlib>
 #include <stdexcept>
 
-#include "locale_sim/geometry.h"
 
 namespace locale_import
 {
 namespace
 {
-locale_sim::Pose simPose(const Pose2D& p) { return { p.x, p.y, p.theta }; }
-Pose2D corePose(const locale_sim::Pose& p) { return { p.x, p.y, p.theta }; }
-double wrap(double a) { return locale_sim::Pose::normalizeAngle(a); }
+double wrap(double a) { return locale_core::normalizeAngle(a); }
 
 Trajectory trajectoryOf(const std::vector<CarmenOdometry>& records)
 {
@@ -38,16 +35,6 @@ double param(const CarmenLog& log, const char* name)
 }
 }  // namespace
 
-Pose2D compose(const Pose2D& a, const Pose2D& b)
-{
-  return corePose(simPose(a).compose(simPose(b)));
-}
-
-Pose2D relativeTo(const Pose2D& frame, const Pose2D& p)
-{
-  return corePose(simPose(frame).inverse().compose(simPose(p)));
-}
-
 std::optional<Pose2D> poseAt(const Trajectory& trajectory, double t)
 {
   if (trajectory.empty() || t < trajectory.front().first || t > trajectory.back().first)
@@ -71,7 +58,7 @@ std::optional<Pose2D> laserPose(const CarmenLog& log, const CarmenScan& scan, Po
   if (scan.kind == "RLASER")
     mount = Pose2D{ param(log, "robot_rearlaser_offset"), 0.0, M_PI };
   else if (scan.has_poses && scan.kind != "FLASER")  // ROBOTLASER1 says where its laser sits
-    mount = relativeTo(scan.robot_pose, scan.laser_pose);
+    mount = scan.robot_pose.relative(scan.laser_pose);
   std::optional<Pose2D> robot;
   if (source == PoseSource::kOdometry)
     robot = scan.has_poses ? std::optional<Pose2D>(scan.robot_pose) : poseAt(odometry, scan.timestamp);
@@ -79,7 +66,7 @@ std::optional<Pose2D> laserPose(const CarmenLog& log, const CarmenScan& scan, Po
     robot = poseAt(corrected, scan.timestamp);
   if (!robot)
     return std::nullopt;
-  return compose(*robot, mount);
+  return robot->compose(mount);
 }
 
 Trajectory carmenTrajectory(const CarmenLog& log, PoseSource source)
@@ -95,29 +82,39 @@ Trajectory carmenTrajectory(const CarmenLog& log, PoseSource source)
   return t;
 }
 
-void insertScan(const Pose2D& frame, const Scan2D& scan, int beam_step, const locale_core::SonarModel& model,
-                locale_core::HimmGrid* grid)
+locale_core::SensorGridSpec laserGridSpec(const locale_core::HimmUpdateRules& rules)
 {
-  const Pose2D in_frame = relativeTo(frame, scan.laser);
-  for (std::size_t i = 0; i < scan.ranges.size(); i += static_cast<std::size_t>(beam_step))
-  {
-    const double range = scan.ranges[i];
-    if (!(range >= 0))  // NaN or negative: nothing to insert
-      continue;
-    const Pose2D beam{ in_frame.x, in_frame.y,
-                       in_frame.theta + scan.start_angle + static_cast<double>(i) * scan.angular_resolution };
-    model.insert(locale_core::RangeReading{ beam, range, scan.max_range }, grid);
-  }
+  locale_core::SensorGridSpec spec;
+  spec.name = "laser";
+  spec.model = locale_core::SensorModelKind::kRange;
+  spec.rules = rules;
+  return spec;
 }
 
-ReplayResult replayScans(const CarmenLog& log, const ReplayOptions& options, const locale_core::SonarModel& model,
-                         locale_core::HimmGrid* grid)
+std::size_t insertScan(const Pose2D& frame, const Scan2D& scan, int beam_step,
+                       const locale_core::SensorGridInserter& laser, locale_core::HimmGrid* grid)
+{
+  const Pose2D in_frame = frame.relative(scan.laser);
+  std::size_t refused = 0;
+  for (std::size_t i = 0; i < scan.ranges.size(); i += static_cast<std::size_t>(beam_step))
+  {
+    const locale_core::SensorReading beam = locale_core::logRangeReading(
+        scan.ranges[i], scan.max_range, scan.start_angle + static_cast<double>(i) * scan.angular_resolution);
+    if (!locale_core::isUsable(beam.range_class))
+      continue;  // NaN or negative: no reading
+    refused += laser.insert(in_frame, beam, grid) != locale_core::InsertOutcome::kInserted;
+  }
+  return refused;
+}
+
+ReplayResult replayScans(const CarmenLog& log, const ReplayOptions& options, locale_core::HimmGrid* grid)
 {
   if (options.beam_step < 1)
     throw std::invalid_argument("beam_step must be >= 1, got " + std::to_string(options.beam_step));
   if (!(options.default_max_range > 0))
     throw std::invalid_argument("the default max range must be > 0 m, got " +
                                 std::to_string(options.default_max_range));
+  const locale_core::SensorGridInserter laser(laserGridSpec(options.rules));
   const Trajectory odometry = trajectoryOf(log.odometry), corrected = trajectoryOf(log.positions);
   ReplayResult result;
   std::optional<Pose2D> frame = options.frame;
@@ -128,17 +125,18 @@ ReplayResult replayScans(const CarmenLog& log, const ReplayOptions& options, con
       ++result.scans_outside;
       continue;
     }
-    const std::optional<Pose2D> laser = laserPose(log, scan, options.poses, odometry, corrected);
-    if (!laser)
+    const std::optional<Pose2D> laser_pose = laserPose(log, scan, options.poses, odometry, corrected);
+    if (!laser_pose)
     {
       ++result.scans_without_pose;
       continue;
     }
     if (!frame)
-      frame = *laser;
+      frame = *laser_pose;
     const double max_range = scan.max_range > 0 ? scan.max_range : options.default_max_range;
-    insertScan(*frame, Scan2D{ *laser, scan.start_angle, scan.angular_resolution, max_range, scan.ranges },
-               options.beam_step, model, grid);
+    result.beams_refused += insertScan(
+        *frame, Scan2D{ *laser_pose, scan.start_angle, scan.angular_resolution, max_range, scan.ranges },
+        options.beam_step, laser, grid);
     ++result.scans_used;
   }
   result.frame = frame.value_or(Pose2D{});

@@ -6,7 +6,7 @@
 #include <cmath>
 #include <stdexcept>
 
-#include "locale_sim/world_io.h"
+#include "locale_world/world_io.h"
 
 namespace locale_import
 {
@@ -66,23 +66,23 @@ bool LocaleRegion::contains(double x, double y) const
 {
   if (radius > 0)
     return std::hypot(x - frame.x, y - frame.y) <= radius;
-  return locale_sim::pointInPolygon({ x, y }, polygon);
+  return locale_world::pointInPolygon({ x, y }, polygon);
 }
 
 namespace
 {
-std::vector<LocaleRegion> regionsOf(const locale_sim::World& world)
+std::vector<LocaleRegion> regionsOf(const locale_world::World& world)
 {
   std::vector<LocaleRegion> regions;
-  for (const locale_sim::Locale& l : world.locales())
+  for (const locale_world::Locale& l : world.locales())
   {
     LocaleRegion r;
     r.id = l.id;
     r.name = l.name;
-    r.type = l.type == locale_sim::LocaleType::kRoom ? "room" : "door";
-    r.frame = Pose2D{ l.frame.x, l.frame.y, l.frame.theta };
+    r.type = l.type == locale_world::LocaleType::kRoom ? "room" : "door";
+    r.frame = l.frame;
     r.polygon = l.region;
-    r.radius = l.type == locale_sim::LocaleType::kDoor ? l.radius : 0.0;
+    r.radius = l.type == locale_world::LocaleType::kDoor ? l.radius : 0.0;
     regions.push_back(r);
   }
   return regions;
@@ -91,17 +91,17 @@ std::vector<LocaleRegion> regionsOf(const locale_sim::World& world)
 
 std::vector<LocaleRegion> regionsOfWorld(const std::string& world_path)
 {
-  return regionsOf(locale_sim::loadWorld(world_path));
+  return regionsOf(locale_world::loadWorld(world_path));
 }
 
 std::vector<LocaleRegion> regionsOfImages(const std::string& plan_path, const std::string& labels_path,
                                           double resolution, double origin_x, double origin_y)
 {
-  locale_sim::ImageWorldOptions options;
+  locale_world::ImageWorldOptions options;
   options.resolution = resolution;
   options.origin_x = origin_x;
   options.origin_y = origin_y;
-  return regionsOf(locale_sim::loadWorldFromImages(plan_path, labels_path, options));
+  return regionsOf(locale_world::loadWorldFromImages(plan_path, labels_path, options));
 }
 
 std::vector<LocaleRegion> aligned(const std::vector<LocaleRegion>& regions, const Pose2D& align)
@@ -109,12 +109,9 @@ std::vector<LocaleRegion> aligned(const std::vector<LocaleRegion>& regions, cons
   std::vector<LocaleRegion> out = regions;
   for (LocaleRegion& r : out)
   {
-    r.frame = compose(align, r.frame);
-    for (locale_sim::Vec2& v : r.polygon)
-    {
-      const Pose2D p = compose(align, Pose2D{ v.x, v.y, 0.0 });
-      v = { p.x, p.y };
-    }
+    r.frame = align.compose(r.frame);
+    for (locale_core::Vec2& v : r.polygon)
+      v = align.compose(Pose2D{ v.x, v.y, 0.0 }).position();
   }
   return out;
 }

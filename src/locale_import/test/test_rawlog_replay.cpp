@@ -21,7 +21,6 @@
 
 using locale_core::HimmGrid;
 using locale_core::Pose2D;
-using locale_core::SonarModel;
 using namespace locale_import;
 
 namespace
@@ -112,7 +111,7 @@ HimmGrid carmenMap(const Pose2D& frame)
   options.poses = PoseSource::kOdometry;
   options.frame = frame;
   HimmGrid grid;
-  EXPECT_EQ(replayScans(log, options, SonarModel(), &grid).scans_used, 3u);
+  EXPECT_EQ(replayScans(log, options, &grid).scans_used, 3u);
   return grid;
 }
 
@@ -133,8 +132,8 @@ TEST(RawlogReplay, BothFormatsAndTheCarmenLogOfOneDriveGiveTheSameMap)
   writeActionsAndFrames(actions);
   RawlogReplayOptions options;
   options.frame = Pose2D{ 0.2, -0.1, 0.1 };
-  const RawlogReplay a = replayRawlog(observations, options, SonarModel());
-  const RawlogReplay b = replayRawlog(actions, options, SonarModel());
+  const RawlogReplay a = replayRawlog(observations, options);
+  const RawlogReplay b = replayRawlog(actions, options);
   EXPECT_TRUE(a.problem.empty()) << a.problem;
   EXPECT_TRUE(b.problem.empty()) << b.problem;
   EXPECT_EQ(a.records, 6u);  // an odometry and a scan per pose
@@ -190,9 +189,9 @@ TEST(RawlogReplay, ACorrectedTrajectoryReplacesTheOdometry)
 
   RawlogReplayOptions options;
   options.frame = Pose2D{ 0.2, -0.1, 0.1 };
-  const RawlogReplay stuck = replayRawlog(path, options, SonarModel());
+  const RawlogReplay stuck = replayRawlog(path, options);
   options.trajectory = file.poses;
-  const RawlogReplay corrected = replayRawlog(path, options, SonarModel());
+  const RawlogReplay corrected = replayRawlog(path, options);
   EXPECT_EQ(corrected.scans, 3u);
   EXPECT_EQ(corrected.without_pose, 0u);
   EXPECT_GT(differingCells(stuck.laser, carmenMap(*options.frame)), 10);
@@ -200,7 +199,7 @@ TEST(RawlogReplay, ACorrectedTrajectoryReplacesTheOdometry)
   ASSERT_EQ(corrected.trajectory.size(), 6u);  // the robot's pose at each observation: the file's
   EXPECT_NEAR(corrected.trajectory.back().second.x, kPoses.back().x(), 1e-12);
   options.trajectory = Trajectory{ file.poses.begin(), file.poses.begin() + 2 };  // ends before the last scan
-  EXPECT_EQ(replayRawlog(path, options, SonarModel()).without_pose, 1u);  // the last scan
+  EXPECT_EQ(replayRawlog(path, options).without_pose, 1u);  // the last scan
   std::remove(path.c_str());
 }
 
@@ -221,7 +220,7 @@ TEST(RawlogReplay, RangeSensorsGoToTheSonarGrid)
   }
   RawlogReplayOptions options;
   options.frame = Pose2D{ 0, 0, 0 };
-  const RawlogReplay r = replayRawlog(path, options, SonarModel());
+  const RawlogReplay r = replayRawlog(path, options);
   EXPECT_EQ(r.range_readings, 1u);
   EXPECT_EQ(r.sonar.at(57, 50), 3);
   EXPECT_EQ(r.laser.countSensed(), 0);
@@ -235,10 +234,22 @@ TEST(RawlogReplay, ATruncatedRecordStopsTheReadingAndKeepsWhatCameBefore)
   std::filesystem::resize_file(path, std::filesystem::file_size(path) - 30);  // into the last scan
   RawlogReplayOptions options;
   options.frame = Pose2D{ 0, 0, 0 };
-  const RawlogReplay r = replayRawlog(path, options, SonarModel());
+  const RawlogReplay r = replayRawlog(path, options);
   EXPECT_EQ(r.records, 5u);
   EXPECT_EQ(r.scans, 2u);
   EXPECT_NE(r.problem.find("record 6"), std::string::npos) << r.problem;
   std::remove(path.c_str());
-  EXPECT_THROW(replayRawlog(tempPath("missing.rawlog"), options, SonarModel()), std::runtime_error);
+  EXPECT_THROW(replayRawlog(tempPath("missing.rawlog"), options), std::runtime_error);
+}
+
+TEST(RawlogReplay, ANonFiniteSensorPoseIsRefusedNotTracedForEver)
+{
+  // A simulated EB 312 drive with one scan's sensor-pose rotation made NaN: the replay used to step
+  // through some two billion cells a beam (the regression fixture of a fuzzed input).
+  RawlogReplayOptions options;
+  options.frame = Pose2D{ 0, 0, 0 };
+  const RawlogReplay r = replayRawlog(std::string(LOCALE_IMPORT_TEST_DATA) + "/nan_sensor_pose.rawlog", options);
+  EXPECT_GT(r.scans, 10u);
+  EXPECT_GT(r.refused, 0u) << "the NaN scan's beams";
+  EXPECT_GT(r.laser.countSensed(), 100) << "the other scans are mapped";
 }

@@ -7,7 +7,6 @@
 
 using locale_core::HimmGrid;
 using locale_core::Pose2D;
-using locale_core::SonarModel;
 using namespace locale_import;
 
 namespace
@@ -59,16 +58,15 @@ TEST(ScanReplay, TheLasersOwnPoseAndOdometryWithTheMountGiveTheSameMap)
   ReplayOptions by_odometry = by_laser;
   by_odometry.poses = PoseSource::kOdometry;
   HimmGrid a, b;
-  const SonarModel model;
-  const ReplayResult ra = replayScans(log, by_laser, model, &a);
-  const ReplayResult rb = replayScans(log, by_odometry, model, &b);
+  const ReplayResult ra = replayScans(log, by_laser, &a);
+  const ReplayResult rb = replayScans(log, by_odometry, &b);
   EXPECT_EQ(ra.scans_used, 1u);
   EXPECT_EQ(ra.scans_without_pose, 1u);  // RAWLASER1 has no pose of its own
   EXPECT_EQ(rb.scans_used, 2u);          // odometry places it: ODOM interpolated at 10.6, the mount
   // The FLASER alone by its laser pose; FLASER and the identical RAWLASER1 by odometry: each cell of
   // the first map, the hit cells twice.
   HimmGrid flaser_twice;
-  replayScans(parse(std::string(kFlaser) + kFlaser), by_laser, model, &flaser_twice);
+  replayScans(parse(std::string(kFlaser) + kFlaser), by_laser, &flaser_twice);
   EXPECT_TRUE(sameCells(b, flaser_twice));
   // Beam 0 looks along -90 degrees of the laser, +x of the frame: 1.0 m from (1.1, 2.3) hits (2.1, 2.3),
   // cell (60, 61); beam 1 ahead, +y: (1.1, 2.9), cell (55, 64); beam 2 along -x: (0.1, 2.3), cell (50, 61).
@@ -85,17 +83,16 @@ TEST(ScanReplay, TheWindowTheBeamStepAndBadOptions)
   ReplayOptions options;
   options.end_time = 10.0;
   HimmGrid grid;
-  const SonarModel model;
-  EXPECT_EQ(replayScans(log, options, model, &grid).scans_outside, 2u);
+  EXPECT_EQ(replayScans(log, options, &grid).scans_outside, 2u);
   EXPECT_EQ(grid.countSensed(), 0);
   options = ReplayOptions();
   options.frame = Pose2D{ 0, 0, 0 };
   options.beam_step = 2;  // beams 0 and 2 (along +x and -x of the frame), not beam 1
   HimmGrid stepped;
-  replayScans(log, options, model, &stepped);
+  replayScans(log, options, &stepped);
   EXPECT_EQ(stepped.at(60, 61), 3);
   EXPECT_EQ(stepped.at(50, 61), 3);
   EXPECT_EQ(stepped.at(55, 64), 0);
   options.beam_step = 0;
-  EXPECT_THROW(replayScans(log, options, model, &stepped), std::invalid_argument);
+  EXPECT_THROW(replayScans(log, options, &stepped), std::invalid_argument);
 }

@@ -21,7 +21,7 @@ from sklearn.neighbors import KNeighborsClassifier
 from sklearn.pipeline import make_pipeline
 from sklearn.preprocessing import StandardScaler
 
-import locale_features_py as lf
+import locale_lab_py as lf
 from locale_lab.dataset import read_feature_table
 
 HERE = os.path.dirname(os.path.abspath(__file__))

@@ -12,7 +12,7 @@ from sklearn.neighbors import KNeighborsClassifier
 from sklearn.pipeline import make_pipeline
 from sklearn.preprocessing import StandardScaler
 
-import locale_features_py as lf
+import locale_lab_py as lf
 from locale_lab.dataset import read_feature_table
 
 TABLE = os.path.join(os.path.dirname(__file__), "data", "features_eb_floor3.csv")

@@ -1,5 +1,6 @@
 """The lab command end to end: a small dataset the simulator builds (3 runs per locale), the report
-and results.json in their documented shape, and bad input (a corrupt map file, a missing index)."""
+and results.json in their documented shape, and bad input (a corrupt map file, a short index row, a missing
+index)."""
 
 import json
 import os
@@ -80,6 +81,21 @@ class LabCommand(unittest.TestCase):
             results = json.load(f)
         self.assertEqual(results["room"]["patterns"], 29)
         self.assertNotIn("visit_fused_1nn", results["room"]["pipelines"], "no world given: no visit pairing")
+
+    def test_a_short_index_row_is_named_and_skipped(self):
+        # A fuzzed index row cut to 4 fields used to end the lab in a traceback.
+        short = os.path.join(self.tmp, "short")
+        shutil.copytree(self.dataset, short)
+        index = os.path.join(short, "index.csv")
+        with open(index) as f:
+            lines = f.read().splitlines()
+        lines[4] = ",".join(lines[4].split(",")[:4])
+        with open(index, "w") as f:
+            f.write("\n".join(lines) + "\n")
+        run = lab("--dataset", short, "--out", os.path.join(self.tmp, "out_short"), "--bootstrap", "5")
+        self.assertEqual(run.returncode, 0, run.stderr)
+        self.assertIn("line 5: only 4 of", run.stderr)
+        self.assertNotIn("Traceback", run.stderr)
 
     def test_a_missing_index_and_a_bad_option_are_refused(self):
         run = lab("--dataset", os.path.join(self.tmp, "nowhere"), "--out", os.path.join(self.tmp, "o"))

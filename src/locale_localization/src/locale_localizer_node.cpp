@@ -173,7 +173,7 @@ private:
       const double lx = t.transform.translation.x - live.origin_x + ox;
       const double ly = t.transform.translation.y - live.origin_y + oy;
       const auto& f = db_.locales()[c].frame;
-      out[c] = { f.x + std::cos(f.yaw) * lx - std::sin(f.yaw) * ly, f.y + std::sin(f.yaw) * lx + std::cos(f.yaw) * ly };
+      out[c] = { f.x + std::cos(f.theta) * lx - std::sin(f.theta) * ly, f.y + std::sin(f.theta) * lx + std::cos(f.theta) * ly };
     }
     return out;
   }
@@ -300,7 +300,7 @@ private:
   /// The recognised locale's frame under odom: odom <- frame_id (tf) composed with frame_id <- locale.
   void broadcastLocaleFrame(const locale_topology::Locale& l)
   {
-    tf2::Transform building_to_locale(tf2::Quaternion(tf2::Vector3(0, 0, 1), l.frame.yaw),
+    tf2::Transform building_to_locale(tf2::Quaternion(tf2::Vector3(0, 0, 1), l.frame.theta),
                                       tf2::Vector3(l.frame.x, l.frame.y, 0.0));
     tf2::Transform odom_to_building = tf2::Transform::getIdentity();
     if (frame_id_ != odom_frame_)

@@ -16,7 +16,7 @@ locale_msgs::LocaleNode toMessage(const locale_topology::Locale& l)
   n.type = locale_topology::toString(l.type);
   n.frame_x = l.frame.x;
   n.frame_y = l.frame.y;
-  n.frame_yaw = l.frame.yaw;
+  n.frame_yaw = l.frame.theta;
   n.entered_through = l.entered_through;
   n.patterns = l.patterns;
   n.rejection_distance = l.rejection_distance;

@@ -13,9 +13,10 @@
 
 #include "locale_core/bench_report.h"
 #include "locale_sim/exploration.h"
-#include "locale_sim/world_io.h"
+#include "locale_world/world_io.h"
 
 using namespace locale_sim;
+using namespace locale_world;
 
 namespace
 {
@@ -53,7 +54,7 @@ int main(int argc, char** argv)
 
   // 2. Sonar rings from the same poses: ours and MRPT's grid-based sonar simulator.
   std::mt19937 rng(7);
-  std::vector<Pose> poses;
+  std::vector<Pose2D> poses;
   const Vec2 lo = world.boundsMin(), hi = world.boundsMax();
   std::uniform_real_distribution<double> ux(lo.x, hi.x), uy(lo.y, hi.y), ua(-M_PI, M_PI);
   while (poses.size() < 20000)
@@ -73,7 +74,7 @@ int main(int argc, char** argv)
   Simulator sim(world, quiet, poses.front(), options);
   double checksum = 0.0;
   auto t1 = std::chrono::steady_clock::now();
-  for (const Pose& p : poses)
+  for (const Pose2D& p : poses)
   {
     sim.reset(p);
     for (int k = 0; k < quiet.sonar.count; ++k)
@@ -113,13 +114,13 @@ int main(int argc, char** argv)
   {
     mrpt::obs::CObservationRange::TMeasurement m;
     m.sensorID = static_cast<uint16_t>(k);
-    const Pose mount = quiet.sonarMount(k);
+    const Pose2D mount = quiet.sonarMount(k);
     m.sensorPose = mrpt::math::TPose3D(mount.x, mount.y, 0.0, mount.theta, 0.0, 0.0);
     ring.sensedData.push_back(m);
   }
   double mrpt_checksum = 0.0;
   auto t2 = std::chrono::steady_clock::now();
-  for (const Pose& p : poses)
+  for (const Pose2D& p : poses)
   {
     grid.sonarSimulator(ring, mrpt::poses::CPose2D(p.x, p.y, p.theta));
     for (const auto& m : ring.sensedData)

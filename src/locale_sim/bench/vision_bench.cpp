@@ -17,10 +17,11 @@
 #include "locale_core/bench_report.h"
 #include "locale_sim/dataset.h"
 #include "locale_sim/exploration.h"
-#include "locale_sim/world_io.h"
+#include "locale_world/world_io.h"
 #include "locale_vision/epi.h"
 
 using namespace locale_sim;
+using namespace locale_world;
 
 namespace
 {
@@ -41,7 +42,7 @@ public:
       fmv_.emplace_back(camera);
     }
   }
-  void onMotion(double time, const Pose&, const Pose& truth, double speed, double) override
+  void onMotion(double time, const Pose2D&, const Pose2D& truth, double speed, double) override
   {
     speed_ = speed;
     history_.emplace_back(time, truth);
@@ -50,7 +51,7 @@ public:
   }
   void onCamera(double time, const CameraImage& image) override
   {
-    const Pose mount = robot_.cameras.cameras[image.index].mount;
+    const Pose2D mount = robot_.cameras.cameras[image.index].mount;
     const auto row = locale_vision::averageScanlines(image.pixels.data(), image.width, image.height, image.width, 8);
     const double heading = history_.back().second.theta + mount.theta;
     const bool side = looksSideways(mount);
@@ -58,7 +59,7 @@ public:
                              : fmv_[image.index].addRow(time, row, speed_ * std::cos(mount.theta), heading);
     for (const auto& p : points)
     {
-      const Pose camera = at(p.time).compose(mount);
+      const Pose2D camera = at(p.time).compose(mount);
       const double bearing = camera.theta + std::atan2(p.lateral, p.depth), range = std::hypot(p.depth, p.lateral);
       RayHit hit;
       if (!world_.castRay(camera.position(), bearing, 30.0, robot_.cameras.mount_height, &hit))
@@ -72,7 +73,7 @@ public:
   std::vector<Sample> lmv_samples, fmv_samples;
 
 private:
-  Pose at(double time) const
+  Pose2D at(double time) const
   {
     for (auto it = history_.rbegin(); it != history_.rend(); ++it)
       if (it->first <= time + 1e-9)
@@ -83,7 +84,7 @@ private:
   const RobotDescription& robot_;
   std::vector<locale_vision::LateralMotionEpi> lmv_;
   std::vector<locale_vision::ForwardMotionEpi> fmv_;
-  std::deque<std::pair<double, Pose>> history_;
+  std::deque<std::pair<double, Pose2D>> history_;
   double speed_ = 0.0;
 };
 

@@ -12,32 +12,45 @@
 #include <stdexcept>
 #include <thread>
 
-#include "locale_core/atomic_file.h"
+#include "locale_core/dataset_index.h"
+#include "locale_core/grid_builder.h"
+#include "locale_core/parallel.h"
 
 namespace locale_sim
 {
 namespace
 {
-locale_core::Pose2D toCore(const Pose& p)
+/// The grids of a run, in the order of the saved frames: sonar, IR and bumper as the mapper's plugins
+/// configure them, and the vision map (lateral-motion vision: HIMM along each line of sight).
+std::vector<locale_core::SensorGridSpec> datasetGrids(const locale_core::HimmUpdateRules& rules)
 {
-  return { p.x, p.y, p.theta };
+  std::vector<locale_core::SensorGridSpec> specs(4);
+  const locale_core::SensorModelKind models[] = { locale_core::SensorModelKind::kRange,
+                                                  locale_core::SensorModelKind::kProximity,
+                                                  locale_core::SensorModelKind::kContact,
+                                                  locale_core::SensorModelKind::kRange };
+  for (size_t k = 0; k < specs.size(); ++k)
+  {
+    specs[k].name = datasetSensors()[k];
+    specs[k].model = models[k];
+    specs[k].rules = rules;
+  }
+  return specs;
 }
 
-/// Places every reading in the run's map frame through the odometry, as the robot itself would.
+/// Places every reading in the run's map frame through the odometry, as the robot itself would, and
+/// converts it as a sensor message carries it (ranges as float, REP-117), so the node path gives the same
+/// cells.
 class HimmRecorder : public SensorSink
 {
 public:
-  HimmRecorder(const RobotDescription& robot, const Pose& map_frame, const locale_core::GridGeometry& geometry,
+  HimmRecorder(const RobotDescription& robot, const Pose2D& map_frame, const locale_core::GridGeometry& geometry,
                const locale_core::HimmUpdateRules& rules, const locale_vision::LmvOptions& lmv, bool ground_truth,
                bool forward_motion_vision)
     : robot_(robot)
     , ground_truth_(ground_truth)
     , map_inverse_(map_frame.inverse())
-    , sonar_(rules)
-    , sonar_grid_(geometry)
-    , infrared_grid_(geometry)
-    , bumper_grid_(geometry)
-    , vision_grid_(geometry)
+    , grids_(datasetGrids(rules), geometry)
     , lmv_(lmv)
   {
     const auto camera = locale_vision::CameraModel::fromFieldOfView(robot.cameras.width, robot.cameras.fov);
@@ -51,7 +64,7 @@ public:
     }
   }
 
-  void onMotion(double time, const Pose& odometry, const Pose& truth, double speed, double) override
+  void onMotion(double time, const Pose2D& odometry, const Pose2D& truth, double speed, double) override
   {
     odometry_ = ground_truth_ ? truth : odometry;
     speed_ = speed;
@@ -62,7 +75,7 @@ public:
 
   void onCamera(double time, const CameraImage& image) override
   {
-    const Pose mount = robot_.cameras.cameras[image.index].mount;
+    const Pose2D mount = robot_.cameras.cameras[image.index].mount;
     // The camera's velocity to its own left when the robot drives forward at `speed`.
     const double lateral_velocity = -speed_ * std::sin(mount.theta);
     const auto row = locale_vision::averageScanlines(image.pixels.data(), image.width, image.height, image.width,
@@ -72,58 +85,46 @@ public:
                             ? fmvs_[image.index].addRow(time, row, speed_ * std::cos(mount.theta), heading)
                             : epis_[image.index].addRow(time, row, lateral_velocity, heading);
     for (const auto& p : points)
-    {
-      const Pose camera = map_inverse_.compose(odometryAt(p.time).compose(mount));
-      const double bearing = std::atan2(p.lateral, p.depth), distance = std::hypot(p.depth, p.lateral);
-      // HIMM along the line of sight: +3 at the located edge, -1 from the optical centre to it.
-      sonar_.insert(locale_core::RangeReading{ { camera.x, camera.y, camera.theta + bearing }, distance,
-                                               std::numeric_limits<double>::infinity() },
-                    &vision_grid_);
-    }
+      grids_.insert(kVision, map_inverse_.compose(odometryAt(p.time).compose(mount)),
+                    locale_core::lineOfSight(p.depth, p.lateral, lmv_.min_depth));
   }
 
   void onSonar(double, const std::vector<SonarReading>& readings) override
   {
     for (const auto& r : readings)
-    {
-      const Pose sensor = map_inverse_.compose(odometry_.compose(robot_.sonarMount(r.index)));
-      // As a sensor_msgs/Range carries them: float, so the node path gives the same cells.
-      sonar_.insert(locale_core::RangeReading{ toCore(sensor), static_cast<float>(r.range),
-                                               static_cast<float>(robot_.sonar.max_range) },
-                    &sonar_grid_);
-    }
+      grids_.insert(kSonar, map_inverse_.compose(odometry_.compose(robot_.sonarMount(r.index))),
+                    locale_core::rangeReading(static_cast<float>(r.range), static_cast<float>(robot_.sonar.min_range),
+                                              static_cast<float>(robot_.sonar.max_range)));
   }
 
   void onInfrared(double, const std::vector<InfraredReading>& readings) override
   {
     for (const auto& r : readings)
-    {
-      const Pose sensor = map_inverse_.compose(odometry_.compose(robot_.infraredMount(r.index)));
-      infrared_.insert(locale_core::ProximityReading{ toCore(sensor), r.detected,
-                                                      static_cast<float>(robot_.infrared.min_range),
-                                                      static_cast<float>(robot_.infrared.max_range) },
-                       &infrared_grid_);
-    }
+      grids_.insert(kInfrared, map_inverse_.compose(odometry_.compose(robot_.infraredMount(r.index))),
+                    locale_core::proximityReading(r.detected, static_cast<float>(robot_.infrared.min_range),
+                                                  static_cast<float>(robot_.infrared.max_range)));
   }
 
   void onBumpers(double, const std::vector<BumperReading>& readings) override
   {
     for (const auto& r : readings)
-    {
-      const Pose contact = map_inverse_.compose(odometry_.compose(robot_.bumperMount(r.index)));
-      bumper_.insert(locale_core::ContactReading{ toCore(contact), r.contact }, &bumper_grid_);
-    }
+      grids_.insert(kBumper, map_inverse_.compose(odometry_.compose(robot_.bumperMount(r.index))),
+                    locale_core::contactReading(r.contact));
   }
 
-  std::vector<locale_core::SensorGrid> grids() const
-  {
-    return { { "sonar", sonar_grid_ }, { "infrared", infrared_grid_ }, { "bumper", bumper_grid_ },
-             { "vision", vision_grid_ } };
-  }
+  std::vector<locale_core::SensorGrid> grids() const { return grids_.grids(); }
 
 private:
+  enum Sensor
+  {
+    kSonar,
+    kInfrared,
+    kBumper,
+    kVision
+  };
+
   /// The odometry at an earlier physics step (camera rows refer back to when they were taken).
-  Pose odometryAt(double time) const
+  Pose2D odometryAt(double time) const
   {
     for (auto it = history_.rbegin(); it != history_.rend(); ++it)
       if (it->first <= time + 1e-9)
@@ -133,33 +134,16 @@ private:
 
   const RobotDescription& robot_;
   bool ground_truth_;
-  Pose map_inverse_, odometry_;
+  Pose2D map_inverse_, odometry_;
   double speed_ = 0.0;
-  std::deque<std::pair<double, Pose>> history_;
-  locale_core::SonarModel sonar_;
-  locale_core::InfraredModel infrared_;
-  locale_core::BumperModel bumper_;
-  locale_core::HimmGrid sonar_grid_, infrared_grid_, bumper_grid_, vision_grid_;
+  std::deque<std::pair<double, Pose2D>> history_;
+  locale_core::LocaleGridBuilder grids_;
   locale_vision::LmvOptions lmv_;
   std::vector<locale_vision::LateralMotionEpi> epis_;
   std::vector<locale_vision::ForwardMotionEpi> fmvs_;
   std::vector<bool> use_fmv_;
 };
-
-std::string csvField(const std::string& s)
-{
-  return s.find_first_of(",\"") == std::string::npos ? s : "\"" + s + "\"";
-}
 }  // namespace
-
-std::string routeField(const std::vector<Vec2>& route)
-{
-  std::ostringstream out;
-  out << std::fixed << std::setprecision(2);
-  for (size_t i = 0; i < route.size(); ++i)
-    out << (i ? ";" : "") << route[i].x << " " << route[i].y;
-  return out.str();
-}
 
 const std::vector<std::string>& datasetSensors()
 {
@@ -167,7 +151,7 @@ const std::vector<std::string>& datasetSensors()
   return sensors;
 }
 
-bool looksSideways(const Pose& mount)
+bool looksSideways(const Pose2D& mount)
 {
   return std::abs(std::abs(mount.theta) - M_PI / 2) < M_PI / 6;
 }
@@ -205,7 +189,7 @@ const locale_core::GridGeometry& gridFor(const Locale& locale, const DatasetOpti
 
 std::vector<locale_core::SensorGrid> mapLocaleRun(const World& world, const RobotDescription& robot,
                                                   const Locale& locale, int run, const DatasetOptions& options,
-                                                  RunRecord* record)
+                                                  locale_core::DatasetIndexRow* record)
 {
   const ExplorationPlan plan = planExploration(world, locale, run, options.seed, options.exploration);
   SimulatorOptions sim_options = runSimulatorOptions(world, robot, locale, run, options.seed);
@@ -219,6 +203,8 @@ std::vector<locale_core::SensorGrid> mapLocaleRun(const World& world, const Robo
   while (!follower.done())
     sim.run(1.0, &recorder, &follower);
 
+  const std::string name = locale.id + "_run" + (run < 10 ? "0" : "") + std::to_string(run);
+  *record = locale_core::DatasetIndexRow();
   record->locale_id = locale.id;
   record->locale_name = locale.name;
   record->locale_type = locale.type == LocaleType::kDoor ? "door" : "room";
@@ -227,22 +213,21 @@ std::vector<locale_core::SensorGrid> mapLocaleRun(const World& world, const Robo
   record->path_length = follower.pathLength();
   record->duration = sim.time();
   record->map_error = plan.map_error;
-  record->map_name = locale.id + "_run" + (run < 10 ? "0" : "") + std::to_string(run);
+  record->map_name = locale.id + "/" + name;
   auto grids = recorder.grids();
-  record->route.clear();
-  const Pose to_locale = locale.frame.inverse();
+  const Pose2D to_locale = locale.frame.inverse();
   record->route.push_back(to_locale.compose(plan.start).position());
   for (const Vec2& p : plan.waypoints)
-    record->route.push_back(to_locale.compose(Pose{ p.x, p.y, 0.0 }).position());
-  record->cells_sensed.clear();
+    record->route.push_back(to_locale.compose(Pose2D{ p.x, p.y, 0.0 }).position());
   for (const auto& g : grids)
-    record->cells_sensed.push_back(g.grid.countSensed());
+    record->cells.emplace_back(g.sensor, g.grid.countSensed());
   return grids;
 }
 
-std::vector<RunRecord> buildDataset(const World& world, const RobotDescription& robot, const std::string& out_dir,
-                                    const DatasetOptions& options, const std::function<void(int, int)>& progress,
-                                    std::vector<std::string>* skipped)
+std::vector<locale_core::DatasetIndexRow> buildDataset(const World& world, const RobotDescription& robot,
+                                                      const std::string& out_dir, const DatasetOptions& options,
+                                                      const std::function<void(int, int)>& progress,
+                                                      std::vector<std::string>* skipped)
 {
   if (options.runs < 1 || options.jobs < 1)
     throw std::invalid_argument("runs and jobs must be >= 1");
@@ -263,18 +248,13 @@ std::vector<RunRecord> buildDataset(const World& world, const RobotDescription& 
   for (const Locale* l : locales)
     for (int r = 0; r < options.runs; ++r)
       jobs.push_back({ l, r });
-  std::vector<RunRecord> records(jobs.size());
-  std::vector<bool> built(jobs.size(), false);
-  std::atomic<size_t> next{ 0 };
+  std::vector<locale_core::DatasetIndexRow> records(jobs.size());
+  std::vector<char> built(jobs.size(), 0);
   std::atomic<int> done{ 0 };
-  std::mutex error_mutex, progress_mutex;
-  std::string error;
-
-  auto worker = [&] {
-    for (size_t j; (j = next++) < jobs.size();)
-    {
-      try
-      {
+  std::mutex skipped_mutex, progress_mutex;
+  locale_core::parallelFor(
+      static_cast<int>(jobs.size()),
+      [&](int j, bool) {
         std::vector<locale_core::SensorGrid> grids;
         try
         {
@@ -284,65 +264,32 @@ std::vector<RunRecord> buildDataset(const World& world, const RobotDescription& 
         {
           if (!options.skip_unexplorable)
             throw;
-          std::lock_guard<std::mutex> lock(error_mutex);
+          std::lock_guard<std::mutex> lock(skipped_mutex);
           if (skipped)
             skipped->push_back(e.what());
         }
         if (!grids.empty())
         {
-          locale_core::saveLocaleMaps(out_dir + "/" + jobs[j].locale->id, records[j].map_name, grids);
-          built[j] = true;
+          const std::string& name = records[j].map_name;
+          locale_core::saveLocaleMaps(out_dir + "/" + jobs[j].locale->id, name.substr(name.find('/') + 1), grids);
+          built[j] = 1;
         }
-      }
-      catch (const std::exception& e)
-      {
-        std::lock_guard<std::mutex> lock(error_mutex);
-        if (error.empty())
-          error = e.what();
-        next = jobs.size();  // stop the others early
-      }
-      const int finished = ++done;
-      if (progress)
-      {
-        std::lock_guard<std::mutex> lock(progress_mutex);
-        progress(finished, static_cast<int>(jobs.size()));
-      }
-    }
-  };
-  std::vector<std::thread> threads;
-  for (int t = 0; t < std::min<int>(options.jobs, static_cast<int>(jobs.size())); ++t)
-    threads.emplace_back(worker);
-  for (auto& t : threads)
-    t.join();
-  if (!error.empty())
-    throw std::runtime_error(error);
+        const int finished = ++done;
+        if (progress)
+        {
+          std::lock_guard<std::mutex> lock(progress_mutex);
+          progress(finished, static_cast<int>(jobs.size()));
+        }
+      },
+      options.jobs);
 
   // The index, written last and atomically: a crashed build leaves no index pointing at missing maps.
-  std::ostringstream csv;
-  csv << "locale_id,locale_name,locale_type,run,seed,path_length_m,duration_s,map_error_x_m,map_error_y_m,"
-         "map_error_yaw_deg,map_name";
-  for (const std::string& s : datasetSensors())
-    csv << ",cells_" << s;
-  csv << ",route\n";
-  std::vector<RunRecord> kept;
+  std::vector<locale_core::DatasetIndexRow> kept;
   for (size_t j = 0; j < records.size(); ++j)
     if (built[j])
       kept.push_back(records[j]);
-  records = kept;
-  for (const RunRecord& r : records)
-  {
-    char numbers[256];
-    std::snprintf(numbers, sizeof(numbers), "%d,%llu,%.3f,%.2f,%.4f,%.4f,%.3f", r.run,
-                  static_cast<unsigned long long>(r.seed), r.path_length, r.duration, r.map_error.x, r.map_error.y,
-                  r.map_error.theta * 180.0 / M_PI);
-    csv << csvField(r.locale_id) << "," << csvField(r.locale_name) << "," << r.locale_type << "," << numbers << ","
-        << r.locale_id << "/" << r.map_name;
-    for (int c : r.cells_sensed)
-      csv << "," << c;
-    csv << "," << routeField(r.route) << "\n";
-  }
-  locale_core::writeTextFileAtomically(out_dir + "/index.csv", csv.str());
-  return records;
+  locale_core::writeDatasetIndex(out_dir + "/index.csv", kept);
+  return kept;
 }
 
 }  // namespace locale_sim

@@ -219,19 +219,19 @@ ExplorationPlan planExploration(const World& world, const Locale& locale, int ru
   std::seed_seq seq{ static_cast<uint32_t>(seed), static_cast<uint32_t>(seed >> 32), static_cast<uint32_t>(run),
                      stableHash(locale.id) };
   std::mt19937_64 rng(seq);
-  const Pose& frame = locale.frame;  // y into the room
+  const Pose2D& frame = locale.frame;  // y into the room
   ExplorationPlan plan;
   plan.speed = uniform(rng, options.speed_min, options.speed_max);
   plan.turn_rate = uniform(rng, 0.5, 1.0);
   const double c = options.clearance;
-  auto at = [&](double x, double y) { return frame.compose(Pose{ x, y, 0.0 }).position(); };
+  auto at = [&](double x, double y) { return frame.compose(Pose2D{ x, y, 0.0 }).position(); };
 
   if (locale.type == LocaleType::kRoom)
   {
     Vec2 start = at(uniform(rng, -0.15, 0.15), uniform(rng, 0.6, 0.9));
     if (!freeAt(world, start, c))
       start = at(0.0, 0.75);
-    plan.start = { start.x, start.y, Pose::normalizeAngle(frame.theta + M_PI / 2 + uniform(rng, -0.35, 0.35)) };
+    plan.start = { start.x, start.y, locale_core::normalizeAngle(frame.theta + M_PI / 2 + uniform(rng, -0.35, 0.35)) };
     try
     {
       plan.waypoints = roomLoop(world, locale, start, rng, std::max(c, options.room_clearance));
@@ -250,7 +250,7 @@ ExplorationPlan planExploration(const World& world, const Locale& locale, int ru
     Vec2 start = at(side * uniform(rng, 1.0, 2.2), -uniform(rng, 0.9, 1.4));
     if (!freeAt(world, start, c))
       start = at(side * 1.0, -1.2);
-    plan.start = { start.x, start.y, Pose::normalizeAngle(frame.theta + (side > 0 ? M_PI : 0.0) +
+    plan.start = { start.x, start.y, locale_core::normalizeAngle(frame.theta + (side > 0 ? M_PI : 0.0) +
                                                           uniform(rng, -0.3, 0.3)) };
     double depth = options.door_depth + uniform(rng, -0.2, 0.2);
     Vec2 inside = at(uniform(rng, -0.5, 0.5), depth);
@@ -283,7 +283,7 @@ WaypointFollower::WaypointFollower(const ExplorationPlan& plan, double max_durat
 {
 }
 
-void WaypointFollower::command(double time, const Pose& truth, bool blocked, double* speed, double* turn_rate)
+void WaypointFollower::command(double time, const Pose2D& truth, bool blocked, double* speed, double* turn_rate)
 {
   *speed = *turn_rate = 0.0;
   if (started_)
@@ -320,7 +320,7 @@ void WaypointFollower::command(double time, const Pose& truth, bool blocked, dou
     return;
   }
   const Vec2 to = plan_.waypoints[next_] - truth.position();
-  const double error = Pose::normalizeAngle(std::atan2(to.y, to.x) - truth.theta);
+  const double error = locale_core::normalizeAngle(std::atan2(to.y, to.x) - truth.theta);
   *turn_rate = std::clamp(2.0 * error, -plan_.turn_rate, plan_.turn_rate);
   if (std::abs(error) < 0.3)
     *speed = std::min(plan_.speed, 0.8 * to.norm() + 0.05) * (1.0 - std::abs(error) / 0.6);

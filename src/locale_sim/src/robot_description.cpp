@@ -10,9 +10,9 @@ namespace
 {
 constexpr double kDeg = M_PI / 180.0;
 
-Pose ringMount(int k, int count, double radius, double first_angle)
+Pose2D ringMount(int k, int count, double radius, double first_angle)
 {
-  const double a = Pose::normalizeAngle(first_angle + 2.0 * M_PI * k / count);
+  const double a = locale_core::normalizeAngle(first_angle + 2.0 * M_PI * k / count);
   return { radius * std::cos(a), radius * std::sin(a), a };
 }
 
@@ -28,15 +28,15 @@ void probability(double v, const char* name)
 }
 }  // namespace
 
-Pose RobotDescription::sonarMount(int k) const
+Pose2D RobotDescription::sonarMount(int k) const
 {
   return ringMount(k, sonar.count, sonar.ring_radius, sonar.first_angle);
 }
-Pose RobotDescription::infraredMount(int k) const
+Pose2D RobotDescription::infraredMount(int k) const
 {
   return ringMount(k, infrared.count, infrared.ring_radius, infrared.first_angle);
 }
-Pose RobotDescription::bumperMount(int k) const
+Pose2D RobotDescription::bumperMount(int k) const
 {
   const double a = bumpers.bumpers.at(k).angle;
   return { base.radius * std::cos(a), base.radius * std::sin(a), a };

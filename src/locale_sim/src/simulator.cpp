@@ -5,6 +5,8 @@
 
 namespace locale_sim
 {
+using locale_core::direction;
+
 namespace
 {
 /// SplitMix64: independent seeds for the noise streams from one master seed.
@@ -32,18 +34,18 @@ double approach(double current, double target, double max_change)
 }
 
 /// Exact integration of a constant (v, w) over dt.
-Pose integrate(const Pose& p, double distance, double rotation)
+Pose2D integrate(const Pose2D& p, double distance, double rotation)
 {
   if (std::abs(rotation) < 1e-9)
     return { p.x + distance * std::cos(p.theta), p.y + distance * std::sin(p.theta), p.theta };
   const double r = distance / rotation;
   const double theta = p.theta + rotation;
   return { p.x + r * (std::sin(theta) - std::sin(p.theta)), p.y - r * (std::cos(theta) - std::cos(p.theta)),
-           Pose::normalizeAngle(theta) };
+           locale_core::normalizeAngle(theta) };
 }
 }  // namespace
 
-Simulator::Simulator(const World& world, const RobotDescription& robot, const Pose& start,
+Simulator::Simulator(const World& world, const RobotDescription& robot, const Pose2D& start,
                      const SimulatorOptions& options)
   : world_(world), robot_(robot), options_(options), truth_(start), odometry_(start)
 {
@@ -87,14 +89,14 @@ void Simulator::setSwitches(const SensorSwitches& switches)
     sonar_active_[by_angle[i].second] = true;
 }
 
-void Simulator::reset(const Pose& pose)
+void Simulator::reset(const Pose2D& pose)
 {
   truth_ = odometry_ = pose;
   speed_ = turn_rate_ = cmd_speed_ = cmd_turn_rate_ = 0.0;
   blocked_ = false;
 }
 
-void Simulator::carry(const Pose& pose)
+void Simulator::carry(const Pose2D& pose)
 {
   if (world_.clearance(pose.position(), robot_.bumpers.height, 1.0) < robot_.base.radius)
     throw std::invalid_argument("cannot carry the robot to (" + std::to_string(pose.x) + ", " +
@@ -117,7 +119,7 @@ void Simulator::stepPhysics(double dt)
   turn_rate_ = approach(turn_rate_, cmd_turn_rate_, b.max_turn_accel * dt);
   const double distance = speed_ * dt, rotation = turn_rate_ * dt;
 
-  const Pose next = integrate(truth_, distance, rotation);
+  const Pose2D next = integrate(truth_, distance, rotation);
   // A turn on the spot is always possible; a move that brings the footprint closer than its radius
   // to a surface is not: the robot stalls (a real base's motors would, or it would push the bumper).
   const double clearance_now = world_.clearance(truth_.position(), robot_.bumpers.height, b.radius + 0.5);
@@ -212,7 +214,7 @@ void Simulator::run(double duration, SensorSink* sink, Controller* controller)
   }
 }
 
-double Simulator::sonarEcho(const Pose& sensor)
+double Simulator::sonarEcho(const Pose2D& sensor)
 {
   const SonarDescription& s = robot_.sonar;
   double first = std::numeric_limits<double>::infinity();
@@ -254,7 +256,7 @@ double Simulator::sonarEcho(const Pose& sensor)
 SonarReading Simulator::fireSonar(int index)
 {
   const SonarDescription& s = robot_.sonar;
-  const Pose sensor = truth_.compose(robot_.sonarMount(index));
+  const Pose2D sensor = truth_.compose(robot_.sonarMount(index));
   double range = sonarEcho(sensor);
   if (std::isfinite(range))
   {
@@ -269,7 +271,7 @@ SonarReading Simulator::fireSonar(int index)
 InfraredReading Simulator::readInfrared(int index)
 {
   const InfraredDescription& d = robot_.infrared;
-  const Pose sensor = truth_.compose(robot_.infraredMount(index));
+  const Pose2D sensor = truth_.compose(robot_.infraredMount(index));
   bool something = false;
   for (double offset : { -0.04, 0.0, 0.04 })  // a narrow beam: three rays 2.3 degrees apart
   {
@@ -300,7 +302,7 @@ BumperReading Simulator::readBumper(int index) const
 CameraImage Simulator::renderCamera(int index)
 {
   const CameraSet& c = robot_.cameras;
-  const Pose camera = truth_.compose(c.cameras.at(index).mount);
+  const Pose2D camera = truth_.compose(c.cameras.at(index).mount);
   const double focal = (c.width / 2.0) / std::tan(c.fov / 2.0);
   std::vector<double> scanline(c.width);
   const double flicker = gaussian(camera_rng_, c.flicker);

@@ -6,9 +6,11 @@
 #include <unistd.h>
 
 #include "locale_sim/dataset.h"
-#include "locale_sim/world_io.h"
+#include "locale_world/world_io.h"
 
 using namespace locale_sim;
+using locale_world::loadWorld;
+using locale_world::parseWorld;
 
 namespace
 {
@@ -37,25 +39,25 @@ TEST(Exploration, EveryLocaleOfTheDefaultWorldIsExploredWithinItsRegion)
     }
     EXPECT_LE(std::hypot(plan.map_error.x, plan.map_error.y), options.exploration.map_offset_max + 1e-12);
     EXPECT_LE(std::abs(plan.map_error.theta), options.exploration.map_heading_max + 1e-12);
-    RunRecord record;
+    locale_core::DatasetIndexRow record;
     const auto grids = mapLocaleRun(floor3(), robot, locale, 0, options, &record);
     ASSERT_EQ(grids.size(), datasetSensors().size());
     EXPECT_GT(record.path_length, locale.type == LocaleType::kDoor ? 3.0 : 4.0) << locale.id;
-    EXPECT_GT(record.cells_sensed[0], 300) << locale.id << ": the sonar grid grew";
-    EXPECT_GT(record.cells_sensed[1], 30) << locale.id << ": the IR grid grew";
+    EXPECT_GT(record.cells[0].second, 300) << locale.id << ": the sonar grid grew";
+    EXPECT_GT(record.cells[1].second, 30) << locale.id << ": the IR grid grew";
     // The route: the start, then the waypoints, in the locale frame (what a robot repeats to map it again).
     ASSERT_EQ(record.route.size(), plan.waypoints.size() + 1) << locale.id;
-    const Pose start = locale.frame.inverse().compose(plan.start);
+    const Pose2D start = locale.frame.inverse().compose(plan.start);
     EXPECT_NEAR(record.route[0].x, start.x, 1e-9);
     EXPECT_NEAR(record.route[0].y, start.y, 1e-9);
-    const Vec2 last = locale.frame.compose(Pose{ record.route.back().x, record.route.back().y, 0.0 }).position();
+    const Vec2 last = locale.frame.compose(Pose2D{ record.route.back().x, record.route.back().y, 0.0 }).position();
     EXPECT_NEAR((last - plan.waypoints.back()).norm(), 0.0, 1e-9) << locale.id;
     if (locale.type == LocaleType::kRoom)
     {
       EXPECT_GT(record.route[0].y, 0.0) << locale.id << ": a room's route starts inside, y into the room";
     }
   }
-  EXPECT_EQ(routeField({ Vec2{ 0.1, 0.75 }, Vec2{ -1.234, 2.0 } }), "0.10 0.75;-1.23 2.00");
+  EXPECT_EQ(locale_core::routeField({ Vec2{ 0.1, 0.75 }, Vec2{ -1.234, 2.0 } }), "0.10 0.75;-1.23 2.00");
 }
 
 TEST(Exploration, RoomRoutesKeepTheRoomClearanceFromFurniture)
@@ -123,7 +125,7 @@ TEST(Exploration, RunsDifferAndAreDeterministicBySeed)
   const Locale& room = floor3().locale("room_eb330");
   DatasetOptions options;
   const RobotDescription robot;
-  RunRecord r0, r0_again, r1, other_seed;
+  locale_core::DatasetIndexRow r0, r0_again, r1, other_seed;
   const auto a = mapLocaleRun(floor3(), robot, room, 0, options, &r0);
   const auto b = mapLocaleRun(floor3(), robot, room, 0, options, &r0_again);
   const auto c = mapLocaleRun(floor3(), robot, room, 1, options, &r1);
@@ -133,7 +135,7 @@ TEST(Exploration, RunsDifferAndAreDeterministicBySeed)
     EXPECT_TRUE(a[k].grid == b[k].grid) << a[k].sensor;
   EXPECT_FALSE(a[0].grid == c[0].grid) << "another run, another path";
   EXPECT_FALSE(a[0].grid == d[0].grid) << "another seed, another dataset";
-  EXPECT_NE(r0.map_error.x, r1.map_error.x);
+  EXPECT_NE(r0.map_error->x, r1.map_error->x);
   EXPECT_DOUBLE_EQ(r0.path_length, r0_again.path_length);
 }
 
@@ -166,7 +168,7 @@ TEST(Dataset, WritesMapsAndAnIndex)
   EXPECT_EQ(names, (std::set<std::string>{ "door_d312", "room_eb312" }));
   const auto loaded = locale_core::loadLocaleMaps((dir / "room_eb312").string(), "room_eb312_run01");
   ASSERT_EQ(loaded.size(), datasetSensors().size());
-  EXPECT_EQ(loaded[0].grid.countSensed(), records[3].cells_sensed[0]);
+  EXPECT_EQ(loaded[0].grid.countSensed(), records[3].cells[0].second);
   EXPECT_THROW(
       {
         DatasetOptions bad = options;
@@ -188,18 +190,18 @@ TEST(VisionMaps, LieOnTheSurfacesTheCamerasSee)
     for (int run = 0; run < 2; ++run)
     {
       const Locale& room = floor3().locale(id);
-      RunRecord record;
+      locale_core::DatasetIndexRow record;
       const auto grids = mapLocaleRun(floor3(), robot, room, run, options, &record);
       const locale_core::HimmGrid& vision = grids.back().grid;
       ASSERT_EQ(grids.back().sensor, "vision");
-      const Pose map_frame = planExploration(floor3(), room, run, options.seed, options.exploration).map_frame;
+      const Pose2D map_frame = planExploration(floor3(), room, run, options.seed, options.exploration).map_frame;
       for (int y = 0; y < vision.height(); ++y)
         for (int x = 0; x < vision.width(); ++x)
           if (vision.at(x, y) >= 3)  // at least one located edge more than the rays that cleared it
           {
             double cx, cy;
             vision.cellCentre({ x, y }, &cx, &cy);
-            const Vec2 world = map_frame.compose(Pose{ cx, cy, 0.0 }).position();
+            const Vec2 world = map_frame.compose(Pose2D{ cx, cy, 0.0 }).position();
             ++occupied;
             near_surface += floor3().clearance(world, robot.cameras.mount_height, 1.0) <= 0.4;
           }

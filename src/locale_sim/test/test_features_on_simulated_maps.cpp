@@ -4,9 +4,10 @@
 
 #include "locale_features/features.h"
 #include "locale_sim/dataset.h"
-#include "locale_sim/world_io.h"
+#include "locale_world/world_io.h"
 
 using namespace locale_sim;
+using locale_world::loadWorld;
 
 TEST(FeaturesOnSimulatedMaps, AgreeWithOpenCv)
 {
@@ -15,7 +16,7 @@ TEST(FeaturesOnSimulatedMaps, AgreeWithOpenCv)
   int compared = 0;
   for (const char* id : { "room_eb330", "door_d325", "room_eb360" })
   {
-    RunRecord record;
+    locale_core::DatasetIndexRow record;
     for (const auto& map : mapLocaleRun(world, RobotDescription(), world.locale(id), 0, options, &record))
     {
       if (map.grid.countSensed() == 0)

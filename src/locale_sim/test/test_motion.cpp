@@ -7,15 +7,16 @@
 #include "world_fixtures.h"
 
 using namespace locale_sim;
+using namespace locale_world;
 
 namespace
 {
 struct Recorder : SensorSink
 {
   std::vector<double> sonar;
-  std::vector<Pose> odometry;
+  std::vector<Pose2D> odometry;
   int camera_frames = 0, infrared_sets = 0, bumper_sets = 0;
-  void onMotion(double, const Pose& odom, const Pose&, double, double) override { odometry.push_back(odom); }
+  void onMotion(double, const Pose2D& odom, const Pose2D&, double, double) override { odometry.push_back(odom); }
   void onSonar(double, const std::vector<SonarReading>& r) override
   {
     for (const auto& s : r)
@@ -37,7 +38,7 @@ TEST(Motion, AccelerationIsLimited)
   const World world = openField();
   SimulatorOptions options;
   options.cameras = false;
-  Simulator sim(world, RobotDescription(), Pose{}, options);
+  Simulator sim(world, RobotDescription(), Pose2D{}, options);
   sim.setCommand(0.6, 0.0);
   sim.run(0.5, nullptr);
   EXPECT_NEAR(sim.speed(), 0.3, 1e-9) << "0.6 m/s^2 for 0.5 s";
@@ -54,7 +55,7 @@ TEST(Motion, WallStopsTheRobotAndPressesTheBumper)
   const World world = fixtures::emptyRoom();
   SimulatorOptions options;
   options.cameras = false;
-  Simulator sim(world, RobotDescription(), Pose{ 8.0, 3.0, 0.0 }, options);
+  Simulator sim(world, RobotDescription(), Pose2D{ 8.0, 3.0, 0.0 }, options);
   sim.setCommand(0.5, 0.0);
   sim.run(8.0, nullptr);
   EXPECT_TRUE(sim.blocked());
@@ -75,12 +76,12 @@ TEST(Odometry, DriftStatisticsOverALongStraightDrive)
     SimulatorOptions options;
     options.seed = seed;
     options.sonar = options.infrared = options.cameras = options.bumpers = false;
-    Simulator sim(world, robot, Pose{}, options);
+    Simulator sim(world, robot, Pose2D{}, options);
     sim.setCommand(0.5, 0.0);
     sim.run(101.0, nullptr);
     EXPECT_NEAR(sim.truePose().y, 0.0, 1e-9);
     EXPECT_NEAR(sim.truePose().theta, 0.0, 1e-9);
-    heading_error.push_back(Pose::normalizeAngle(sim.odometryPose().theta - sim.truePose().theta));
+    heading_error.push_back(locale_core::normalizeAngle(sim.odometryPose().theta - sim.truePose().theta));
     position_error.push_back((sim.odometryPose().position() - sim.truePose().position()).norm());
   }
   const double distance = 0.5 * 101.0 - 0.5 * 0.5 * 0.5 / 0.6;  // minus the acceleration phase deficit
@@ -107,7 +108,7 @@ TEST(Simulator, SameSeedSameRunOtherSeedOtherNoise)
   auto drive = [&](uint64_t seed) {
     SimulatorOptions options;
     options.seed = seed;
-    Simulator sim(world, RobotDescription(), Pose{ 2.0, 1.5, 0.3 }, options);
+    Simulator sim(world, RobotDescription(), Pose2D{ 2.0, 1.5, 0.3 }, options);
     Recorder rec;
     sim.setCommand(0.3, 0.2);
     sim.run(6.0, &rec);
@@ -129,7 +130,7 @@ TEST(Simulator, SameSeedSameRunOtherSeedOtherNoise)
 TEST(Simulator, RefusesAStartInsideAnObstacle)
 {
   const World world = fixtures::emptyRoom({ fixtures::box("cabinet", 4, 2, 6, 4, 1.8, "cabinet") });
-  EXPECT_THROW(Simulator(world, RobotDescription(), Pose{ 4.1, 3.0, 0.0 }), std::invalid_argument);
+  EXPECT_THROW(Simulator(world, RobotDescription(), Pose2D{ 4.1, 3.0, 0.0 }), std::invalid_argument);
 }
 
 TEST(RobotDescription, RomeFileMatchesTheDefaults)
@@ -150,7 +151,7 @@ TEST(Simulator, SwitchesNarrowTheSonarScanAndMuteSensors)
   const World world = fixtures::emptyRoom();
   SimulatorOptions options;
   options.cameras = true;
-  Simulator sim(world, RobotDescription(), Pose{ 5.0, 3.0, 0.0 }, options);
+  Simulator sim(world, RobotDescription(), Pose2D{ 5.0, 3.0, 0.0 }, options);
   SensorSwitches switches = sim.switches();
   EXPECT_EQ(switches.sonar_active, 24);
   switches.sonar_active = 3;  // the front transducer and its two neighbours

@@ -7,6 +7,7 @@
 #include "world_fixtures.h"
 
 using namespace locale_sim;
+using namespace locale_world;
 
 namespace
 {
@@ -27,7 +28,7 @@ Simulator at(const World& world, double x, double y, double theta, const RobotDe
 {
   SimulatorOptions options;
   options.seed = seed;
-  return Simulator(world, robot, Pose{ x, y, theta }, options);
+  return Simulator(world, robot, Pose2D{ x, y, theta }, options);
 }
 }  // namespace
 

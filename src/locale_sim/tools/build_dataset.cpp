@@ -8,7 +8,7 @@
 #include <unistd.h>
 
 #include "locale_sim/dataset.h"
-#include "locale_sim/world_io.h"
+#include "locale_world/world_io.h"
 
 namespace
 {
@@ -87,7 +87,7 @@ int main(int argc, char** argv)
   }
   try
   {
-    const locale_sim::World world = locale_sim::loadWorld(world_path);
+    const locale_world::World world = locale_world::loadWorld(world_path);
     const locale_sim::RobotDescription robot = locale_sim::loadRobotDescription(robot_path);
     const auto t0 = std::chrono::steady_clock::now();
     auto elapsed = [&] { return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count(); };

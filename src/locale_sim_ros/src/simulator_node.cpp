@@ -18,7 +18,7 @@
 #include <locale_msgs/BumperState.h>
 
 #include "locale_sim/dataset.h"
-#include "locale_sim/world_io.h"
+#include "locale_world/world_io.h"
 
 namespace locale_sim_ros
 {
@@ -33,7 +33,7 @@ geometry_msgs::Quaternion yawQuaternion(double yaw)
 }
 
 geometry_msgs::TransformStamped transform(const std::string& parent, const std::string& child, const ros::Time& stamp,
-                                          const locale_sim::Pose& pose, double z = 0.0)
+                                          const locale_core::Pose2D& pose, double z = 0.0)
 {
   geometry_msgs::TransformStamped t;
   t.header.frame_id = parent;
@@ -92,14 +92,14 @@ SimulatorParameters SimulatorParameters::read(const ros::NodeHandle& nh)
 SimulatorNode::SimulatorNode(const ros::NodeHandle& nh, const ros::NodeHandle& private_nh)
   : nh_(nh), private_nh_(private_nh), params_(SimulatorParameters::read(private_nh))
 {
-  world_ = std::make_unique<locale_sim::World>(locale_sim::loadWorld(params_.world_file));
+  world_ = std::make_unique<locale_world::World>(locale_world::loadWorld(params_.world_file));
   robot_ = locale_sim::loadRobotDescription(params_.robot_file);
-  locale_sim::Pose start = params_.start;
+  locale_core::Pose2D start = params_.start;
   if (!params_.start_locale.empty())
   {
     // 1.5 m in front of the locale's doorway, facing into the room.
-    const locale_sim::Pose frame = world_->locale(params_.start_locale).frame;
-    start = frame.compose(locale_sim::Pose{ 0.0, -1.5, M_PI / 2 });
+    const locale_core::Pose2D frame = world_->locale(params_.start_locale).frame;
+    start = frame.compose(locale_core::Pose2D{ 0.0, -1.5, M_PI / 2 });
   }
   locale_sim::SimulatorOptions options;
   options.seed = params_.seed;
@@ -108,7 +108,7 @@ SimulatorNode::SimulatorNode(const ros::NodeHandle& nh, const ros::NodeHandle& p
   if (!params_.explore_locale.empty())
   {
     // The dataset's run: its plan, its simulator options (seed, side cameras), as build_dataset.
-    const locale_sim::Locale& locale = world_->locale(params_.explore_locale);
+    const locale_world::Locale& locale = world_->locale(params_.explore_locale);
     const locale_sim::DatasetOptions dataset;
     const locale_sim::ExplorationPlan plan =
         locale_sim::planExploration(*world_, locale, params_.explore_run, params_.seed, dataset.exploration);
@@ -189,7 +189,7 @@ void SimulatorNode::publishWorldMarkers()
 {
   visualization_msgs::MarkerArray markers;
   int id = 0;
-  for (const locale_sim::Surface& s : world_->surfaces())
+  for (const locale_world::Surface& s : world_->surfaces())
   {
     visualization_msgs::Marker m;
     m.header.frame_id = params_.world_frame;
@@ -215,9 +215,9 @@ void SimulatorNode::publishWorldMarkers()
     }
     markers.markers.push_back(m);
   }
-  for (const locale_sim::Locale& l : world_->locales())
+  for (const locale_world::Locale& l : world_->locales())
   {
-    if (l.type != locale_sim::LocaleType::kRoom)
+    if (l.type != locale_world::LocaleType::kRoom)
       continue;
     visualization_msgs::Marker t;
     t.header.frame_id = params_.world_frame;
@@ -333,7 +333,7 @@ void SimulatorNode::spin()
   }
 }
 
-void SimulatorNode::publishOdomTf(double time, const locale_sim::Pose& odometry)
+void SimulatorNode::publishOdomTf(double time, const locale_core::Pose2D& odometry)
 {
   // Sensor events and the odometry period can fall on one step: tf2 warns about a repeated stamp.
   if (time == last_tf_time_)
@@ -343,7 +343,7 @@ void SimulatorNode::publishOdomTf(double time, const locale_sim::Pose& odometry)
                               odom_origin_inverse_.compose(odometry)));
 }
 
-void SimulatorNode::onMotion(double time, const locale_sim::Pose& odometry, const locale_sim::Pose& truth,
+void SimulatorNode::onMotion(double time, const locale_core::Pose2D& odometry, const locale_core::Pose2D& truth,
                              double speed, double turn_rate)
 {
   if (time - last_odom_publish_ < params_.publish_period - 1e-9)
@@ -354,7 +354,7 @@ void SimulatorNode::onMotion(double time, const locale_sim::Pose& odometry, cons
   odom.header.stamp = stamp(time);
   odom.header.frame_id = params_.odom_frame;
   odom.child_frame_id = params_.base_frame;
-  const locale_sim::Pose in_odom = odom_origin_inverse_.compose(odometry);
+  const locale_core::Pose2D in_odom = odom_origin_inverse_.compose(odometry);
   odom.pose.pose.position.x = in_odom.x;
   odom.pose.pose.position.y = in_odom.y;
   odom.pose.pose.orientation = yawQuaternion(in_odom.theta);
@@ -469,13 +469,13 @@ bool SimulatorNode::onExplore(locale_msgs::ExploreLocale::Request& req, locale_m
       throw std::invalid_argument("run must be >= 0, got " + std::to_string(req.run));
     if (explorer_ && !explorer_->done())
       throw std::invalid_argument("a run is being driven; wait for exploration_done");
-    const locale_sim::Locale& locale = world_->locale(req.locale);  // throws listing the known ones
+    const locale_world::Locale& locale = world_->locale(req.locale);  // throws listing the known ones
     const locale_sim::DatasetOptions dataset;
     const locale_sim::ExplorationPlan plan =
         locale_sim::planExploration(*world_, locale, req.run, params_.seed, dataset.exploration);
     sim_->carry(plan.start);
     // Where the odometry puts the run's map frame: the robot perceives the doorway relative to itself.
-    const locale_sim::Pose odom_pose = odom_origin_inverse_.compose(sim_->odometryPose());
+    const locale_core::Pose2D odom_pose = odom_origin_inverse_.compose(sim_->odometryPose());
     map_in_odom_ = odom_pose.compose(sim_->truePose().inverse().compose(plan.map_frame));
     explorer_ = std::make_unique<locale_sim::WaypointFollower>(plan, sim_->time() + dataset.exploration.max_duration);
     explored_on_request_ = true;
@@ -516,7 +516,7 @@ bool SimulatorNode::onSetPose(locale_msgs::SetPose::Request& req, locale_msgs::S
       throw std::invalid_argument("set_pose needs a finite x, y and yaw");
     if (explorer_ && !explorer_->done())
       throw std::invalid_argument("a run is being driven; wait for exploration_done");
-    const locale_sim::Pose pose{ req.x, req.y, locale_sim::Pose::normalizeAngle(req.yaw) };
+    const locale_core::Pose2D pose{ req.x, req.y, locale_core::normalizeAngle(req.yaw) };
     sim_->carry(pose);  // refuses a pose inside an obstacle
     sim_->reset(pose);  // and the odometry restarts there
     odom_origin_inverse_ = pose.inverse();

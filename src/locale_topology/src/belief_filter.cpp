@@ -44,8 +44,8 @@ BeliefFilter::BeliefFilter(const LocaleDatabase& db, const MotionModel& model) :
     double x = l.frame.x, y = l.frame.y;
     if (l.type == LocaleType::kRoom)
     {  // the frame's y axis points into the room
-      x += -std::sin(l.frame.yaw) * model.room_depth_m;
-      y += std::cos(l.frame.yaw) * model.room_depth_m;
+      x += -std::sin(l.frame.theta) * model.room_depth_m;
+      y += std::cos(l.frame.theta) * model.room_depth_m;
     }
     positions_.emplace_back(x, y);
     std::vector<int> n;

@@ -150,7 +150,7 @@ void LocaleDatabase::relate(const std::string& from, const std::string& to, Rela
   r.distance = std::hypot(dx, dy);
   if (kind == RelationKind::kCorridor)
   {  // along the corridor: the displacement projected on the wall, which the door frame's x axis follows
-    const double ax = std::cos(la.frame.yaw), ay = std::sin(la.frame.yaw);
+    const double ax = std::cos(la.frame.theta), ay = std::sin(la.frame.theta);
     const double along = dx * ax + dy * ay;
     r.direction = compassDirection(along * ax, along * ay);
   }
@@ -352,7 +352,7 @@ std::string databaseToYaml(const LocaleDatabase& db)
     out << YAML::Key << "id" << YAML::Value << l.id;
     out << YAML::Key << "name" << YAML::Value << YAML::DoubleQuoted << l.name;
     out << YAML::Key << "type" << YAML::Value << toString(l.type);
-    out << YAML::Key << "frame" << YAML::Value << YAML::Flow << YAML::BeginSeq << l.frame.x << l.frame.y << l.frame.yaw
+    out << YAML::Key << "frame" << YAML::Value << YAML::Flow << YAML::BeginSeq << l.frame.x << l.frame.y << l.frame.theta
         << YAML::EndSeq;
     if (!l.entered_through.empty())
       out << YAML::Key << "entered_through" << YAML::Value << l.entered_through;

@@ -11,6 +11,8 @@
 #include <string>
 #include <vector>
 
+#include "locale_core/pose2d.h"
+
 namespace locale_core
 {
 /// Certainty value of a cell that no reading has ever touched.
@@ -18,14 +20,6 @@ constexpr uint8_t kNeverSensed = 0;
 /// Sensed cells are clamped to [kMinCertainty, kMaxCertainty].
 constexpr uint8_t kMinCertainty = 1;
 constexpr uint8_t kMaxCertainty = 15;
-
-/// A planar pose (REP-103: metres, radians, counter-clockwise from +x).
-struct Pose2D
-{
-  double x = 0.0;
-  double y = 0.0;
-  double theta = 0.0;
-};
 
 /**
  * @brief Size and placement of a grid in the locale frame.

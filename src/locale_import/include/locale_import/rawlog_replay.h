@@ -2,7 +2,7 @@
 /**
  * @file rawlog_replay.h
  * @brief MRPT rawlogs (both formats: actions and sensory frames, or observations only) replayed into
- * HIMM grids with the sensor models the mapper's plugins run: 2-D laser scans
+ * HIMM grids through locale_core's grid builder, as the mapper's plugins insert live: 2-D laser scans
  * (`CObservation2DRangeScan`) beam by beam like the laser plugin, range sensors (`CObservationRange`,
  * sonar and IR rings) like the sonar plugin; the robot's pose from odometry (`CObservationOdometry`,
  * or the odometry actions' increments, `CActionRobotMovement2D`).
@@ -15,7 +15,6 @@
 #include <vector>
 
 #include "locale_core/himm_grid.h"
-#include "locale_core/sensor_models.h"
 #include "locale_import/scan_replay.h"
 
 namespace locale_import
@@ -31,6 +30,7 @@ struct RawlogReplayOptions
   /// of its odometry; an observation outside their span is left out (`without_pose`).
   std::optional<Trajectory> trajectory;
   locale_core::GridGeometry geometry;  ///< of both grids, in the locale frame
+  locale_core::HimmUpdateRules rules;  ///< of both grids
 };
 
 /// What a rawlog holds for the replay, read once (a dataset cuts one log into many windows): its
@@ -73,6 +73,7 @@ struct RawlogReplay
   std::size_t outside = 0;      ///< observations outside [start_time, end_time]
   std::size_t without_pose = 0; ///< observations outside the given trajectory's span
   std::size_t other = 0;        ///< observations and objects of other classes (images, IMU, ...), not mapped
+  std::size_t refused = 0;      ///< beams and range readings with a pose or range that is not finite
   /// Empty when the whole file was read; else where and why reading stopped (a truncated or corrupt
   /// record cannot be skipped in a binary stream: what came before it is kept).
   std::string problem;
@@ -81,11 +82,10 @@ struct RawlogReplay
   Trajectory trajectory;
 };
 
-/// @throws std::invalid_argument for a beam_step below 1.
-RawlogReplay replayRawlog(const Rawlog& log, const RawlogReplayOptions& options, const locale_core::SonarModel& model);
+/// @throws std::invalid_argument for a beam_step below 1 or bad rules.
+RawlogReplay replayRawlog(const Rawlog& log, const RawlogReplayOptions& options);
 
 /// readRawlog, then replayRawlog. @throws as both.
-RawlogReplay replayRawlog(const std::string& path, const RawlogReplayOptions& options,
-                          const locale_core::SonarModel& model);
+RawlogReplay replayRawlog(const std::string& path, const RawlogReplayOptions& options);
 
 }  // namespace locale_import

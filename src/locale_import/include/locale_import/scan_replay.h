@@ -1,8 +1,8 @@
 #pragma once
 /**
  * @file scan_replay.h
- * @brief A log's laser scans replayed into a HIMM grid with the same sensor model the mapper's laser
- * plugin runs live (locale_core::SonarModel, one narrow range reading per beam).
+ * @brief A log's laser scans replayed into a HIMM grid through locale_core's grid builder, as the mapper's
+ * laser plugin inserts them live: one narrow range reading per beam, by the range (sonar) model.
  */
 #include <cstddef>
 #include <limits>
@@ -10,17 +10,12 @@
 #include <utility>
 #include <vector>
 
+#include "locale_core/grid_builder.h"
 #include "locale_core/himm_grid.h"
-#include "locale_core/sensor_models.h"
 #include "locale_import/carmen_log.h"
 
 namespace locale_import
 {
-/// a * b: pose b given in frame a, in a's parent frame.
-Pose2D compose(const Pose2D& a, const Pose2D& b);
-/// The pose p of the parent frame, in frame `frame`.
-Pose2D relativeTo(const Pose2D& frame, const Pose2D& p);
-
 /// A time-ordered trajectory: (timestamp, pose).
 using Trajectory = std::vector<std::pair<double, Pose2D>>;
 /// The trajectory's pose at time t (linear between its neighbours, the heading the short way round);
@@ -38,9 +33,16 @@ struct Scan2D
   std::vector<float> ranges;
 };
 
-/// Inserts every beam_step-th beam of `scan` into `grid`, whose frame is `frame` (in the scan's frame).
-void insertScan(const Pose2D& frame, const Scan2D& scan, int beam_step, const locale_core::SonarModel& model,
-                locale_core::HimmGrid* grid);
+/// The laser grid's spec: the range model with these rules.
+locale_core::SensorGridSpec laserGridSpec(const locale_core::HimmUpdateRules& rules);
+
+/**
+ * @brief Inserts every beam_step-th beam of `scan` into `grid`, whose frame is `frame` (in the scan's
+ * frame). A beam at or beyond the scan's max range only clears. Returns the beams the guard refused (a
+ * pose or range that is not finite).
+ */
+std::size_t insertScan(const Pose2D& frame, const Scan2D& scan, int beam_step,
+                       const locale_core::SensorGridInserter& laser, locale_core::HimmGrid* grid);
 
 enum class PoseSource
 {
@@ -58,6 +60,7 @@ struct ReplayOptions
   double end_time = std::numeric_limits<double>::infinity();     ///< and after
   /// The locale frame in the log's frame; unset: the pose of the first scan's laser.
   std::optional<Pose2D> frame;
+  locale_core::HimmUpdateRules rules;  ///< of the laser grid
 };
 
 struct ReplayResult
@@ -65,6 +68,7 @@ struct ReplayResult
   std::size_t scans_used = 0;
   std::size_t scans_outside = 0;       ///< outside [start_time, end_time]
   std::size_t scans_without_pose = 0;  ///< no pose of the chosen source at their time
+  std::size_t beams_refused = 0;       ///< beams with a pose or range that is not finite
   Pose2D frame;                        ///< the locale frame used
 };
 
@@ -80,8 +84,7 @@ std::optional<Pose2D> laserPose(const CarmenLog& log, const CarmenScan& scan, Po
 Trajectory carmenTrajectory(const CarmenLog& log, PoseSource source);
 
 /// Inserts every scan of `log` within the options' window into `grid` (in the options' frame).
-/// @throws std::invalid_argument for beam_step < 1 or a non-positive default_max_range.
-ReplayResult replayScans(const CarmenLog& log, const ReplayOptions& options, const locale_core::SonarModel& model,
-                         locale_core::HimmGrid* grid);
+/// @throws std::invalid_argument for beam_step < 1, a non-positive default_max_range or bad rules.
+ReplayResult replayScans(const CarmenLog& log, const ReplayOptions& options, locale_core::HimmGrid* grid);
 
 }  // namespace locale_import

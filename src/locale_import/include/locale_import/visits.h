@@ -10,7 +10,7 @@
 #include <vector>
 
 #include "locale_core/himm_grid.h"
-#include "locale_sim/geometry.h"
+#include "locale_world/geometry.h"
 #include "locale_import/scan_replay.h"
 
 namespace locale_import
@@ -19,7 +19,7 @@ struct LocaleRegion
 {
   std::string id, name, type;  ///< type: room or door
   Pose2D frame;                ///< the locale frame in the log's frame (a door's: its midpoint, y into the room)
-  std::vector<locale_sim::Vec2> polygon;  ///< in the log's frame
+  std::vector<locale_core::Vec2> polygon;  ///< in the log's frame
   double radius = 0.0;  ///< > 0: the region is the disc of this radius round the frame's origin instead
 
   bool contains(double x, double y) const;
@@ -36,12 +36,12 @@ std::vector<LocaleRegion> readLocaleRegions(std::istream& in, const std::string&
 std::vector<LocaleRegion> aligned(const std::vector<LocaleRegion>& regions, const Pose2D& align);
 
 /**
- * @brief The locales of a world file (locale_sim's format; also what `image_to_world` makes of a floor
+ * @brief The locales of a world file (locale_world's format; also what `image_to_world` makes of a floor
  * plan and its ground-truth room label image): rooms by their polygons in their first door's frame,
  * doors as the disc of the world's door locale radius round the doorway.
  */
 std::vector<LocaleRegion> regionsOfWorld(const std::string& world_path);
-/// The same from a plan and its room label image (`locale_sim::loadWorldFromImages`).
+/// The same from a plan and its room label image (`locale_world::loadWorldFromImages`).
 std::vector<LocaleRegion> regionsOfImages(const std::string& plan_path, const std::string& labels_path,
                                           double resolution, double origin_x, double origin_y);
 

@@ -1,7 +1,8 @@
-"""A dataset of locale map sets: the index.csv that build_dataset writes, and the maps it names.
+"""A dataset of locale map sets: the index.csv that build_dataset and log_to_maps write, read by the one
+index reader (locale_core/dataset_index.h, through the binding), and the maps it names.
 
 Index columns used: locale_id, locale_name, locale_type (room or door), run, map_name (the map set's
-path under the dataset directory, without extension). Other columns are kept but not needed. A map set
+path under the dataset directory, without extension). A map set
 with a laser map and no sonar map (locale_import's log_to_maps of a laser-only log) has its laser map
 stand in for the sonar's: the laser plugin builds it with the sonar's HIMM rule, beam by beam.
 """
@@ -10,9 +11,8 @@ import csv
 import os
 import sys
 
-import locale_features_py as lf
-
-REQUIRED_COLUMNS = ("locale_id", "locale_name", "locale_type", "run", "map_name")
+import locale_lab_py as lf
+from locale_world import WorldFileError, load_world
 
 
 class DatasetError(RuntimeError):
@@ -26,7 +26,7 @@ class MapSet:
         self.locale_id = row["locale_id"]
         self.locale_name = row["locale_name"]
         self.locale_type = row["locale_type"]
-        self.run = int(row["run"])
+        self.run = row["run"]
         self.map_name = row["map_name"]
         self.maps = maps
 
@@ -37,24 +37,19 @@ def load_dataset(directory, warn=lambda message: print(message, file=sys.stderr)
     index = os.path.join(directory, "index.csv")
     if not os.path.isfile(index):
         raise DatasetError("no dataset index at %s (a build_dataset directory has one)" % index)
-    with open(index, newline="") as f:
-        reader = csv.DictReader(f)
-        missing = [c for c in REQUIRED_COLUMNS if c not in (reader.fieldnames or [])]
-        if missing:
-            raise DatasetError("%s lacks the column(s) %s" % (index, ", ".join(missing)))
-        rows = list(reader)
-    sets, skipped, laser = [], 0, 0
-    for line, row in enumerate(rows, start=2):
-        if row["locale_type"] not in ("room", "door"):
-            warn("%s line %d: locale_type '%s' is neither room nor door: skipped" % (index, line, row["locale_type"]))
-            skipped += 1
-            continue
+    try:
+        rows, problems = lf.read_dataset_index(index)
+    except RuntimeError as error:
+        raise DatasetError(str(error))
+    for problem in problems:
+        warn("%s %s: skipped" % (index, problem))
+    sets, skipped, laser = [], len(problems), 0
+    for row in rows:
         folder, name = os.path.split(row["map_name"])
         try:
             maps = lf.load_locale_maps(os.path.join(directory, folder), name)
-            int(row["run"])
-        except (RuntimeError, ValueError) as error:
-            warn("%s line %d: map set '%s' unreadable (%s): skipped" % (index, line, row["map_name"], error))
+        except RuntimeError as error:
+            warn("%s: map set '%s' unreadable (%s): skipped" % (index, row["map_name"], error))
             skipped += 1
             continue
         if "sonar" not in maps and "laser" in maps:
@@ -89,11 +84,7 @@ def door_room_pairs(world_file):
     simulator's dataset ids: room_<room id>, door_<door id>. Empty when there is no world file."""
     if not world_file:
         return {}
-    import yaml
-
     try:
-        with open(world_file) as f:  # libyaml's loader: a floor plan's world is thousands of walls
-            world = yaml.load(f, Loader=getattr(yaml, "CSafeLoader", yaml.SafeLoader))
-        return {"door_" + d: "room_" + room["id"] for room in world.get("rooms", []) for d in room.get("doors", [])}
-    except (OSError, yaml.YAMLError, KeyError, TypeError, AttributeError) as error:
-        raise DatasetError("world file %s: cannot read its rooms and doors (%s)" % (world_file, error))
+        return load_world(world_file).door_room_pairs()
+    except WorldFileError as error:
+        raise DatasetError(str(error))

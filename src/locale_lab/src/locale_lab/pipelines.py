@@ -1,4 +1,4 @@
-"""The lab's pipelines and their error estimates, all computed by the C++ core through locale_features_py.
+"""The lab's pipelines and their error estimates, all computed by the C++ core through locale_lab_py.
 
 A pipeline turns a locale type's map sets (rooms or doors) into a trainer: a feature table and a
 classifier (the thesis's way), or a distance matrix and a nearest-neighbour rule (aligned map matching).
@@ -8,7 +8,7 @@ each with the thesis's binomial interval.
 
 import numpy as np
 
-import locale_features_py as lf
+import locale_lab_py as lf
 
 # The thesis's rooms used the sonar and vision maps; its doors all three (section 5.1.3).
 THESIS_SENSORS = {"room": ["sonar", "vision"], "door": ["sonar", "vision", "infrared"]}

@@ -11,12 +11,13 @@
 #include <string>
 #include <vector>
 
+#include "locale_core/dataset_index.h"
 #include "locale_core/himm_grid.h"
 #include "locale_core/locale_map_io.h"
 #include "locale_core/sensor_models.h"
 #include "locale_sim/exploration.h"
 #include "locale_sim/robot_description.h"
-#include "locale_sim/world.h"
+#include "locale_world/world.h"
 #include "locale_vision/epi.h"
 
 namespace locale_sim
@@ -43,42 +44,28 @@ struct DatasetOptions
   locale_core::GridGeometry room_grid{ 100, 100, 0.2, -10.0, -2.0 };
 };
 
-/// One run's record in the index.
-struct RunRecord
-{
-  std::string locale_id, locale_name, locale_type;
-  int run = 0;
-  uint64_t seed = 0;
-  double path_length = 0.0;  ///< m, ground truth
-  double duration = 0.0;     ///< s of simulated time
-  Pose map_error;            ///< the map frame's offset from the ideal locale frame (evaluation only)
-  std::string map_name;      ///< the saved maps' name (locale_map_io)
-  std::vector<int> cells_sensed;  ///< per sensor, in sensor order
-  /// The run's route in the locale frame (m): its start, then the waypoints it drove through. A robot
-  /// that learned the locale from this run can map it again the same way (the delivery planner does).
-  std::vector<Vec2> route;
-};
-
-/// A route as the index's `route` field: "x y;x y;..." (cm resolution).
-std::string routeField(const std::vector<Vec2>& route);
-
 /// The sensors of every run, in the order of the saved frames.
 const std::vector<std::string>& datasetSensors();
 
-/// Explores one locale once and returns its grids (not saved).
+/**
+ * @brief Explores one locale once and returns its grids (not saved). `record` is the run's index row: its
+ * route (the start, then the waypoints it drove through, in the locale frame: a robot that learned the
+ * locale from this run maps it again the same way, as the delivery planner does), its map error and the
+ * map set's name `<locale id>/<locale id>_runNN`.
+ */
 std::vector<locale_core::SensorGrid> mapLocaleRun(const World& world, const RobotDescription& robot,
                                                   const Locale& locale, int run, const DatasetOptions& options,
-                                                  RunRecord* record);
+                                                  locale_core::DatasetIndexRow* record);
 
 /**
  * @brief Builds every run, saves each run's maps under out_dir/<locale id>/ and writes
  * out_dir/index.csv (atomically, last). `progress(done, total)` is called after each run.
  * @throws std::runtime_error naming a locale that cannot be explored or a file that cannot be written.
  */
-std::vector<RunRecord> buildDataset(const World& world, const RobotDescription& robot, const std::string& out_dir,
-                                    const DatasetOptions& options,
-                                    const std::function<void(int, int)>& progress = nullptr,
-                                    std::vector<std::string>* skipped = nullptr);
+std::vector<locale_core::DatasetIndexRow> buildDataset(const World& world, const RobotDescription& robot,
+                                                      const std::string& out_dir, const DatasetOptions& options,
+                                                      const std::function<void(int, int)>& progress = nullptr,
+                                                      std::vector<std::string>* skipped = nullptr);
 
 /// The simulator's options for one run (its noise seed, the side cameras only); the simulator node's
 /// exploration mode uses them too. @throws std::invalid_argument if the locale is not one of the world's.
@@ -86,7 +73,7 @@ SimulatorOptions runSimulatorOptions(const World& world, const RobotDescription&
                                      uint64_t dataset_seed);
 
 /// A camera mounted within 30 degrees of +-90 degrees looks sideways: LMV can use it, FMV cannot.
-bool looksSideways(const Pose& mount);
+bool looksSideways(const Pose2D& mount);
 
 /// The cameras that look sideways.
 std::vector<int> sideCameras(const RobotDescription& robot);

@@ -9,7 +9,7 @@
 #include <vector>
 
 #include "locale_sim/simulator.h"
-#include "locale_sim/world.h"
+#include "locale_world/world.h"
 
 namespace locale_sim
 {
@@ -29,11 +29,11 @@ struct ExplorationOptions
 /// One run's plan: where it starts, the waypoints, its speeds and its map frame.
 struct ExplorationPlan
 {
-  Pose start;                  ///< world frame
+  Pose2D start;                  ///< world frame
   std::vector<Vec2> waypoints; ///< world frame, driven in order
   double speed = 0.35, turn_rate = 0.8;
-  Pose map_frame;              ///< world frame: the locale frame as this run perceived it
-  Pose map_error;              ///< the perturbation, in the locale frame (ground truth, for evaluation only)
+  Pose2D map_frame;              ///< world frame: the locale frame as this run perceived it
+  Pose2D map_error;              ///< the perturbation, in the locale frame (ground truth, for evaluation only)
 };
 
 /**
@@ -48,7 +48,7 @@ class WaypointFollower : public Controller
 {
 public:
   explicit WaypointFollower(const ExplorationPlan& plan, double max_duration = 300.0);
-  void command(double time, const Pose& truth, bool blocked, double* speed, double* turn_rate) override;
+  void command(double time, const Pose2D& truth, bool blocked, double* speed, double* turn_rate) override;
   bool done() const { return done_; }
   /// When it finished; a run's sensing ends at the next whole second after it (see runEnd()).
   double doneTime() const { return done_time_; }
@@ -63,7 +63,7 @@ private:
   double done_time_ = 0.0;
   double blocked_since_ = -1.0;
   double path_length_ = 0.0;
-  Pose last_;
+  Pose2D last_;
   bool started_ = false;
 };
 

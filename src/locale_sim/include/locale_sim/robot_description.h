@@ -8,10 +8,13 @@
 #include <string>
 #include <vector>
 
-#include "locale_sim/geometry.h"
+#include "locale_core/pose2d.h"
 
 namespace locale_sim
 {
+using locale_core::Pose2D;
+using locale_core::Vec2;
+
 struct BaseDescription
 {
   double radius = 0.3;           ///< m, the round footprint
@@ -82,7 +85,7 @@ struct BumperSet
 struct CameraDescription
 {
   std::string name;                  ///< frame camera_<name>; its optical frame camera_<name>_optical
-  Pose mount;                        ///< on the base
+  Pose2D mount;                        ///< on the base
 };
 
 struct CameraSet
@@ -112,9 +115,9 @@ struct RobotDescription
   CameraSet cameras;
 
   /// Mount poses on the base, in the order of the sensor indices.
-  Pose sonarMount(int k) const;
-  Pose infraredMount(int k) const;
-  Pose bumperMount(int k) const;  ///< on the footprint at the arc's centre, facing out
+  Pose2D sonarMount(int k) const;
+  Pose2D infraredMount(int k) const;
+  Pose2D bumperMount(int k) const;  ///< on the footprint at the arc's centre, facing out
 
   /// @throws std::invalid_argument naming the bad field.
   void validate() const;

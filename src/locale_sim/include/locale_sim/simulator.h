@@ -16,10 +16,16 @@
 #include <opencv2/core.hpp>
 
 #include "locale_sim/robot_description.h"
-#include "locale_sim/world.h"
+#include "locale_world/world.h"
 
 namespace locale_sim
 {
+// The simulator runs in locale_world's building.
+using locale_world::Locale;
+using locale_world::LocaleType;
+using locale_world::RayHit;
+using locale_world::World;
+
 /// One transducer's reading; +Inf when no echo came back (REP-117).
 struct SonarReading
 {
@@ -53,7 +59,7 @@ class SensorSink
 public:
   virtual ~SensorSink() = default;
   /// After every physics step: odometry (what the robot believes) and the ground truth.
-  virtual void onMotion(double /*time*/, const Pose& /*odometry*/, const Pose& /*truth*/, double /*speed*/,
+  virtual void onMotion(double /*time*/, const Pose2D& /*odometry*/, const Pose2D& /*truth*/, double /*speed*/,
                         double /*turn_rate*/)
   {
   }
@@ -79,7 +85,7 @@ class Controller
 public:
   virtual ~Controller() = default;
   /// The ground-truth pose: the operator sees where the robot really is.
-  virtual void command(double time, const Pose& truth, bool blocked, double* speed, double* turn_rate) = 0;
+  virtual void command(double time, const Pose2D& truth, bool blocked, double* speed, double* turn_rate) = 0;
 };
 
 struct SimulatorOptions
@@ -94,7 +100,7 @@ class Simulator
 {
 public:
   /// @throws std::invalid_argument for a bad description or a start pose inside an obstacle.
-  Simulator(const World& world, const RobotDescription& robot, const Pose& start,
+  Simulator(const World& world, const RobotDescription& robot, const Pose2D& start,
             const SimulatorOptions& options = SimulatorOptions());
 
   /// Velocity command (m/s, rad/s), clamped to the base's limits; held until the next one.
@@ -104,18 +110,18 @@ public:
   void setSwitches(const SensorSwitches& switches);
   const SensorSwitches& switches() const { return switches_; }
   /// Back to a pose (the odometry restarts there too) and standstill.
-  void reset(const Pose& pose);
+  void reset(const Pose2D& pose);
   /// Carried to a pose without the odometry noticing (a kidnapped robot), and standstill.
   /// @throws std::invalid_argument for a pose inside an obstacle.
-  void carry(const Pose& pose);
+  void carry(const Pose2D& pose);
 
   /// Advances simulated time by `duration`, in physics steps, delivering sensor events when due.
   /// A controller, if given, sets the command before every step.
   void run(double duration, SensorSink* sink, Controller* controller = nullptr);
 
   double time() const { return time_; }
-  const Pose& truePose() const { return truth_; }
-  const Pose& odometryPose() const { return odometry_; }
+  const Pose2D& truePose() const { return truth_; }
+  const Pose2D& odometryPose() const { return odometry_; }
   double speed() const { return speed_; }
   double turnRate() const { return turn_rate_; }
   bool blocked() const { return blocked_; }
@@ -130,7 +136,7 @@ public:
 
 private:
   void stepPhysics(double dt);
-  double sonarEcho(const Pose& sensor);
+  double sonarEcho(const Pose2D& sensor);
 
   const World& world_;
   RobotDescription robot_;
@@ -138,7 +144,7 @@ private:
   SensorSwitches switches_;
   std::vector<bool> sonar_active_;
   double time_ = 0.0;
-  Pose truth_, odometry_;
+  Pose2D truth_, odometry_;
   double speed_ = 0.0, turn_rate_ = 0.0;
   double cmd_speed_ = 0.0, cmd_turn_rate_ = 0.0;
   bool blocked_ = false;

@@ -23,7 +23,7 @@
 
 #include "locale_sim/exploration.h"
 #include "locale_sim/simulator.h"
-#include "locale_sim/world.h"
+#include "locale_world/world.h"
 
 namespace locale_sim_ros
 {
@@ -32,7 +32,7 @@ struct SimulatorParameters
 {
   std::string world_file;         ///< required: a world YAML
   std::string robot_file;         ///< required: a robot description YAML
-  locale_sim::Pose start;         ///< in the world frame
+  locale_core::Pose2D start;         ///< in the world frame
   std::string start_locale;       ///< if set: start 1.5 m in front of this locale's doorway, facing it
   uint64_t seed = 1;
   double rate_factor = 1.0;       ///< simulated seconds per wall second; 0: as fast as possible
@@ -61,7 +61,7 @@ public:
   void spin();
 
   // SensorSink: publish what the simulator produces.
-  void onMotion(double time, const locale_sim::Pose& odometry, const locale_sim::Pose& truth, double speed,
+  void onMotion(double time, const locale_core::Pose2D& odometry, const locale_core::Pose2D& truth, double speed,
                 double turn_rate) override;
   void onSonar(double time, const std::vector<locale_sim::SonarReading>& readings) override;
   void onInfrared(double time, const std::vector<locale_sim::InfraredReading>& readings) override;
@@ -72,7 +72,7 @@ private:
   ros::Time stamp(double sim_time) const { return ros::Time(kClockStart + sim_time); }
   void publishStaticFrames();
   void publishWorldMarkers();
-  void publishOdomTf(double time, const locale_sim::Pose& odometry);
+  void publishOdomTf(double time, const locale_core::Pose2D& odometry);
   void onCmdVel(const geometry_msgs::Twist::ConstPtr& msg);
   bool onReset(std_srvs::Trigger::Request&, std_srvs::Trigger::Response& res);
   bool onConfigureSensors(locale_msgs::ConfigureSensors::Request& req, locale_msgs::ConfigureSensors::Response& res);
@@ -84,17 +84,17 @@ private:
 
   ros::NodeHandle nh_, private_nh_;
   SimulatorParameters params_;
-  std::unique_ptr<locale_sim::World> world_;
+  std::unique_ptr<locale_world::World> world_;
   locale_sim::RobotDescription robot_;
   std::unique_ptr<locale_sim::Simulator> sim_;
   std::mutex mutex_;  // guards sim_ and world_ between the stepping loop and the callbacks
   double last_cmd_time_ = -1e9;
   double last_odom_publish_ = -1e9;
   double last_tf_time_ = -1e9;  // stamp of the last odom -> base_link sent
-  locale_sim::Pose odom_origin_inverse_;  // odometry is published relative to where it started
+  locale_core::Pose2D odom_origin_inverse_;  // odometry is published relative to where it started
 
   std::unique_ptr<locale_sim::WaypointFollower> explorer_;
-  locale_sim::Pose map_in_odom_;  // exploration mode: the run's map frame where the odometry puts it
+  locale_core::Pose2D map_in_odom_;  // exploration mode: the run's map frame where the odometry puts it
   bool explored_on_request_ = false;  // a run of ~explore: back to cmd_vel when it ends
   double idle_time_ = 0.0;      // clock time after the run ended, when the simulator stands still
   bool announced_done_ = false;

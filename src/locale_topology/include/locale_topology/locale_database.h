@@ -17,6 +17,8 @@
 #include <utility>
 #include <vector>
 
+#include "locale_core/pose2d.h"
+
 namespace locale_topology
 {
 enum class LocaleType
@@ -29,10 +31,7 @@ std::string toString(LocaleType type);
 /// @throws std::invalid_argument unless "door" or "room".
 LocaleType localeTypeOf(const std::string& name);
 
-struct Pose2D
-{
-  double x = 0.0, y = 0.0, yaw = 0.0;  ///< m, m, rad
-};
+using locale_core::Pose2D;
 
 struct Locale
 {

@@ -1,11 +1,13 @@
-// Python access to locale_features (and to locale_core's map loader): the same C++ code, not a second
-// implementation. Grids are 2-D numpy uint8 arrays of certainty values, row j = y (as the grids store them).
+// The lab's Python access to the C++ core: locale_features, locale_core's map loader and dataset index,
+// and the classifiers (python_lab.cpp): the same code, not a second implementation. Grids are 2-D numpy
+// uint8 arrays of certainty values, row j = y (as the grids store them).
 #include <pybind11/numpy.h>
 #include <pybind11/pybind11.h>
 #include <pybind11/stl.h>
 
 #include <stdexcept>
 
+#include "locale_core/dataset_index.h"
 #include "locale_core/locale_map_io.h"
 #include "locale_features/features.h"
 #include "locale_features/shape.h"
@@ -35,9 +37,10 @@ Centroid centroidOf(const std::string& name)
 
 void defineLab(py::module_& m);  // python_lab.cpp
 
-PYBIND11_MODULE(locale_features_py, m)
+PYBIND11_MODULE(locale_lab_py, m)
 {
-  m.doc() = "Locale features of HIMM grids (thesis chapter 4): the C++ core of locale_features.";
+  m.doc() = "The classification lab's C++ core: locale features of HIMM grids (thesis chapter 4), map sets, "
+            "dataset indexes and the classifiers (chapter 5).";
 
   m.def(
       "moments",
@@ -95,6 +98,29 @@ PYBIND11_MODULE(locale_features_py, m)
         return out;
       },
       py::arg("directory"), py::arg("name"), "A saved locale map set as {sensor: grid}.");
+
+  m.def(
+      "read_dataset_index",
+      [](const std::string& path) {
+        const locale_core::DatasetIndex index = locale_core::readDatasetIndex(path);
+        py::list rows;
+        for (const auto& r : index.rows)
+        {
+          py::dict row;
+          row["locale_id"] = r.locale_id;
+          row["locale_name"] = r.locale_name;
+          row["locale_type"] = r.locale_type;
+          row["run"] = r.run;
+          row["map_name"] = r.map_name;
+          row["path_length"] = r.path_length;
+          row["duration"] = r.duration;
+          rows.append(row);
+        }
+        return py::make_tuple(rows, index.problems);
+      },
+      py::arg("path"),
+      "A dataset's index.csv (locale_core/dataset_index.h): (rows as dicts, problems naming the lines left out). "
+      "Raises RuntimeError naming the file when it is missing or lacks a required column.");
 
   defineLab(m);
 }

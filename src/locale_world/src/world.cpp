@@ -1,11 +1,11 @@
-#include "locale_sim/world.h"
+#include "locale_world/world.h"
 
 #include <algorithm>
 #include <limits>
 #include <set>
 #include <sstream>
 
-namespace locale_sim
+namespace locale_world
 {
 double Surface::intensityAt(double s) const
 {
@@ -131,7 +131,7 @@ void World::build()
       if (!pointInPolygon(c + into * 0.3, r.polygon))
         throw std::invalid_argument("doorway '" + d.id + "' does not lie on the border of room '" + r.id + "'");
       // The frame's y axis points into the room, x along the doorway (right-handed).
-      const Pose frame{ c.x, c.y, std::atan2(along.y, along.x) };
+      const Pose2D frame{ c.x, c.y, std::atan2(along.y, along.x) };
       Locale door_locale;
       door_locale.id = "door_" + d.id;
       door_locale.name = r.name + " door" + (r.doors.size() > 1 ? " " + d.id : "");
@@ -313,4 +313,4 @@ void World::setDoorOpen(const std::string& id, bool open)
   doorway(id);  // throws, naming the id
 }
 
-}  // namespace locale_sim
+}  // namespace locale_world

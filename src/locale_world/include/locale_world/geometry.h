@@ -1,50 +1,20 @@
 /**
  * @file geometry.h
- * @brief Planar geometry for the simulator: points, segments, rays, polygons.
+ * @brief Planar geometry of worlds: rays, segments, polygons (points and poses are locale_core's).
  */
 #pragma once
 
 #include <cmath>
 #include <vector>
 
-namespace locale_sim
-{
-struct Vec2
-{
-  double x = 0.0;
-  double y = 0.0;
-  Vec2 operator+(const Vec2& o) const { return { x + o.x, y + o.y }; }
-  Vec2 operator-(const Vec2& o) const { return { x - o.x, y - o.y }; }
-  Vec2 operator*(double k) const { return { x * k, y * k }; }
-  double dot(const Vec2& o) const { return x * o.x + y * o.y; }
-  double cross(const Vec2& o) const { return x * o.y - y * o.x; }
-  double norm() const { return std::hypot(x, y); }
-};
+#include "locale_core/pose2d.h"
 
-inline Vec2 direction(double angle)
+namespace locale_world
 {
-  return { std::cos(angle), std::sin(angle) };
-}
-
-/// A planar pose (REP-103).
-struct Pose
-{
-  double x = 0.0, y = 0.0, theta = 0.0;
-  Vec2 position() const { return { x, y }; }
-  /// This pose composed with a pose expressed in it.
-  Pose compose(const Pose& local) const
-  {
-    const double c = std::cos(theta), s = std::sin(theta);
-    return { x + c * local.x - s * local.y, y + s * local.x + c * local.y, normalizeAngle(theta + local.theta) };
-  }
-  /// The pose that maps this one's frame to the parent: inverse().compose(*this) is the identity.
-  Pose inverse() const
-  {
-    const double c = std::cos(theta), s = std::sin(theta);
-    return { -c * x - s * y, s * x - c * y, normalizeAngle(-theta) };
-  }
-  static double normalizeAngle(double a) { return std::atan2(std::sin(a), std::cos(a)); }
-};
+using locale_core::direction;
+using locale_core::normalizeAngle;
+using locale_core::Pose2D;
+using locale_core::Vec2;
 
 /**
  * @brief Where a ray from `origin` along the unit vector `dir` meets segment a-b.
@@ -98,4 +68,4 @@ inline double polygonDiameter(const std::vector<Vec2>& polygon)
   return d;
 }
 
-}  // namespace locale_sim
+}  // namespace locale_world

@@ -1,4 +1,4 @@
-// The classification lab in Python (part of locale_features_py): locale_classify's classifiers,
+// The classification lab in Python (part of locale_lab_py): locale_classify's classifiers,
 // estimators and selection, and locale_features' map matching. The same C++ code, not a second copy.
 #include <pybind11/eigen.h>
 #include <pybind11/functional.h>

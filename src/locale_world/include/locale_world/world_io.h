@@ -29,9 +29,9 @@
 
 #include <string>
 
-#include "locale_sim/world.h"
+#include "locale_world/world.h"
 
-namespace locale_sim
+namespace locale_world
 {
 constexpr int kWorldFormatVersion = 1;
 
@@ -63,4 +63,4 @@ struct ImageWorldOptions
 World loadWorldFromImages(const std::string& occupancy_path, const std::string& label_path,
                           const ImageWorldOptions& options);
 
-}  // namespace locale_sim
+}  // namespace locale_world

@@ -1,11 +1,11 @@
 // Small worlds built in code for the simulator tests.
 #pragma once
 
-#include "locale_sim/world.h"
+#include "locale_world/world.h"
 
 #include <utility>
 
-namespace locale_sim
+namespace locale_world
 {
 namespace fixtures
 {
@@ -43,4 +43,4 @@ inline World emptyRoom(std::vector<Surface> extra = {})
   return World("test room", surfaces, { room }, { door });
 }
 }  // namespace fixtures
-}  // namespace locale_sim
+}  // namespace locale_world

@@ -5,9 +5,9 @@
 #include <sstream>
 
 #include "locale_core/atomic_file.h"
-#include "locale_sim/world_io.h"
+#include "locale_world/world_io.h"
 
-namespace locale_sim
+namespace locale_world
 {
 namespace
 {
@@ -235,4 +235,4 @@ void saveWorld(const World& world, const std::string& path)
   locale_core::writeTextFileAtomically(path, std::string(out.c_str()) + "\n");
 }
 
-}  // namespace locale_sim
+}  // namespace locale_world

@@ -6,7 +6,7 @@ import unittest
 import cv2
 import numpy as np
 
-import locale_features_py as lf
+import locale_lab_py as lf
 
 FIXTURES = os.path.join(os.path.dirname(__file__), "..", "..", "locale_core", "test", "data")
 

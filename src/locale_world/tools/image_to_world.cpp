@@ -3,12 +3,12 @@
 #include <cstdlib>
 #include <string>
 
-#include "locale_sim/world_io.h"
+#include "locale_world/world_io.h"
 
 int main(int argc, char** argv)
 {
   std::string occupancy, labels, out;
-  locale_sim::ImageWorldOptions options;
+  locale_world::ImageWorldOptions options;
   for (int i = 1; i + 1 < argc; i += 2)
   {
     const std::string key = argv[i], value = argv[i + 1];
@@ -36,8 +36,8 @@ int main(int argc, char** argv)
   }
   try
   {
-    const locale_sim::World world = locale_sim::loadWorldFromImages(occupancy, labels, options);
-    locale_sim::saveWorld(world, out);
+    const locale_world::World world = locale_world::loadWorldFromImages(occupancy, labels, options);
+    locale_world::saveWorld(world, out);
     std::printf("image_to_world: %s: %zu surfaces, %zu rooms, %zu doorways, %zu locales\n", out.c_str(),
                 world.surfaces().size(), world.rooms().size(), world.doorways().size(), world.locales().size());
     for (const std::string& note : world.warnings())

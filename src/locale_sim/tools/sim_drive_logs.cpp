@@ -23,7 +23,7 @@
 #include "locale_sim/exploration.h"
 #include "locale_sim/robot_description.h"
 #include "locale_sim/simulator.h"
-#include "locale_sim/world_io.h"
+#include "locale_world/world_io.h"
 
 namespace
 {
@@ -67,9 +67,9 @@ int main(int argc, char** argv)
                  mount = num("--mount");
     if (beams < 2 || rate <= 0 || max_range <= 0)
       throw std::invalid_argument("--beams must be >= 2, --rate and --max-range > 0");
-    const locale_sim::World world = locale_sim::loadWorld(a["--world"]);
+    const locale_world::World world = locale_world::loadWorld(a["--world"]);
     const locale_sim::RobotDescription robot = locale_sim::loadRobotDescription(a["--robot"]);
-    const locale_sim::Locale& locale = world.locale(a["--locale"]);
+    const locale_world::Locale& locale = world.locale(a["--locale"]);
     const uint64_t seed = static_cast<uint64_t>(num("--seed"));
     const locale_sim::ExplorationPlan plan = locale_sim::planExploration(world, locale, static_cast<int>(num("--run")), seed);
     locale_sim::SimulatorOptions options;
@@ -90,13 +90,13 @@ int main(int argc, char** argv)
       {
         sim.run(1.0 / rate, nullptr, &follower);
         const double t = sim.time();
-        const locale_sim::Pose odom = sim.odometryPose(), truth = sim.truePose();
-        const locale_sim::Pose laser_truth = truth.compose({ mount, 0.0, 0.0 });
-        const locale_sim::Pose laser_odom = odom.compose({ mount, 0.0, 0.0 });
+        const locale_core::Pose2D odom = sim.odometryPose(), truth = sim.truePose();
+        const locale_core::Pose2D laser_truth = truth.compose({ mount, 0.0, 0.0 });
+        const locale_core::Pose2D laser_odom = odom.compose({ mount, 0.0, 0.0 });
         std::vector<float> ranges(static_cast<size_t>(beams));
         for (int i = 0; i < beams; ++i)
         {
-          locale_sim::RayHit hit;
+          locale_world::RayHit hit;
           const double angle = laser_truth.theta - M_PI / 2 + i * M_PI / (beams - 1);
           ranges[static_cast<size_t>(i)] = static_cast<float>(
               world.castRay(laser_truth.position(), angle, max_range, height, &hit) ? hit.distance : max_range);

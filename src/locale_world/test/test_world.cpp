@@ -7,11 +7,10 @@
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
 
-#include "locale_sim/robot_description.h"
-#include "locale_sim/world_io.h"
+#include "locale_world/world_io.h"
 #include "world_fixtures.h"
 
-using namespace locale_sim;
+using namespace locale_world;
 
 TEST(World, RayMeetsNearestVisibleSurface)
 {
@@ -95,7 +94,7 @@ doorways:
   EXPECT_TRUE(world.surfaces()[1].smooth);
   EXPECT_DOUBLE_EQ(world.surfaces()[2].intensityAt(0.7), 0.1);
   EXPECT_DOUBLE_EQ(world.surfaces()[2].intensityAt(1.2), 0.55);
-  const std::string path = (std::filesystem::temp_directory_path() / "locale_sim_roundtrip.yaml").string();
+  const std::string path = (std::filesystem::temp_directory_path() / "locale_world_roundtrip.yaml").string();
   saveWorld(world, path);
   const World again = loadWorld(path);
   std::filesystem::remove(path);
@@ -128,50 +127,6 @@ TEST(WorldYaml, ErrorsNameTheFileAndTheItem)
   EXPECT_THROW(loadWorld("/nonexistent/world.yaml"), std::runtime_error);
 }
 
-TEST(DefaultWorld, IsTheThesisFloor)
-{
-  const World world = loadWorld(std::string(LOCALE_SIM_MAPS) + "/eb_floor3.world.yaml");
-  ASSERT_EQ(world.rooms().size(), 10u);
-  ASSERT_EQ(world.locales().size(), 20u) << "10 rooms and 10 doors";
-  double smallest = 1e9, largest = 0.0;
-  for (const Room& r : world.rooms())
-  {
-    EXPECT_EQ(r.name.rfind("EB 3", 0), 0u) << r.name;
-    const double w = r.polygon[1].x - r.polygon[0].x, d = r.polygon[2].y - r.polygon[1].y;
-    smallest = std::min(smallest, std::min(w, d));
-    largest = std::max(largest, std::max(w, d));
-    // Each doorway lets the 0.6 m robot through.
-    const Doorway& door = world.doorway(r.doors.front());
-    EXPECT_GE(world.clearance(door.centre(), 0.1), 0.3 + 0.1) << door.id;
-  }
-  EXPECT_GE(smallest, 3.0);
-  EXPECT_LE(largest, 15.0);
-  // Furniture the sonar ring misses, and acoustically smooth surfaces.
-  int low = 0, smooth = 0, banded = 0;
-  for (const Surface& s : world.surfaces())
-  {
-    low += s.kind == "table" && s.height < RobotDescription().sonar.height;
-    smooth += s.smooth;
-    banded += !s.bands.empty();
-  }
-  EXPECT_GE(low, 8);
-  EXPECT_GE(smooth, 10);
-  EXPECT_GE(banded, 10);
-  // The look-alike pairs have the same size.
-  auto size = [&](const std::string& id) {
-    const Room& r = world.room(id);
-    return std::make_pair(r.polygon[1].x - r.polygon[0].x, r.polygon[2].y - r.polygon[1].y);
-  };
-  for (const auto& [a, b] : { std::make_pair("eb330", "eb350"), std::make_pair("eb335", "eb345") })
-  {
-    EXPECT_NEAR(size(a).first, size(b).first, 1e-9) << a << " / " << b;
-    EXPECT_NEAR(size(a).second, size(b).second, 1e-9) << a << " / " << b;
-  }
-  // Door frames put y into the room: for a north room y points north.
-  EXPECT_NEAR(world.locale("door_d330").frame.theta, 0.0, 1e-9);
-  EXPECT_NEAR(std::abs(world.locale("door_d325").frame.theta), M_PI, 1e-9);
-}
-
 namespace
 {
 // 8 m x 5 m at 5 cm per pixel: two rooms split by a wall at x = 4 m with a 1 m doorway, which the label
@@ -202,7 +157,7 @@ std::pair<std::string, std::string> twoRoomImages(int door_grey, const std::stri
 TEST(ImageWorld, GreyDoorLinesOpenRoomsNoDarkLineOpens)
 {
   // office_a and office_b draw their doorway lines grey (128 to 192), not dark.
-  const auto [plan_path, label_path] = twoRoomImages(160, "locale_sim_grey_door");
+  const auto [plan_path, label_path] = twoRoomImages(160, "locale_world_grey_door");
   const World world = loadWorldFromImages(plan_path, label_path, ImageWorldOptions());
   ASSERT_EQ(world.rooms().size(), 2u);
   ASSERT_EQ(world.doorways().size(), 2u) << "the grey line opens into both rooms";
@@ -211,7 +166,7 @@ TEST(ImageWorld, GreyDoorLinesOpenRoomsNoDarkLineOpens)
   std::filesystem::remove(plan_path);
   std::filesystem::remove(label_path);
   // A line as light as the rooms is no line: neither room has a doorway, so neither is kept.
-  const auto [plan2, label2] = twoRoomImages(255, "locale_sim_no_door");
+  const auto [plan2, label2] = twoRoomImages(255, "locale_world_no_door");
   const World none = loadWorldFromImages(plan2, label2, ImageWorldOptions());
   EXPECT_EQ(none.doorways().size(), 0u);
   std::filesystem::remove(plan2);
@@ -221,7 +176,7 @@ TEST(ImageWorld, GreyDoorLinesOpenRoomsNoDarkLineOpens)
 TEST(ImageWorld, WallsRoomsAndDoorwaysFromOccupancyAndLabelImages)
 {
   // Two rooms split by a wall at x = 4 m, the 1 m doorway closed by a dark line of the ground truth.
-  const auto [plan_path, label_path] = twoRoomImages(0, "locale_sim");
+  const auto [plan_path, label_path] = twoRoomImages(0, "locale_world");
 
   const World world = loadWorldFromImages(plan_path, label_path, ImageWorldOptions());
   EXPECT_GT(world.surfaces().size(), 8u);

@@ -3,9 +3,9 @@
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
 
-#include "locale_sim/world_io.h"
+#include "locale_world/world_io.h"
 
-namespace locale_sim
+namespace locale_world
 {
 namespace
 {
@@ -204,4 +204,4 @@ World loadWorldFromImages(const std::string& occupancy_path, const std::string& 
   }
 }
 
-}  // namespace locale_sim
+}  // namespace locale_world

@@ -14,9 +14,9 @@
 #include <string>
 #include <vector>
 
-#include "locale_sim/geometry.h"
+#include "locale_world/geometry.h"
 
-namespace locale_sim
+namespace locale_world
 {
 /// A stretch of a surface with its own brightness: posters, door frames, stripes.
 struct IntensityBand
@@ -73,7 +73,7 @@ struct Locale
   LocaleType type = LocaleType::kRoom;
   std::string room, doorway;
   /// Origin at the doorway midpoint, y axis into the room (a room uses its first door's frame).
-  Pose frame;
+  Pose2D frame;
   std::vector<Vec2> region;  ///< rooms: the enclosed polygon
   double radius = 0.0;       ///< doors: the region within this distance of the doorway centre
 
@@ -167,4 +167,4 @@ private:
   std::vector<std::vector<int>> cell_segments_;
 };
 
-}  // namespace locale_sim
+}  // namespace locale_world
