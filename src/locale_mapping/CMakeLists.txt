@@ -2,8 +2,9 @@ cmake_minimum_required(VERSION 3.16)
 project(locale_mapping)
 
 set(CATKIN_DEPS roscpp pluginlib tf2 tf2_ros tf2_msgs geometry_msgs nav_msgs sensor_msgs std_srvs locale_msgs
-                locale_core locale_vision locale_features rosbag)
+                locale_core locale_vision locale_features rosbag roslib)
 find_package(catkin REQUIRED COMPONENTS ${CATKIN_DEPS})
+find_package(yaml-cpp REQUIRED)
 
 catkin_package(
   INCLUDE_DIRS include
@@ -19,9 +20,11 @@ endif()
 add_compile_options(-Wall -Wextra)
 include_directories(include ${catkin_INCLUDE_DIRS})
 
-# Message conversion, the plugin base and the mapper class: the node and the plugins share it.
-add_library(locale_mapping src/msg_conversion.cpp src/sensor_plugin.cpp src/camera_stream.cpp src/himm_mapper.cpp)
-target_link_libraries(locale_mapping ${catkin_LIBRARIES})
+# The configuration, message conversion, the plugin base and the mapper class: the node, the plugins and
+# bag_to_maps share it.
+add_library(locale_mapping src/mapper_config.cpp src/msg_conversion.cpp src/sensor_plugin.cpp src/camera_stream.cpp
+                           src/himm_mapper.cpp)
+target_link_libraries(locale_mapping ${catkin_LIBRARIES} yaml-cpp)
 add_dependencies(locale_mapping ${catkin_EXPORTED_TARGETS})
 
 add_library(locale_mapping_plugins src/sonar_plugin.cpp src/infrared_plugin.cpp src/bumper_plugin.cpp
@@ -51,6 +54,7 @@ install(FILES sensor_plugins.xml DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION}
 install(DIRECTORY launch config DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION})
 
 if(CATKIN_ENABLE_TESTING)
-  catkin_add_gtest(locale_mapping_conversion_tests test/test_msg_conversion.cpp)
-  target_link_libraries(locale_mapping_conversion_tests locale_mapping ${GTEST_MAIN_LIBRARIES})
+  catkin_add_gtest(locale_mapping_tests test/test_msg_conversion.cpp test/test_mapper_config.cpp)
+  target_link_libraries(locale_mapping_tests locale_mapping ${GTEST_MAIN_LIBRARIES})
+  target_compile_definitions(locale_mapping_tests PRIVATE LOCALE_MAPPING_CONFIG="${CMAKE_CURRENT_SOURCE_DIR}/config")
 endif()

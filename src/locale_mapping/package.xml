@@ -25,6 +25,8 @@
   <depend>std_srvs</depend>
   <depend>tf2_msgs</depend>
   <depend>rosbag</depend>
+  <depend>roslib</depend>
+  <depend>yaml-cpp</depend>
   <exec_depend>rospy</exec_depend>
   <exec_depend>rviz</exec_depend>
   <test_depend>rostest</test_depend>

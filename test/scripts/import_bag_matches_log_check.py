@@ -147,9 +147,11 @@ class ImportBagMatchesLogs(unittest.TestCase):
             return f.read()
 
     def offline_bag(self, bag, name, expect="", sensor="laser"):
-        """The bag through bag_to_maps (the plugins' conversions and models, no master)."""
+        """The bag through bag_to_maps with the live mapper's configuration file (no master)."""
         tool = roslib.packages.find_node("locale_mapping", "bag_to_maps")[0]
-        run = subprocess.run([tool, bag, self.tmp, name], capture_output=True, text=True, timeout=60)
+        config = os.path.join(os.path.dirname(os.path.realpath(__file__)), "..", "config", "mapper_bag_test.yaml")
+        run = subprocess.run([tool, bag, self.tmp, name, "--config", config], capture_output=True, text=True,
+                             timeout=60)
         self.assertEqual(run.returncode, 0, run.stdout + run.stderr)
         self.assertIn(expect, run.stdout)
         self.last_offline_output = run.stdout + run.stderr

@@ -12,17 +12,9 @@ class BumperPlugin : public SensorPlugin
 protected:
   void onInitialize() override
   {
-    locale_core::BumperModelOptions options;
-    options.contact_increment = incrementParameter("contact_increment", options.contact_increment);
-    model_ = locale_core::BumperModel(options);
-    for (const std::string& topic : topicsParameter())
+    for (const std::string& topic : config().topics)
       subscribers_.push_back(nh_.subscribe(topic, 200, &BumperPlugin::onBumper, this));
     ROS_INFO("[%s] bumper plugin on %zu topics", name().c_str(), subscribers_.size());
-  }
-
-  void insert(const PendingReading& r, const locale_core::Pose2D& contact_point, locale_core::HimmGrid* grid) override
-  {
-    model_.insert(locale_core::ContactReading{ contact_point, r.contact }, grid);
   }
 
 private:
@@ -30,11 +22,9 @@ private:
   {
     PendingReading r;
     r.header = msg->header;
-    r.contact = msg->contact;
+    r.reading = locale_core::contactReading(msg->contact);
     enqueue(r);
   }
-
-  locale_core::BumperModel model_;
 };
 }  // namespace locale_mapping
 

@@ -2,7 +2,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <limits>
 
 namespace locale_mapping
 {
@@ -123,10 +122,7 @@ std::vector<PendingReading> CameraStream::addImage(const sensor_msgs::Image& ima
       if (stamp.toSec() == p.time)
         r.header.stamp = stamp;
     r.optical_frame = true;
-    r.bearing = std::atan2(p.lateral, p.depth);
-    r.range = std::hypot(p.depth, p.lateral);
-    r.min_range = options_.min_depth;
-    r.max_range = std::numeric_limits<double>::infinity();
+    r.reading = locale_core::lineOfSight(p.depth, p.lateral, options_.min_depth);
     r.delay = std::max(0.0, (image.header.stamp - r.header.stamp).toSec());
     out.push_back(r);
   }

@@ -1,5 +1,6 @@
 #include "locale_mapping/himm_mapper.h"
 
+#include <cstdio>
 #include <cstdlib>
 #include <stdexcept>
 
@@ -15,29 +16,6 @@ namespace locale_mapping
 {
 namespace
 {
-double positiveParameter(const ros::NodeHandle& nh, const std::string& key, double default_value)
-{
-  double value;
-  nh.param(key, value, default_value);
-  if (!(value > 0.0))
-    throw std::invalid_argument("parameter " + nh.resolveName(key) + " must be > 0, got " + std::to_string(value));
-  return value;
-}
-
-/// Runs a core validation and prefixes its message with the ROS parameter names it is about.
-template <class Validate>
-void validateNamed(Validate validate, const std::string& prefix)
-{
-  try
-  {
-    validate();
-  }
-  catch (const std::invalid_argument& e)
-  {
-    throw std::invalid_argument(prefix + e.what());
-  }
-}
-
 std::string defaultSaveDirectory()
 {
   if (const char* ros_home = std::getenv("ROS_HOME"))
@@ -45,59 +23,57 @@ std::string defaultSaveDirectory()
   const char* home = std::getenv("HOME");
   return std::string(home ? home : ".") + "/.ros/locale_maps";
 }
-
-std::vector<MapperParameters::Plugin> readPlugins(const ros::NodeHandle& nh)
-{
-  XmlRpc::XmlRpcValue list;
-  const std::string key = nh.resolveName("plugins");
-  if (!nh.getParam("plugins", list))
-    throw std::invalid_argument("parameter " + key + " is missing: give a list of {name, type}");
-  if (list.getType() != XmlRpc::XmlRpcValue::TypeArray || list.size() == 0)
-    throw std::invalid_argument("parameter " + key + " must be a non-empty list of {name, type}");
-  std::vector<MapperParameters::Plugin> plugins;
-  for (int i = 0; i < list.size(); ++i)
-  {
-    XmlRpc::XmlRpcValue& entry = list[i];
-    if (entry.getType() != XmlRpc::XmlRpcValue::TypeStruct || !entry.hasMember("name") || !entry.hasMember("type") ||
-        entry["name"].getType() != XmlRpc::XmlRpcValue::TypeString ||
-        entry["type"].getType() != XmlRpc::XmlRpcValue::TypeString)
-      throw std::invalid_argument("parameter " + key + "[" + std::to_string(i) +
-                                  "] must be {name: <string>, type: <string>}");
-    MapperParameters::Plugin plugin{ static_cast<std::string>(entry["name"]), static_cast<std::string>(entry["type"]) };
-    locale_core::validateMapName(plugin.name, "plugin name");  // it names topics and saved frames
-    for (const auto& other : plugins)
-      if (other.name == plugin.name)
-        throw std::invalid_argument("parameter " + key + " names plugin '" + plugin.name + "' twice");
-    plugins.push_back(plugin);
-  }
-  return plugins;
-}
 }  // namespace
+
+YAML::Node yamlOf(const XmlRpc::XmlRpcValue& value)
+{
+  XmlRpc::XmlRpcValue v = value;  // its accessors are not const
+  switch (v.getType())
+  {
+    case XmlRpc::XmlRpcValue::TypeStruct:
+    {
+      YAML::Node out(YAML::NodeType::Map);
+      for (auto& [key, member] : v)
+        out[key] = yamlOf(member);
+      return out;
+    }
+    case XmlRpc::XmlRpcValue::TypeArray:
+    {
+      YAML::Node out(YAML::NodeType::Sequence);
+      for (int i = 0; i < v.size(); ++i)
+        out.push_back(yamlOf(v[i]));
+      return out;
+    }
+    case XmlRpc::XmlRpcValue::TypeBoolean:
+      return YAML::Node(static_cast<bool>(v));
+    case XmlRpc::XmlRpcValue::TypeInt:
+      return YAML::Node(static_cast<int>(v));
+    case XmlRpc::XmlRpcValue::TypeDouble:
+    {
+      char text[32];
+      std::snprintf(text, sizeof(text), "%.17g", static_cast<double>(v));
+      return YAML::Node(std::string(text));
+    }
+    case XmlRpc::XmlRpcValue::TypeString:
+      return YAML::Node(static_cast<std::string>(v));
+    default:
+      return YAML::Node();
+  }
+}
 
 MapperParameters MapperParameters::read(const ros::NodeHandle& nh)
 {
+  XmlRpc::XmlRpcValue all;
+  if (!nh.getParam(nh.getNamespace(), all))
+    all = XmlRpc::XmlRpcValue();
   MapperParameters p;
+  p.config = readMapperConfig(yamlOf(all), "parameter " + nh.getNamespace() + "/");
   MapperContext& c = p.context;
-  nh.param<std::string>("locale_frame", c.locale_frame, c.locale_frame);
-  if (c.locale_frame.empty())
-    throw std::invalid_argument("parameter " + nh.resolveName("locale_frame") + " must not be empty");
-  nh.param("grid_width", c.geometry.width, c.geometry.width);
-  nh.param("grid_height", c.geometry.height, c.geometry.height);
-  nh.param("resolution", c.geometry.resolution, c.geometry.resolution);
-  nh.param("origin_x", c.geometry.origin_x, c.geometry.origin_x);
-  nh.param("origin_y", c.geometry.origin_y, c.geometry.origin_y);
-  validateNamed([&] { c.geometry.validate(); }, "parameters grid_width/grid_height/resolution/origin_*: ");
-  nh.param("hit_increment", c.rules.hit_increment, c.rules.hit_increment);
-  nh.param("miss_decrement", c.rules.miss_decrement, c.rules.miss_decrement);
-  nh.param("growth_rate_operator", c.rules.growth_rate_operator, c.rules.growth_rate_operator);
-  validateNamed([&] { c.rules.validate(); }, "parameter " + nh.resolveName("") + "/");
-  c.max_reading_age = ros::Duration(positiveParameter(nh, "max_reading_age", c.max_reading_age.toSec()));
-  c.tf_wait = ros::Duration(positiveParameter(nh, "tf_wait", c.tf_wait.toSec()));
-  p.update_rate = positiveParameter(nh, "update_rate", p.update_rate);
-  p.publish_rate = positiveParameter(nh, "publish_rate", p.publish_rate);
-  nh.param<std::string>("save_directory", p.save_directory, defaultSaveDirectory());
-  nh.param("start_scanning", p.start_scanning, p.start_scanning);
-  p.plugins = readPlugins(nh);
+  c.locale_frame = p.config.locale_frame;
+  c.geometry = p.config.geometry;
+  c.max_reading_age = ros::Duration(p.config.max_reading_age);
+  c.tf_wait = ros::Duration(p.config.tf_wait);
+  p.save_directory = p.config.save_directory.empty() ? defaultSaveDirectory() : p.config.save_directory;
   return p;
 }
 
@@ -108,21 +84,21 @@ HimmMapper::HimmMapper(const ros::NodeHandle& nh, const ros::NodeHandle& private
   , tf_buffer_(ros::Duration(30.0))
   , tf_listener_(tf_buffer_, nh_)
   , loader_("locale_mapping", "locale_mapping::SensorPlugin")
-  , scanning_(params_.start_scanning)
+  , scanning_(params_.config.start_scanning)
 {
   params_.context.tf = &tf_buffer_;
   const auto& g = params_.context.geometry;
   ROS_INFO("[himm_mapper] locale_frame '%s', grid %d x %d of %.3f m from (%.2f, %.2f), +%d/-%d%s, "
            "max_reading_age %.2f s, tf_wait %.2f s, saving to %s",
            params_.context.locale_frame.c_str(), g.width, g.height, g.resolution, g.origin_x, g.origin_y,
-           params_.context.rules.hit_increment, params_.context.rules.miss_decrement,
-           params_.context.rules.growth_rate_operator ? ", growth-rate operator" : "",
+           params_.config.rules.hit_increment, params_.config.rules.miss_decrement,
+           params_.config.rules.growth_rate_operator ? ", growth-rate operator" : "",
            params_.context.max_reading_age.toSec(), params_.context.tf_wait.toSec(), params_.save_directory.c_str());
 
-  for (const auto& spec : params_.plugins)
+  for (const auto& spec : params_.config.plugins)
   {
     auto plugin = loader_.createUniqueInstance(spec.type);
-    plugin->initialize(spec.name, spec.type, private_nh_, params_.context);
+    plugin->initialize(spec, private_nh_, params_.context);
     plugin->setScanning(scanning_);
     grid_publishers_.push_back(
         private_nh_.advertise<nav_msgs::OccupancyGrid>(spec.name + "/" + kGridTopicSuffix, 1, /*latch=*/true));
@@ -133,8 +109,9 @@ HimmMapper::HimmMapper(const ros::NodeHandle& nh, const ros::NodeHandle& private
   scanning_service_ = private_nh_.advertiseService(kSetScanningService, &HimmMapper::onSetScanning, this);
   save_service_ = private_nh_.advertiseService(kSaveLocaleMapsService, &HimmMapper::onSave, this);
   features_service_ = private_nh_.advertiseService(kLocaleFeaturesService, &HimmMapper::onFeatures, this);
-  update_timer_ = nh_.createTimer(ros::Duration(1.0 / params_.update_rate), &HimmMapper::onUpdateTimer, this);
-  publish_timer_ = nh_.createTimer(ros::Duration(1.0 / params_.publish_rate), &HimmMapper::onPublishTimer, this);
+  update_timer_ = nh_.createTimer(ros::Duration(1.0 / params_.config.update_rate), &HimmMapper::onUpdateTimer, this);
+  publish_timer_ =
+      nh_.createTimer(ros::Duration(1.0 / params_.config.publish_rate), &HimmMapper::onPublishTimer, this);
   publish(true);
 }
 

@@ -16,37 +16,24 @@ namespace
 constexpr size_t kMaxPending = 20000;
 }  // namespace
 
-void SensorPlugin::initialize(const std::string& name, const std::string& type,
-                              const ros::NodeHandle& mapper_private_nh, const MapperContext& context)
+void SensorPlugin::initialize(const PluginConfig& config, const ros::NodeHandle& mapper_private_nh,
+                              const MapperContext& context)
 {
-  name_ = name;
-  type_ = type;
+  config_ = config;
   context_ = context;
   nh_ = ros::NodeHandle();
-  private_nh_ = ros::NodeHandle(mapper_private_nh, name);
+  private_nh_ = ros::NodeHandle(mapper_private_nh, config.name);
+  inserter_ = std::make_unique<locale_core::SensorGridInserter>(config.grid);
   grid_ = locale_core::HimmGrid(context.geometry);
-  counters_.name = name;
-  counters_.type = type;
+  counters_.name = config.name;
+  counters_.type = config.type;
   onInitialize();
 }
 
-std::vector<std::string> SensorPlugin::topicsParameter() const
+void SensorPlugin::subscribeRanges()
 {
-  std::vector<std::string> topics;
-  if (!private_nh_.getParam("topics", topics) || topics.empty())
-    throw std::invalid_argument("parameter " + private_nh_.resolveName("topics") +
-                                " must be a non-empty list of topic names");
-  return topics;
-}
-
-int SensorPlugin::incrementParameter(const std::string& key, int default_value) const
-{
-  int value = default_value;
-  private_nh_.param(key, value, default_value);
-  if (value < 1 || value > locale_core::kMaxCertainty)
-    throw std::invalid_argument("parameter " + private_nh_.resolveName(key) + " must be within 1..15, got " +
-                                std::to_string(value));
-  return value;
+  for (const std::string& topic : config_.topics)
+    subscribers_.push_back(nh_.subscribe(topic, 200, &SensorPlugin::enqueueRange, this));
 }
 
 void SensorPlugin::enqueue(const PendingReading& reading)
@@ -57,7 +44,7 @@ void SensorPlugin::enqueue(const PendingReading& reading)
     ++counters_.ignored_not_scanning;
     return;
   }
-  switch (reading.range_class)
+  switch (reading.reading.range_class)
   {
     case locale_core::RangeClass::kNaN:
       ++counters_.rejected_nan;
@@ -74,14 +61,15 @@ void SensorPlugin::enqueue(const PendingReading& reading)
         pending_.pop_front();
         ++counters_.rejected_no_transform;
         ROS_WARN_THROTTLE(5.0, "[%s] more than %zu readings wait for a transform to '%s'; dropping the oldest",
-                          name_.c_str(), kMaxPending, context_.locale_frame.c_str());
+                          name().c_str(), kMaxPending, context_.locale_frame.c_str());
       }
       pending_.push_back(reading);
       return;
   }
-  ROS_WARN_THROTTLE(5.0, "[%s] rejected a reading from frame '%s': range %g is %s (limits [%g, %g])", name_.c_str(),
-                    reading.header.frame_id.c_str(), reading.range, locale_core::rangeClassName(reading.range_class),
-                    reading.min_range, reading.max_range);
+  const locale_core::SensorReading& r = reading.reading;
+  ROS_WARN_THROTTLE(5.0, "[%s] rejected a reading from frame '%s': range %g is %s (limits [%g, %g])", name().c_str(),
+                    reading.header.frame_id.c_str(), r.range, locale_core::rangeClassName(r.range_class), r.min_range,
+                    r.max_range);
 }
 
 void SensorPlugin::rejectBadInput(const std::string& reason)
@@ -90,17 +78,14 @@ void SensorPlugin::rejectBadInput(const std::string& reason)
     std::lock_guard<std::mutex> lock(mutex_);
     ++counters_.rejected_bad_input;
   }
-  ROS_WARN_THROTTLE(5.0, "[%s] rejected a message: %s", name_.c_str(), reason.c_str());
+  ROS_WARN_THROTTLE(5.0, "[%s] rejected a message: %s", name().c_str(), reason.c_str());
 }
 
 PendingReading rangeReading(const sensor_msgs::Range& msg)
 {
   PendingReading r;
   r.header = msg.header;
-  r.range = msg.range;
-  r.min_range = msg.min_range;
-  r.max_range = msg.max_range;
-  r.range_class = locale_core::classifyRange(msg.range, msg.min_range, msg.max_range);
+  r.reading = locale_core::rangeReading(msg.range, msg.min_range, msg.max_range);
   return r;
 }
 
@@ -121,44 +106,22 @@ std::vector<PendingReading> scanReadings(const sensor_msgs::LaserScan& msg, int 
     r.header = msg.header;
     if (timed)  // a beam is read time_increment after the one before it: placed where the robot was then
       r.header.stamp += ros::Duration(static_cast<double>(i) * msg.time_increment);
-    r.range = msg.ranges[i];
-    r.min_range = msg.range_min;
-    r.max_range = msg.range_max;
-    r.range_class = locale_core::classifyRange(r.range, r.min_range, r.max_range);
-    r.bearing = msg.angle_min + static_cast<double>(i) * msg.angle_increment;
+    r.reading = locale_core::rangeReading(msg.ranges[i], msg.range_min, msg.range_max,
+                                          msg.angle_min + static_cast<double>(i) * msg.angle_increment);
     out.push_back(r);
   }
   return out;
 }
 
-bool insertable(locale_core::RangeClass range_class)
+locale_core::Pose2D sensorPose(const tf2::BufferCore& tf, const std::string& locale_frame, const PendingReading& reading)
 {
-  return range_class != locale_core::RangeClass::kNaN && range_class != locale_core::RangeClass::kNegative &&
-         range_class != locale_core::RangeClass::kOutOfLimits;
+  const auto transform = tf.lookupTransform(locale_frame, reading.header.frame_id, reading.header.stamp).transform;
+  return reading.optical_frame ? toOpticalPose2D(transform) : toPose2D(transform);
 }
 
 void SensorPlugin::enqueueRange(const sensor_msgs::Range::ConstPtr& msg)
 {
   enqueue(rangeReading(*msg));
-}
-
-locale_core::RangeReading rayReading(const PendingReading& reading, const locale_core::Pose2D& sensor)
-{
-  double range = reading.range;
-  if (reading.range_class == locale_core::RangeClass::kNoDetection)
-    range = std::numeric_limits<double>::infinity();
-  else if (reading.range_class == locale_core::RangeClass::kDetectionTooClose)
-    range = reading.min_range;
-  locale_core::Pose2D ray = sensor;
-  ray.theta += reading.bearing;
-  return locale_core::RangeReading{ ray, range, reading.max_range };
-}
-
-locale_core::ProximityReading proximityReading(const PendingReading& reading, const locale_core::Pose2D& sensor,
-                                               double line_length)
-{
-  return locale_core::ProximityReading{ sensor, reading.range_class != locale_core::RangeClass::kNoDetection,
-                                        reading.min_range, line_length };
 }
 
 SensorPlugin::Outcome SensorPlugin::place(const PendingReading& reading, const ros::Time& now,
@@ -172,13 +135,12 @@ SensorPlugin::Outcome SensorPlugin::place(const PendingReading& reading, const r
     std::lock_guard<std::mutex> lock(mutex_);
     ++counters_.rejected_stale;
     ROS_WARN_THROTTLE(5.0, "[%s] dropped a reading from frame '%s': stamp %.3f is more than %.2f s from now (%.3f)",
-                      name_.c_str(), frame.c_str(), stamp.toSec(), context_.max_reading_age.toSec(), now.toSec());
+                      name().c_str(), frame.c_str(), stamp.toSec(), context_.max_reading_age.toSec(), now.toSec());
     return Outcome::kDropped;
   }
   try
   {
-    const auto transform = context_.tf->lookupTransform(context_.locale_frame, frame, stamp).transform;
-    *pose = reading.optical_frame ? toOpticalPose2D(transform) : toPose2D(transform);
+    *pose = sensorPose(*context_.tf, context_.locale_frame, reading);
     return Outcome::kInserted;
   }
   catch (const tf2::TransformException& e)
@@ -189,14 +151,14 @@ SensorPlugin::Outcome SensorPlugin::place(const PendingReading& reading, const r
     if (frame.empty() || !context_.tf->_frameExists(frame))
     {
       ++counters_.rejected_unknown_frame;
-      ROS_WARN_THROTTLE(5.0, "[%s] dropped a reading: frame '%s' is not in the tf tree", name_.c_str(),
+      ROS_WARN_THROTTLE(5.0, "[%s] dropped a reading: frame '%s' is not in the tf tree", name().c_str(),
                         frame.c_str());
     }
     else
     {
       ++counters_.rejected_no_transform;
       ROS_WARN_THROTTLE(5.0, "[%s] dropped a reading: no transform '%s' -> '%s' at %.3f within %.2f s: %s",
-                        name_.c_str(), context_.locale_frame.c_str(), frame.c_str(), stamp.toSec(),
+                        name().c_str(), context_.locale_frame.c_str(), frame.c_str(), stamp.toSec(),
                         context_.tf_wait.toSec(), e.what());
     }
     return Outcome::kDropped;
@@ -231,10 +193,21 @@ void SensorPlugin::update()
     }
   }
   std::lock_guard<std::mutex> lock(mutex_);
+  size_t used = 0;
   for (const auto& [reading, pose] : placed)
-    insert(*reading, pose, &grid_);
-  counters_.readings_used += placed.size();
-  changed_ = changed_ || !placed.empty();
+  {
+    const locale_core::InsertOutcome outcome = inserter_->insert(pose, reading->reading, &grid_);
+    if (outcome == locale_core::InsertOutcome::kInserted)
+    {
+      ++used;
+      continue;
+    }
+    ++counters_.rejected_bad_input;
+    ROS_WARN_THROTTLE(5.0, "[%s] refused a reading from frame '%s': %s", name().c_str(),
+                      reading->header.frame_id.c_str(), locale_core::outcomeName(outcome));
+  }
+  counters_.readings_used += used;
+  changed_ = changed_ || used > 0;
   // Retried readings go back in front of those that arrived meanwhile, keeping their order.
   pending_.insert(pending_.begin(), retry.begin(), retry.end());
 }

@@ -10,20 +10,9 @@ class SonarPlugin : public SensorPlugin
 protected:
   void onInitialize() override
   {
-    model_ = locale_core::SonarModel(context_.rules);
-    for (const std::string& topic : topicsParameter())
-      subscribers_.push_back(
-          nh_.subscribe(topic, 200, &SonarPlugin::enqueueRange, static_cast<SensorPlugin*>(this)));
+    subscribeRanges();
     ROS_INFO("[%s] sonar plugin on %zu topics", name().c_str(), subscribers_.size());
   }
-
-  void insert(const PendingReading& r, const locale_core::Pose2D& sensor, locale_core::HimmGrid* grid) override
-  {
-    model_.insert(rayReading(r, sensor), grid);
-  }
-
-private:
-  locale_core::SonarModel model_;
 };
 }  // namespace locale_mapping
 

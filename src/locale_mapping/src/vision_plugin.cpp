@@ -22,42 +22,16 @@ class VisionPlugin : public SensorPlugin
 protected:
   void onInitialize() override
   {
-    locale_vision::LmvOptions& o = options_;
-    private_nh_.param("scanline_rows", o.scanline_rows, o.scanline_rows);
-    double threshold = o.edge_threshold;
-    private_nh_.param("edge_threshold", threshold, threshold);
-    o.edge_threshold = static_cast<float>(threshold);
-    private_nh_.param("window_rows", o.window_rows, o.window_rows);
-    private_nh_.param("min_trace_rows", o.min_trace_rows, o.min_trace_rows);
-    private_nh_.param("link_radius", o.link_radius, o.link_radius);
-    private_nh_.param("max_fit_rms", o.max_fit_rms, o.max_fit_rms);
-    private_nh_.param("min_speed", o.min_speed, o.min_speed);
-    private_nh_.param("max_turn_rate", o.max_turn_rate, o.max_turn_rate);
-    private_nh_.param("max_speed_change", o.max_speed_change, o.max_speed_change);
-    private_nh_.param("min_depth", o.min_depth, o.min_depth);
-    private_nh_.param("max_depth", o.max_depth, o.max_depth);
-    try
-    {
-      o.validate();
-    }
-    catch (const std::invalid_argument& e)
-    {
-      throw std::invalid_argument("parameters under " + private_nh_.resolveName("") + ": " + e.what());
-    }
-    private_nh_.param<std::string>("base_frame", base_frame_, "base_link");
-    private_nh_.param("debug_images", debug_images_, true);
-    std::string odom_topic;
-    private_nh_.param<std::string>("odom_topic", odom_topic, "odom");
-    model_ = locale_core::SonarModel(context_.rules);  // HIMM along the line of sight
-    odom_sub_ = nh_.subscribe(odom_topic, 200, &VisionPlugin::onOdometry, this);
+    options_ = config().lmv;
+    base_frame_ = config().base_frame;
+    debug_images_ = config().debug_images;
+    odom_sub_ = nh_.subscribe(config().odom_topic, 200, &VisionPlugin::onOdometry, this);
     // Side-looking cameras use lateral-motion vision; forward-looking ones, if listed, forward-motion
     // vision (off by default: measured less accurate, see the README).
-    std::vector<std::string> forward;
-    private_nh_.param("forward_topics", forward, forward);
     std::vector<std::pair<std::string, bool>> topics;
-    for (const std::string& t : topicsParameter())
+    for (const std::string& t : config().topics)
       topics.emplace_back(t, false);
-    for (const std::string& t : forward)
+    for (const std::string& t : config().forward_topics)
       topics.emplace_back(t, true);
     for (const auto& [topic, is_forward] : topics)
     {
@@ -80,12 +54,8 @@ protected:
       cameras_.push_back(camera);
     }
     ROS_INFO("[%s] lateral-motion vision on %zu cameras, forward-motion vision on %zu, odometry from %s",
-             name().c_str(), cameras_.size() - forward.size(), forward.size(), nh_.resolveName(odom_topic).c_str());
-  }
-
-  void insert(const PendingReading& r, const locale_core::Pose2D& camera, locale_core::HimmGrid* grid) override
-  {
-    model_.insert(rayReading(r, camera), grid);  // HIMM along the line of sight, no max range
+             name().c_str(), config().topics.size(), config().forward_topics.size(),
+             nh_.resolveName(config().odom_topic).c_str());
   }
 
 private:
@@ -195,7 +165,6 @@ private:
   }
 
   locale_vision::LmvOptions options_;
-  locale_core::SonarModel model_;
   std::string base_frame_;
   bool debug_images_ = true;
   ros::Subscriber odom_sub_;

@@ -1,12 +1,12 @@
-// bag_to_maps BAG OUT_DIR NAME [--locale-frame odom] [--beam-step N] [--base-frame base_link]
-// [--odom-topic /odom] [--forward-topics T,...]: a bag replayed offline through the mapper plugins' own
-// conversions and sensor models (laser scans beam by beam as LaserPlugin, sonar and IR Range messages as
-// SonarPlugin and InfraredPlugin, camera images with their CameraInfo and the odometry's speed through
-// motion vision as VisionPlugin), each reading placed with the bag's tf at its stamp, into one locale
-// map set NAME. Without a master: the offline twin of
-// `rosbag play --clock` into himm_mapper. A bag recorded without the odometry's tf (its nav_msgs/Odometry
-// only) gets it from the Odometry messages: header.frame_id -> child_frame_id at each stamp.
+// bag_to_maps BAG OUT_DIR NAME [--config MAPPER.yaml] [--namespace /]: a bag replayed offline, without a
+// master, as himm_mapper would map it live with the same configuration file: each plugin's topics converted
+// by the plugins' own conversions (laser scans beam by beam, sonar and IR ranges, bumper states, camera
+// images with their CameraInfo and the odometry's speed through motion vision), each reading placed with
+// the bag's tf at its stamp and inserted through the core grid builder, into one locale map set NAME.
+// A bag recorded without the odometry's tf (its nav_msgs/Odometry only) gets it from the Odometry
+// messages: header.frame_id -> child_frame_id at each stamp.
 #include <nav_msgs/Odometry.h>
+#include <ros/package.h>
 #include <rosbag/bag.h>
 #include <rosbag/view.h>
 #include <sensor_msgs/LaserScan.h>
@@ -15,26 +15,154 @@
 #include <tf2/exceptions.h>
 #include <tf2_msgs/TFMessage.h>
 
-#include <cstdlib>
 #include <iostream>
 #include <map>
-#include <optional>
 #include <memory>
+#include <optional>
 #include <set>
-#include <sstream>
 #include <string>
 #include <vector>
 
+#include <locale_msgs/BumperState.h>
+
+#include "locale_core/grid_builder.h"
 #include "locale_core/locale_map_io.h"
 #include "locale_mapping/camera_stream.h"
+#include "locale_mapping/mapper_config.h"
 #include "locale_mapping/msg_conversion.h"
 #include "locale_mapping/sensor_plugin.h"
 
 namespace
 {
+const char* kUsage =
+    "usage: bag_to_maps BAG OUT_DIR NAME [--config MAPPER.yaml] [--namespace /]\n"
+    "  the bag's readings mapped as himm_mapper maps them with the configuration MAPPER.yaml (default: the\n"
+    "  package's config/rome_sensors.yaml): each plugin's topics, relative names resolved in --namespace,\n"
+    "  placed with the bag's tf in the configuration's locale_frame; the grids that took a reading saved as\n"
+    "  map set NAME under OUT_DIR\n";
+
 struct Counts
 {
-  std::size_t used = 0, bad = 0, no_transform = 0;
+  std::size_t used = 0, bad = 0, no_transform = 0, refused = 0;
+};
+
+/// A configured topic name as the bag records it.
+std::string resolved(const std::string& ns, const std::string& topic)
+{
+  if (!topic.empty() && topic[0] == '/')
+    return topic;
+  return (ns.empty() || ns.back() != '/' ? ns + "/" : ns) + topic;
+}
+
+/// Every transform of the bag, kept for its whole length, and its Odometry messages as transforms of a
+/// child frame the bag's tf never places.
+void readTransforms(rosbag::Bag& bag, tf2::BufferCore* tf)
+{
+  std::set<std::string> tf_children;
+  for (const rosbag::MessageInstance& m :
+       rosbag::View(bag, rosbag::TopicQuery(std::vector<std::string>{ "/tf", "/tf_static" })))
+    if (const auto msg = m.instantiate<tf2_msgs::TFMessage>())
+      for (const auto& t : msg->transforms)
+      {
+        tf->setTransform(t, "bag", m.getTopic() == "/tf_static");
+        tf_children.insert(t.child_frame_id);
+      }
+  std::map<std::string, std::size_t> used;  // topic -> messages taken as transforms
+  std::size_t skipped = 0;
+  for (const rosbag::MessageInstance& m : rosbag::View(bag))
+    if (const auto odom = m.instantiate<nav_msgs::Odometry>())
+    {
+      if (odom->header.frame_id.empty() || odom->child_frame_id.empty())
+      {
+        ++skipped;
+        continue;
+      }
+      if (tf_children.count(odom->child_frame_id))
+        continue;
+      geometry_msgs::TransformStamped t;
+      t.header = odom->header;
+      t.child_frame_id = odom->child_frame_id;
+      t.transform.translation.x = odom->pose.pose.position.x;
+      t.transform.translation.y = odom->pose.pose.position.y;
+      t.transform.translation.z = odom->pose.pose.position.z;
+      t.transform.rotation = odom->pose.pose.orientation;
+      if (tf->setTransform(t, "odometry"))  // refuses (and logs) a NaN or zero quaternion
+        ++used[m.getTopic()];
+      else
+        ++skipped;
+    }
+  for (const auto& [topic, n] : used)
+    std::cout << "  " << topic << ": " << n << " nav_msgs/Odometry messages as transforms (the bag's tf lacks "
+              << "their child frame)\n";
+  if (skipped > 0)
+    std::cerr << "  skipped " << skipped << " nav_msgs/Odometry messages without frame_id or child_frame_id, or "
+              << "with an invalid pose\n";
+}
+
+/// One vision plugin's cameras, as the plugin runs them: per image topic its CameraStream and optical axis.
+class Cameras
+{
+public:
+  Cameras(const locale_mapping::PluginConfig& config, const std::string& ns) : config_(config)
+  {
+    for (const std::string& t : config.forward_topics)
+      forward_.insert(resolved(ns, t));
+    odom_topic_ = resolved(ns, config.odom_topic);
+  }
+
+  const std::string& odomTopic() const { return odom_topic_; }
+  void setOdometry(const nav_msgs::Odometry& odom) { odometry_ = locale_mapping::motionOf(odom); }
+  void setInfo(const std::string& image_topic, const sensor_msgs::CameraInfo::ConstPtr& info)
+  {
+    infos_[locale_mapping::cameraNamespace(image_topic)] = info;
+  }
+
+  /// The readings the image gives; "" or why it was refused in `problem`.
+  std::vector<locale_mapping::PendingReading> add(const std::string& topic, const sensor_msgs::Image& image,
+                                                  const tf2::BufferCore& tf, std::string* problem)
+  {
+    const auto info = infos_.find(locale_mapping::cameraNamespace(topic));
+    if (info == infos_.end())
+    {
+      *problem = "no camera_info yet";
+      return {};
+    }
+    Camera& camera = cameras_[topic];
+    if (!camera.stream)
+      camera.stream = std::make_unique<locale_mapping::CameraStream>(forward_.count(topic) > 0, config_.lmv);
+    *problem = camera.stream->setInfo(*info->second);
+    if (!problem->empty())
+      *problem = "its camera_info " + *problem;
+    else if (!odometry_)
+      *problem = "no odometry on " + odom_topic_ + " yet";
+    else if (!camera.axis_yaw)
+      try
+      {
+        camera.axis_yaw = locale_mapping::toOpticalPose2D(
+                              tf.lookupTransform(config_.base_frame, image.header.frame_id, ros::Time(0)).transform)
+                              .theta;
+      }
+      catch (const tf2::TransformException&)
+      {
+        *problem = "no transform " + config_.base_frame + " -> " + image.header.frame_id;
+      }
+    if (!problem->empty())
+      return {};
+    return camera.stream->addImage(image, *camera.axis_yaw, odometry_->speed, odometry_->heading, problem);
+  }
+
+private:
+  struct Camera
+  {
+    std::unique_ptr<locale_mapping::CameraStream> stream;
+    std::optional<double> axis_yaw;
+  };
+  const locale_mapping::PluginConfig& config_;
+  std::set<std::string> forward_;
+  std::string odom_topic_;
+  std::map<std::string, Camera> cameras_;                                  // by image topic
+  std::map<std::string, sensor_msgs::CameraInfo::ConstPtr> infos_;         // by namespace
+  std::optional<locale_mapping::OdometryMotion> odometry_;                 // the latest
 };
 }  // namespace
 
@@ -42,94 +170,59 @@ int main(int argc, char** argv)
 {
   if (argc < 4 || argc % 2)
   {
-    std::cerr << "usage: bag_to_maps BAG OUT_DIR NAME [--locale-frame odom] [--beam-step N] [--base-frame base_link]\n"
-                 "                   [--odom-topic /odom] [--forward-topics T,...]\n"
-                 "  the grids (laser, sonar, infrared, vision: those the bag has readings for) in the locale\n"
-                 "  frame, 100 x 100 cells of 0.2 m from (-10, -10), saved as map set NAME under OUT_DIR;\n"
-                 "  vision: every image topic with a camera_info beside it, lateral-motion vision (forward-\n"
-                 "  motion for --forward-topics), the speed from --odom-topic's nav_msgs/Odometry\n";
+    std::cerr << kUsage;
     return 2;
   }
   const std::string bag_path = argv[1], out_dir = argv[2], name = argv[3];
-  std::string locale_frame = "odom", base_frame = "base_link", odom_topic = "/odom";
-  std::set<std::string> forward_topics;
-  int beam_step = 1;
+  std::string config_path = ros::package::getPath("locale_mapping") + "/config/rome_sensors.yaml", ns = "/";
   try
   {
     for (int i = 4; i + 1 < argc; i += 2)
     {
       const std::string option = argv[i], value = argv[i + 1];
-      if (option == "--locale-frame")
-        locale_frame = value;
-      else if (option == "--beam-step")
-        beam_step = std::atoi(value.c_str());
-      else if (option == "--base-frame")
-        base_frame = value;
-      else if (option == "--odom-topic")
-        odom_topic = value;
-      else if (option == "--forward-topics")
-      {
-        std::istringstream topics(value);
-        for (std::string t; std::getline(topics, t, ',');)
-          forward_topics.insert(t);
-      }
+      if (option == "--config")
+        config_path = value;
+      else if (option == "--namespace")
+        ns = value;
       else
-        throw std::invalid_argument("unknown option " + option);
+        throw std::invalid_argument("unknown option " + option + "\n" + kUsage);
     }
-    if (beam_step < 1)
-      throw std::invalid_argument("--beam-step must be >= 1");
     locale_core::validateMapName(name, "map set name");
+    const locale_mapping::MapperConfig config = locale_mapping::loadMapperConfig(config_path);
+
+    // The grids, in the configuration's order, and which plugin reads each topic of the bag.
+    std::vector<locale_core::SensorGridSpec> specs;
+    std::map<std::string, int> plugin_of;  // resolved topic -> plugin index
+    std::vector<std::unique_ptr<Cameras>> cameras(config.plugins.size());
+    std::map<std::string, int> vision_odometry;  // odometry topic -> vision plugin index
+    for (std::size_t k = 0; k < config.plugins.size(); ++k)
+    {
+      const locale_mapping::PluginConfig& p = config.plugins[k];
+      specs.push_back(p.grid);
+      for (const std::string& t : p.topics)
+        plugin_of[resolved(ns, t)] = static_cast<int>(k);
+      for (const std::string& t : p.forward_topics)
+        plugin_of[resolved(ns, t)] = static_cast<int>(k);
+      if (p.type == locale_mapping::kVisionPlugin)
+      {
+        cameras[k] = std::make_unique<Cameras>(p, ns);
+        vision_odometry[cameras[k]->odomTopic()] = static_cast<int>(k);
+      }
+      else if (p.type != locale_mapping::kSonarPlugin && p.type != locale_mapping::kInfraredPlugin &&
+               p.type != locale_mapping::kLaserPlugin && p.type != locale_mapping::kBumperPlugin)
+        std::cerr << "  plugin '" << p.name << "' of type " << p.type << " is not one bag_to_maps replays: left out\n";
+    }
+    locale_core::LocaleGridBuilder grids(specs, config.geometry);
+    std::vector<Counts> counts(config.plugins.size());
 
     rosbag::Bag bag(bag_path, rosbag::bagmode::Read);
-    // Pass 1: every transform of the bag, kept for its whole length.
     rosbag::View all(bag);
     tf2::BufferCore tf((all.getEndTime() - all.getBeginTime()) + ros::Duration(10.0));
-    std::set<std::string> tf_children;  // frames the bag's tf places: its Odometry messages do not
-    for (const rosbag::MessageInstance& m : rosbag::View(bag, rosbag::TopicQuery(std::vector<std::string>{ "/tf", "/tf_static" })))
-      if (const auto msg = m.instantiate<tf2_msgs::TFMessage>())
-        for (const auto& t : msg->transforms)
-        {
-          tf.setTransform(t, "bag", m.getTopic() == "/tf_static");
-          tf_children.insert(t.child_frame_id);
-        }
-    std::map<std::string, std::size_t> odometry_used;  // topic -> messages taken as transforms
-    std::size_t odometry_skipped = 0;
-    std::set<std::string> camera_namespaces;  // <ns>/ of every CameraInfo topic
-    for (const rosbag::MessageInstance& m : all)
-      if (m.getDataType() == "sensor_msgs/CameraInfo")
-        camera_namespaces.insert(locale_mapping::cameraNamespace(m.getTopic()));
-      else if (const auto odom = m.instantiate<nav_msgs::Odometry>())
-      {
-        if (odom->header.frame_id.empty() || odom->child_frame_id.empty())
-        {
-          ++odometry_skipped;
-          continue;
-        }
-        if (tf_children.count(odom->child_frame_id))
-          continue;
-        geometry_msgs::TransformStamped t;
-        t.header = odom->header;
-        t.child_frame_id = odom->child_frame_id;
-        t.transform.translation.x = odom->pose.pose.position.x;
-        t.transform.translation.y = odom->pose.pose.position.y;
-        t.transform.translation.z = odom->pose.pose.position.z;
-        t.transform.rotation = odom->pose.pose.orientation;
-        if (tf.setTransform(t, "odometry"))  // refuses (and logs) a NaN or zero quaternion
-          ++odometry_used[m.getTopic()];
-        else
-          ++odometry_skipped;
-      }
+    readTransforms(bag, &tf);
 
-    // Pass 2: the readings, in the order they were recorded.
-    const locale_core::HimmUpdateRules rules;
-    const locale_core::SonarModel sonar_model(rules);
-    const locale_core::InfraredModel infrared_model{ locale_core::InfraredModelOptions() };
-    std::map<std::string, locale_core::HimmGrid> grids;
-    std::map<std::string, Counts> counts;
-    std::size_t bad_scans = 0;
-    const auto place = [&](const locale_mapping::PendingReading& r, const std::string& sensor) {
-      Counts& c = counts[sensor];
-      if (!locale_mapping::insertable(r.range_class))
+    const auto place = [&](const locale_mapping::PendingReading& r, int k) {
+      Counts& c = counts[k];
+      if (!locale_core::isUsable(r.reading.range_class))
       {
         ++c.bad;
         return;
@@ -137,116 +230,95 @@ int main(int argc, char** argv)
       locale_core::Pose2D pose;
       try
       {
-        const auto t = tf.lookupTransform(locale_frame, r.header.frame_id, r.header.stamp).transform;
-        // A camera's point lies in its optical frame: z along the optical axis.
-        pose = r.optical_frame ? locale_mapping::toOpticalPose2D(t) : locale_mapping::toPose2D(t);
+        pose = locale_mapping::sensorPose(tf, config.locale_frame, r);
       }
       catch (const tf2::TransformException&)
       {
         ++c.no_transform;
         return;
       }
-      locale_core::HimmGrid& grid = grids.try_emplace(sensor, locale_core::GridGeometry()).first->second;
-      if (sensor == "infrared")  // the IR plugin's default line: to each reading's max range
-        infrared_model.insert(locale_mapping::proximityReading(r, pose, r.max_range), &grid);
+      if (grids.insert(k, pose, r.reading) == locale_core::InsertOutcome::kInserted)
+        ++c.used;
       else
-        sonar_model.insert(locale_mapping::rayReading(r, pose), &grid);
-      ++c.used;
+        ++c.refused;
     };
-    // Vision: per image topic its camera (the CameraInfo beside it: <ns>/camera_info) and its optical
-    // axis in the base frame; the robot's speed and heading from the latest odometry, as the plugin.
-    struct Camera
-    {
-      std::unique_ptr<locale_mapping::CameraStream> stream;
-      std::optional<double> axis_yaw;
-    };
-    std::map<std::string, Camera> cameras;  // by image topic
-    std::map<std::string, sensor_msgs::CameraInfo::ConstPtr> infos;  // by namespace
-    std::optional<locale_mapping::OdometryMotion> odometry;
-    std::size_t images_refused = 0;
+    std::size_t bad_scans = 0, images_refused = 0;
+    // The readings, in the order they were recorded.
     for (const rosbag::MessageInstance& m : all)
     {
-      if (const auto info = m.instantiate<sensor_msgs::CameraInfo>())
+      const std::string& topic = m.getTopic();
+      if (m.getDataType() == "sensor_msgs/CameraInfo")
       {
-        infos[locale_mapping::cameraNamespace(m.getTopic())] = info;
+        for (auto& c : cameras)
+          if (c)
+            c->setInfo(topic, m.instantiate<sensor_msgs::CameraInfo>());
         continue;
       }
-      if (m.getTopic() == odom_topic)
-        if (const auto odom = m.instantiate<nav_msgs::Odometry>())
-        {
-          odometry = locale_mapping::motionOf(*odom);
-          continue;
-        }
-      if (const auto image = m.instantiate<sensor_msgs::Image>())
-      {
-        if (!camera_namespaces.count(locale_mapping::cameraNamespace(m.getTopic())))
-          continue;  // no camera_info beside it in the whole bag: not a camera the vision plugin reads
-        const auto info = infos.find(locale_mapping::cameraNamespace(m.getTopic()));
-        if (info == infos.end())
-        {
-          if (++images_refused <= 5)
-            std::cerr << "  skipped an image on " << m.getTopic() << ": no camera_info yet\n";
-          continue;
-        }
-        Camera& camera = cameras[m.getTopic()];
-        if (!camera.stream)
-          camera.stream = std::make_unique<locale_mapping::CameraStream>(forward_topics.count(m.getTopic()) > 0,
-                                                                         locale_vision::LmvOptions());
-        std::string problem = camera.stream->setInfo(*info->second);
-        if (!problem.empty())
-          problem = "its camera_info " + problem;
-        if (problem.empty() && !odometry)
-          problem = "no odometry on " + odom_topic + " yet";
-        if (problem.empty() && !camera.axis_yaw)
-          try
-          {
-            camera.axis_yaw = locale_mapping::toOpticalPose2D(
-                tf.lookupTransform(base_frame, image->header.frame_id, ros::Time(0)).transform).theta;
-          }
-          catch (const tf2::TransformException&)
-          {
-            problem = "no transform " + base_frame + " -> " + image->header.frame_id;
-          }
-        std::vector<locale_mapping::PendingReading> readings;
-        if (problem.empty())
-          readings = camera.stream->addImage(*image, *camera.axis_yaw, odometry->speed, odometry->heading, &problem);
-        if (!problem.empty() && ++images_refused <= 5)
-          std::cerr << "  skipped an image on " << m.getTopic() << ": " << problem << "\n";
-        for (const auto& r : readings)
-          place(r, "vision");
+      if (const auto odom = vision_odometry.find(topic); odom != vision_odometry.end())
+        if (const auto msg = m.instantiate<nav_msgs::Odometry>())
+          cameras[odom->second]->setOdometry(*msg);
+      const auto plugin = plugin_of.find(topic);
+      if (plugin == plugin_of.end())
         continue;
-      }
-      if (const auto scan = m.instantiate<sensor_msgs::LaserScan>())
+      const int k = plugin->second;
+      const locale_mapping::PluginConfig& p = config.plugins[k];
+      if (p.type == locale_mapping::kLaserPlugin)
       {
-        std::string problem;
-        const auto beams = locale_mapping::scanReadings(*scan, beam_step, &problem);
-        if (!problem.empty() && ++bad_scans <= 5)
-          std::cerr << "  skipped a " << problem << "\n";
-        for (const auto& r : beams)
-          place(r, "laser");
+        if (const auto scan = m.instantiate<sensor_msgs::LaserScan>())
+        {
+          std::string problem;
+          const auto beams = locale_mapping::scanReadings(*scan, p.beam_step, &problem);
+          if (!problem.empty() && ++bad_scans <= 5)
+            std::cerr << "  skipped a " << problem << "\n";
+          for (const auto& r : beams)
+            place(r, k);
+        }
       }
-      else if (const auto range = m.instantiate<sensor_msgs::Range>())
-        place(locale_mapping::rangeReading(*range),
-              range->radiation_type == sensor_msgs::Range::INFRARED ? "infrared" : "sonar");
+      else if (p.type == locale_mapping::kSonarPlugin || p.type == locale_mapping::kInfraredPlugin)
+      {
+        if (const auto range = m.instantiate<sensor_msgs::Range>())
+          place(locale_mapping::rangeReading(*range), k);
+      }
+      else if (p.type == locale_mapping::kBumperPlugin)
+      {
+        if (const auto bumper = m.instantiate<locale_msgs::BumperState>())
+        {
+          locale_mapping::PendingReading r;
+          r.header = bumper->header;
+          r.reading = locale_core::contactReading(bumper->contact);
+          place(r, k);
+        }
+      }
+      else if (p.type == locale_mapping::kVisionPlugin)
+      {
+        if (const auto image = m.instantiate<sensor_msgs::Image>())
+        {
+          std::string problem;
+          const auto readings = cameras[k]->add(topic, *image, tf, &problem);
+          if (!problem.empty() && ++images_refused <= 5)
+            std::cerr << "  skipped an image on " << topic << ": " << problem << "\n";
+          for (const auto& r : readings)
+            place(r, k);
+        }
+      }
     }
     std::cout << bag_path << ": " << all.size() << " messages over " << (all.getEndTime() - all.getBeginTime()).toSec()
               << " s; " << bad_scans << " scans without finite angles skipped\n";
     if (images_refused > 0)
       std::cerr << "  " << images_refused << " images skipped\n";
-    for (const auto& [topic, n] : odometry_used)
-      std::cout << "  " << topic << ": " << n << " nav_msgs/Odometry messages as transforms (the bag's tf lacks "
-                << "their child frame)\n";
-    if (odometry_skipped > 0)
-      std::cerr << "  skipped " << odometry_skipped << " nav_msgs/Odometry messages without frame_id or "
-                << "child_frame_id, or with an invalid pose\n";
-    std::vector<locale_core::SensorGrid> out;
-    for (const auto& [sensor, c] : counts)
+    for (std::size_t k = 0; k < config.plugins.size(); ++k)
     {
-      std::cout << "  " << sensor << ": " << c.used << " readings used, " << c.bad << " bad (NaN, negative, out of "
-                << "limits), " << c.no_transform << " without a transform to '" << locale_frame << "'\n";
-      if (grids.count(sensor))
-        out.push_back({ sensor, grids.at(sensor) });
+      const Counts& c = counts[k];
+      if (c.used + c.bad + c.no_transform + c.refused == 0)
+        continue;
+      std::cout << "  " << config.plugins[k].name << ": " << c.used << " readings used, " << c.bad
+                << " bad (NaN, negative, out of limits), " << c.no_transform << " without a transform to '"
+                << config.locale_frame << "'";
+      if (c.refused > 0)
+        std::cout << ", " << c.refused << " refused (a pose or range not finite)";
+      std::cout << "\n";
     }
+    const std::vector<locale_core::SensorGrid> out = grids.grids(/*only_used=*/true);
     if (out.empty())
       throw std::runtime_error("no reading could be placed: nothing written");
     for (const std::string& path : locale_core::saveLocaleMaps(out_dir, name, out))

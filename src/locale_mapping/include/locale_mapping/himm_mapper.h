@@ -18,27 +18,24 @@
 #include <locale_msgs/GetLocaleFeatures.h>
 #include <locale_msgs/SaveLocaleMaps.h>
 
+#include "locale_mapping/mapper_config.h"
 #include "locale_mapping/sensor_plugin.h"
 
 namespace locale_mapping
 {
-/// Every parameter of the node, with its default; read and checked in one place.
+/// Every parameter of the node, with its default; read and checked in one place (readMapperConfig).
 struct MapperParameters
 {
-  MapperContext context;
-  double update_rate = 20.0;        ///< Hz, buffered readings are inserted at this rate
-  double publish_rate = 2.0;        ///< Hz, changed grids and the status are published at this rate
-  std::string save_directory;       ///< where save_locale_maps writes; default $ROS_HOME/locale_maps
-  bool start_scanning = true;
-  struct Plugin
-  {
-    std::string name, type;
-  };
-  std::vector<Plugin> plugins;
+  MapperConfig config;
+  MapperContext context;       ///< for the plugins, from config
+  std::string save_directory;  ///< where save_locale_maps writes; default $ROS_HOME/locale_maps
 
   /// @throws std::invalid_argument naming the bad parameter.
   static MapperParameters read(const ros::NodeHandle& private_nh);
 };
+
+/// A parameter tree (what getParam gives for a namespace) as YAML, for readMapperConfig.
+YAML::Node yamlOf(const XmlRpc::XmlRpcValue& value);
 
 class HimmMapper
 {

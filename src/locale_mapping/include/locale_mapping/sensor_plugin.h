@@ -3,8 +3,9 @@
  * @brief Base class of the mapper's sensor plugins: one plugin per sensor type, each owning its grid.
  *
  * Loaded with pluginlib from the mapper's `plugins: [{name, type}]` list, the way costmap_2d loads
- * layers. Subscriber callbacks only check and buffer readings under a mutex; the mapper's update
- * cycle places them with tf2 and applies the core sensor model.
+ * layers. A plugin converts its messages to readings (locale_core::SensorReading); subscriber callbacks
+ * only check and buffer them under a mutex; the mapper's update cycle places them with tf2 and inserts
+ * them through the core grid builder (locale_core::SensorGridInserter), as bag_to_maps does offline.
  */
 #pragma once
 
@@ -15,15 +16,16 @@
 #include <tf2_ros/buffer.h>
 
 #include <deque>
+#include <memory>
 #include <mutex>
 #include <string>
 #include <vector>
 
 #include <locale_msgs/SensorStatus.h>
 
+#include "locale_core/grid_builder.h"
 #include "locale_core/himm_grid.h"
-#include "locale_core/reading_checks.h"
-#include "locale_core/sensor_models.h"
+#include "locale_mapping/mapper_config.h"
 
 namespace locale_mapping
 {
@@ -32,25 +34,18 @@ struct MapperContext
 {
   std::string locale_frame = "odom";
   locale_core::GridGeometry geometry;
-  locale_core::HimmUpdateRules rules;
   ros::Duration max_reading_age{ 1.0 };  ///< readings older than this (ROS time) are stale
   ros::Duration tf_wait{ 0.5 };          ///< how long a reading may wait for its transform
   tf2_ros::Buffer* tf = nullptr;
 };
 
-/// One reading, checked and waiting for its transform.
+/// One reading converted from its message, waiting for its transform to the locale frame.
 struct PendingReading
 {
   std_msgs::Header header;
-  locale_core::RangeClass range_class = locale_core::RangeClass::kInRange;
-  double range = 0.0;
-  double min_range = 0.0;
-  double max_range = 0.0;
-  bool contact = false;  ///< bumpers only
-  /// Camera readings: header.frame_id is an optical frame (z along the optical axis, REP-103) and
-  /// the reading lies `bearing` rad to the left of that axis.
+  locale_core::SensorReading reading;  ///< in the frame of header.frame_id
+  /// Camera readings: header.frame_id is an optical frame (z along the optical axis, REP-103).
   bool optical_frame = false;
-  double bearing = 0.0;
   /// s the reading was already old when it was made (an EPI locates points up to a window late):
   /// added to max_reading_age for it.
   double delay = 0.0;
@@ -67,20 +62,13 @@ PendingReading rangeReading(const sensor_msgs::Range& msg);
  */
 std::vector<PendingReading> scanReadings(const sensor_msgs::LaserScan& msg, int beam_step, std::string* problem);
 
-/// Whether a reading of this class goes into a grid (NaN, negative and out-of-limits ones do not).
-bool insertable(locale_core::RangeClass range_class);
-
 /**
- * @brief An accepted reading of a ray sensor (sonar, a laser beam) for the sonar model, the sensor at
- * `sensor` and the ray `bearing` to its left: +Inf (nothing within max range) as infinity, -Inf
- * (closer than it can time) as its min range, the nearest it can report.
+ * @brief Where the reading's sensor was in `locale_frame` at the reading's stamp (an optical frame's
+ * heading is its z axis'). The mapper's plugins live and bag_to_maps offline place readings by it.
+ * @throws tf2::TransformException
  */
-locale_core::RangeReading rayReading(const PendingReading& reading, const locale_core::Pose2D& sensor);
-
-/// An accepted reading of a proximity detector (IR) for the IR model: a detection unless +Inf, the
-/// detection line from its min range to `line_length`.
-locale_core::ProximityReading proximityReading(const PendingReading& reading, const locale_core::Pose2D& sensor,
-                                               double line_length);
+locale_core::Pose2D sensorPose(const tf2::BufferCore& tf, const std::string& locale_frame,
+                               const PendingReading& reading);
 
 class SensorPlugin
 {
@@ -88,11 +76,10 @@ public:
   virtual ~SensorPlugin() = default;
 
   /**
-   * @brief Stores the plugin's name and context, then calls onInitialize().
-   * @throws std::invalid_argument naming a bad or missing parameter under ~/<name>/.
+   * @brief Stores the plugin's configuration (read and checked by readMapperConfig) and context, then
+   * calls onInitialize().
    */
-  void initialize(const std::string& name, const std::string& type, const ros::NodeHandle& mapper_private_nh,
-                  const MapperContext& context);
+  void initialize(const PluginConfig& config, const ros::NodeHandle& mapper_private_nh, const MapperContext& context);
 
   /// Inserts the buffered readings whose transform is known; drops stale and untransformable ones.
   void update();
@@ -102,7 +89,7 @@ public:
   /// While off, readings are counted as ignored and not buffered.
   void setScanning(bool scanning);
 
-  const std::string& name() const { return name_; }
+  const std::string& name() const { return config_.name; }
   /// A copy taken under the plugin's lock.
   locale_core::HimmGrid grid() const;
   locale_msgs::SensorStatus status() const;
@@ -110,23 +97,20 @@ public:
   bool takeChanged();
 
 protected:
-  /// Reads parameters under private_nh_ and subscribes. @throws std::invalid_argument
+  /// Subscribes to config().topics (and publishes what the plugin shows). @throws std::invalid_argument
   virtual void onInitialize() = 0;
-  /// Applies the sensor model to one accepted reading; sensor is its pose in the locale frame.
-  virtual void insert(const PendingReading& reading, const locale_core::Pose2D& sensor,
-                      locale_core::HimmGrid* grid) = 0;
 
   /// Rejects unusable ranges (counted, warned) and buffers the rest. Safe from any callback thread.
   void enqueue(const PendingReading& reading);
   /// Subscriber callback for range sensors: classifies the range (REP-117) and enqueues it.
   void enqueueRange(const sensor_msgs::Range::ConstPtr& msg);
+  /// Subscribes enqueueRange to every topic of the configuration.
+  void subscribeRanges();
 
-  /// A required list of topic names, @throws std::invalid_argument if missing or empty.
-  std::vector<std::string> topicsParameter() const;
-  /// An optional positive int parameter; @throws std::invalid_argument if present and not in 1..15.
-  int incrementParameter(const std::string& key, int default_value) const;
   /// Counts a message that cannot be used and warns (throttled) with the reason.
   void rejectBadInput(const std::string& reason);
+
+  const PluginConfig& config() const { return config_; }
 
   ros::NodeHandle private_nh_;  ///< ~/<plugin name>
   ros::NodeHandle nh_;          ///< the mapper's namespace, for topics
@@ -142,7 +126,8 @@ private:
   };
   Outcome place(const PendingReading& reading, const ros::Time& now, locale_core::Pose2D* pose);
 
-  std::string name_, type_;
+  PluginConfig config_;
+  std::unique_ptr<locale_core::SensorGridInserter> inserter_;
   mutable std::mutex mutex_;  // guards everything below
   std::deque<PendingReading> pending_;
   locale_core::HimmGrid grid_;

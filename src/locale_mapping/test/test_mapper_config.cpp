@@ -1,0 +1,82 @@
+#include <gtest/gtest.h>
+
+#include <stdexcept>
+#include <string>
+
+#include "locale_mapping/mapper_config.h"
+
+using namespace locale_mapping;
+
+namespace
+{
+std::string refusal(const std::string& yaml)
+{
+  try
+  {
+    readMapperConfig(YAML::Load(yaml), "parameter /m/");
+  }
+  catch (const std::invalid_argument& e)
+  {
+    return e.what();
+  }
+  return "";
+}
+}  // namespace
+
+TEST(MapperConfig, TheRobotsConfigurationGivesEachPluginItsGrid)
+{
+  const MapperConfig c = loadMapperConfig(std::string(LOCALE_MAPPING_CONFIG) + "/rome_sensors.yaml");
+  ASSERT_EQ(c.plugins.size(), 4u);
+  EXPECT_EQ(c.locale_frame, "odom");
+  EXPECT_EQ(c.geometry, locale_core::GridGeometry());
+  const PluginConfig& sonar = c.plugins[0];
+  EXPECT_EQ(sonar.type, kSonarPlugin);
+  EXPECT_EQ(sonar.topics.size(), 24u);
+  EXPECT_EQ(sonar.grid.model, locale_core::SensorModelKind::kRange);
+  EXPECT_EQ(c.plugins[1].grid.model, locale_core::SensorModelKind::kProximity);
+  EXPECT_EQ(c.plugins[1].grid.line_length, 0.0);
+  EXPECT_EQ(c.plugins[2].grid.model, locale_core::SensorModelKind::kContact);
+  const PluginConfig& vision = c.plugins[3];
+  EXPECT_EQ(vision.grid.model, locale_core::SensorModelKind::kRange);
+  EXPECT_DOUBLE_EQ(vision.lmv.max_depth, 6.0);
+  EXPECT_EQ(c.pluginOf("camera/left/image_raw"), &vision);
+  EXPECT_EQ(c.pluginOf("ir/3"), &c.plugins[1]);
+  EXPECT_EQ(c.pluginOf("scan"), nullptr);
+}
+
+TEST(MapperConfig, RulesAndPluginOptionsReachTheSpecs)
+{
+  const MapperConfig c = readMapperConfig(YAML::Load("hit_increment: 4\nplugins: [{name: laser, type: "
+                                                     "locale_mapping::LaserPlugin}, {name: ir, type: "
+                                                     "locale_mapping::InfraredPlugin}]\n"
+                                                     "laser: {topics: [scan], beam_step: 3}\n"
+                                                     "ir: {topics: [ir/0], line_length: 0.4, detection_increment: 2}\n"),
+                                          "");
+  EXPECT_EQ(c.plugins[0].beam_step, 3);
+  EXPECT_EQ(c.plugins[0].grid.rules.hit_increment, 4);
+  EXPECT_DOUBLE_EQ(c.plugins[1].grid.line_length, 0.4);
+  EXPECT_EQ(c.plugins[1].grid.infrared.detection_increment, 2);
+}
+
+TEST(MapperConfig, ProblemsNameTheKey)
+{
+  const std::string ok = "plugins: [{name: sonar, type: locale_mapping::SonarPlugin}]\nsonar: {topics: [sonar/0]}\n";
+  EXPECT_EQ(refusal(ok), "");
+  EXPECT_NE(refusal("sonar: {topics: [a]}").find("parameter /m/plugins is missing"), std::string::npos);
+  EXPECT_NE(refusal("plugins: [{name: sonar, type: locale_mapping::SonarPlugin}]").find("/m/sonar/topics"),
+            std::string::npos);
+  EXPECT_NE(refusal(ok + "resolution: -0.2\n").find("resolution"), std::string::npos);
+  EXPECT_NE(refusal(ok + "tf_wait: 0\n").find("/m/tf_wait"), std::string::npos);
+  EXPECT_NE(refusal(ok + "miss_decrement: 20\n").find("/m/miss_decrement must be within 1..15"), std::string::npos);
+  EXPECT_NE(refusal("plugins: [{name: l, type: locale_mapping::LaserPlugin}]\nl: {topics: [s], beam_step: 0}")
+                .find("/m/l/beam_step"),
+            std::string::npos);
+  EXPECT_NE(refusal("plugins: [{name: v, type: locale_mapping::VisionPlugin}]\nv: {topics: [c], max_depth: x}")
+                .find("/m/v/max_depth must be a number"),
+            std::string::npos);
+  EXPECT_NE(refusal("plugins: [{name: a b, type: locale_mapping::SonarPlugin}]").find("plugins[0]"),
+            std::string::npos);
+  EXPECT_NE(refusal("plugins: [{name: s, type: T}, {name: s, type: T}]\ns: {topics: [x]}").find("twice"),
+            std::string::npos);
+  EXPECT_THROW(loadMapperConfig("/nonexistent/mapper.yaml"), std::invalid_argument);
+}
