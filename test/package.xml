@@ -14,6 +14,7 @@
   <test_depend>rospy</test_depend>
   <test_depend>locale_mapping</test_depend>
   <test_depend>locale_msgs</test_depend>
+  <test_depend>locale_world</test_depend>
   <test_depend>locale_sim</test_depend>
   <test_depend>locale_sim_ros</test_depend>
   <test_depend>locale_manager</test_depend>

@@ -12,10 +12,10 @@ import unittest
 import actionlib
 import rospy
 import rostest
-import yaml
 from locale_msgs.msg import BumperState, DeliverAction, DeliverGoal
 from nav_msgs.msg import Odometry
 from locale_delivery.geometry import inside_polygon
+from locale_world import load_world
 
 from localization_test_support import start_node, stop_node, trained_database
 
@@ -28,8 +28,7 @@ class DeliveryThreeRooms(unittest.TestCase):
         rospy.init_node("delivery_three_rooms_check")
         cls.tmp = tempfile.mkdtemp(prefix="delivery_three_rooms_")
         world, robot = rospy.get_param("~world"), rospy.get_param("~robot")
-        with open(world) as f:
-            cls.rooms = {r["name"]: r for r in yaml.safe_load(f)["rooms"]}
+        cls.rooms = {r.name: r for r in load_world(world).rooms}
         database = trained_database(cls.tmp, world, robot, runs=6, seed=5)
         cls.nodes = [
             start_node("locale_manager", "locale_manager", "locale_manager", {"database": database, "frame_id": "world"}),
@@ -81,10 +80,10 @@ class DeliveryThreeRooms(unittest.TestCase):
             rospy.loginfo("delivery to %s: %s; recognised %s (nearest %s); truly at %s", room, result.message,
                           result.recognised, result.nearest, where)
             self.assertTrue(result.delivered, "%s: %s" % (room, result.message))
-            self.assertTrue(inside_polygon(self.rooms[room]["polygon"], *where),
+            self.assertTrue(inside_polygon(self.rooms[room].polygon, *where),
                             "reported delivered to %s but the robot is at %s" % (room, where))
             self.assertEqual(contacts, [], "bumper contacts (bumper, where): %s" % contacts)
-            self.assertIn("room_" + self.rooms[room]["id"], result.recognised)
+            self.assertIn("room_" + self.rooms[room].id, result.recognised)
         # The feedback went through the phases of a delivery.
         for state in ("localizing", "driving", "mapping_door", "mapping_room", "leaving"):
             self.assertIn(state, feedback_states)
