@@ -10,6 +10,7 @@ import math
 from collections import deque
 
 from locale_delivery.geometry import wrap
+from locale_delivery.legs import Aborted
 
 
 class CorridorTracker:
@@ -133,3 +134,69 @@ class OpeningDetector:
     @property
     def open_now(self):
         return len(self._long) > 0
+
+
+def fresh_detectors():
+    """A doorway detector per side (1: left, -1: right), to start again after a turn or a stop."""
+    return {1: OpeningDetector(1), -1: OpeningDetector(-1)}
+
+
+# m: an echo this close ahead is the corridor's end (the robot turns round or stops there).
+CORRIDOR_END = 1.2
+
+
+def follow_corridor(robot, tracker, detectors, until, turn_round=True):
+    """Along the corridor's centre line until until(pose, opening) is true; openings are reported as they
+    end. At the end of the corridor it turns round (turn_round), or stops there and returns None. `robot`
+    is a locale_delivery.motion.Robot."""
+    sensors = robot.sensors
+    left_sonar, right_sonar = sensors.side_sonars()
+    last = {}
+    while True:
+        pose = robot.pose()
+        opening = None
+        sides = {}
+        for k, side in ((left_sonar, 1), (right_sonar, -1)):
+            d, stamp = sensors.centre_distance(k)
+            if stamp is None or last.get(k) == stamp:
+                continue
+            last[k] = stamp
+            sides[side] = d
+            found = detectors[side].update((pose[0], pose[1]), d, tracker.half_width + (tracker.offset or 0.0) * -side)
+            if found is not None:
+                robot.debug("doorway on the %s: abreast at (%.3f, %.3f), %.2f m of long echoes, wall %.2f m",
+                            "left" if side > 0 else "right", found.centre[0], found.centre[1], found.width,
+                            found.wall_distance)
+            opening = opening or found
+        if sides:
+            near = lambda d: d if d < tracker.half_width + 0.6 else None
+            left, right = sides.get(1), sides.get(-1)
+            if left is None or right is None:  # one fired this step: take the other's last
+                left = left if left is not None else sensors.centre_distance(left_sonar)[0]
+                right = right if right is not None else sensors.centre_distance(right_sonar)[0]
+            tracker.update(pose, near(left), near(right))
+        if until(pose, opening):
+            robot.command(0.0, 0.0)
+            return opening
+        if sensors.front_clearance() < CORRIDOR_END:
+            robot.stop()
+            if not turn_round:
+                return None
+            turn_round_in(robot, tracker, detectors)
+            continue
+        if sensors.bumped():
+            robot.stop()
+            raise Aborted("bumper contact in the corridor")
+        offset = tracker.offset or 0.0
+        heading = wrap(tracker.axis - pose[2])
+        w = max(-robot.p.turn_rate, min(robot.p.turn_rate, 1.5 * heading - 0.8 * offset))
+        robot.command(robot.p.speed if abs(heading) < 0.4 else 0.0, w)
+        robot.step()
+
+
+def turn_round_in(robot, tracker, detectors):
+    """Turns round on the corridor's axis: the tracker and the doorway detectors start afresh."""
+    tracker.reverse()
+    robot.turn_to(tracker.axis)
+    tracker.restart()
+    detectors.update(fresh_detectors())
