@@ -23,5 +23,5 @@
   <test_depend>locale_sim</test_depend>
   <test_depend>locale_import</test_depend>
   <test_depend>locale_manager</test_depend>
-  <test_depend>python3-roslib</test_depend>
+  <test_depend>locale_test_support</test_depend>
 </package>

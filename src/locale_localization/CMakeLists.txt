@@ -6,7 +6,7 @@ set(CATKIN_DEPS roscpp tf2 tf2_ros geometry_msgs nav_msgs sensor_msgs std_srvs v
 find_package(catkin REQUIRED COMPONENTS ${CATKIN_DEPS})
 find_package(OpenCV 4 REQUIRED COMPONENTS core imgproc)
 
-catkin_package(INCLUDE_DIRS include LIBRARIES locale_recogniser CATKIN_DEPENDS ${CATKIN_DEPS})
+catkin_package(INCLUDE_DIRS include LIBRARIES locale_recogniser locale_localizer_node CATKIN_DEPENDS ${CATKIN_DEPS})
 
 set(CMAKE_CXX_STANDARD 17)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
@@ -21,15 +21,18 @@ target_include_directories(locale_recogniser PUBLIC include ${catkin_INCLUDE_DIR
 target_link_libraries(locale_recogniser PUBLIC ${locale_features_LIBRARIES} ${locale_topology_LIBRARIES}
                       ${locale_classify_LIBRARIES} ${locale_core_LIBRARIES} ${OpenCV_LIBS})
 
-add_executable(locale_localizer src/locale_localizer_node.cpp)
-target_link_libraries(locale_localizer locale_recogniser ${catkin_LIBRARIES} ${OpenCV_LIBS})
-add_dependencies(locale_localizer ${catkin_EXPORTED_TARGETS})
+# The node's class and its belief view, and a thin main.
+add_library(locale_localizer_node src/localizer_node.cpp src/belief_view.cpp)
+target_link_libraries(locale_localizer_node locale_recogniser ${catkin_LIBRARIES} ${OpenCV_LIBS})
+add_dependencies(locale_localizer_node ${catkin_EXPORTED_TARGETS})
+add_executable(locale_localizer src/localizer_main.cpp)
+target_link_libraries(locale_localizer locale_localizer_node)
 
 # Benchmark (make bench), not a test: recognition along routes with and without the topological priors.
 add_executable(route_bench bench/route_bench.cpp)
 target_link_libraries(route_bench locale_recogniser)
 
-install(TARGETS locale_recogniser locale_localizer route_bench
+install(TARGETS locale_recogniser locale_localizer_node locale_localizer route_bench
   ARCHIVE DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
   LIBRARY DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
   RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})

@@ -19,7 +19,7 @@ add_library(locale_manager_conversions src/conversions.cpp)
 target_link_libraries(locale_manager_conversions ${catkin_LIBRARIES})
 add_dependencies(locale_manager_conversions ${catkin_EXPORTED_TARGETS})
 
-add_executable(locale_manager src/locale_manager_node.cpp)
+add_executable(locale_manager src/manager_main.cpp src/manager_node.cpp)
 target_link_libraries(locale_manager locale_manager_conversions ${catkin_LIBRARIES})
 
 add_executable(build_locale_database tools/build_locale_database.cpp)

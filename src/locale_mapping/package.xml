@@ -31,6 +31,10 @@
   <exec_depend>rviz</exec_depend>
   <test_depend>rostest</test_depend>
   <test_depend>gtest</test_depend>
+  <test_depend>locale_test_support</test_depend>
+  <test_depend>python3-numpy</test_depend>
+  <test_depend>python3-pil</test_depend>
+  <test_depend>python3-yaml</test_depend>
 
   <export>
     <locale_mapping plugin="${prefix}/sensor_plugins.xml"/>

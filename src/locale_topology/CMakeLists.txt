@@ -14,7 +14,7 @@ if(NOT CMAKE_BUILD_TYPE)
 endif()
 add_compile_options(-Wall -Wextra)
 
-add_library(locale_topology src/locale_database.cpp src/belief_filter.cpp src/route_planner.cpp)
+add_library(locale_topology src/locale_database.cpp src/database_file.cpp src/belief_filter.cpp src/route_planner.cpp)
 target_include_directories(locale_topology PUBLIC include ${catkin_INCLUDE_DIRS})
 target_link_libraries(locale_topology PUBLIC ${catkin_LIBRARIES} yaml-cpp)
 
@@ -24,7 +24,7 @@ install(TARGETS locale_topology
 install(DIRECTORY include/${PROJECT_NAME}/ DESTINATION ${CATKIN_PACKAGE_INCLUDE_DESTINATION})
 
 if(CATKIN_ENABLE_TESTING)
-  catkin_add_gtest(locale_topology_tests test/test_locale_database.cpp test/test_belief_filter.cpp
+  catkin_add_gtest(locale_topology_tests test/test_locale_database.cpp test/test_database_file.cpp test/test_belief_filter.cpp
     test/test_route_planner.cpp)
   target_link_libraries(locale_topology_tests locale_topology ${GTEST_MAIN_LIBRARIES})
 endif()

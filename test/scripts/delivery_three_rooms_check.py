@@ -17,7 +17,8 @@ from nav_msgs.msg import Odometry
 from locale_delivery.geometry import inside_polygon
 from locale_world import load_world
 
-from localization_test_support import start_node, stop_node, trained_database
+from locale_test_support import start_node, stop_node, wait_until
+from localization_test_support import trained_database
 
 DELIVERIES = [("EB 335", True), ("EB 345", False), ("EB 315", False)]
 
@@ -46,10 +47,8 @@ class DeliveryThreeRooms(unittest.TestCase):
             raise RuntimeError("no /delivery_planner/deliver action server")
         # The server's status reaching us does not mean its goal subscriber has connected: a goal sent
         # before that is lost (actionlib), so wait for both ends of the goal and cancel topics.
-        deadline = rospy.Time.now() + rospy.Duration(30.0)
-        while (cls.client.action_client.pub_goal.get_num_connections() == 0 or
-               cls.client.action_client.pub_cancel.get_num_connections() == 0) and rospy.Time.now() < deadline:
-            rospy.sleep(0.1)
+        wait_until(lambda: cls.client.action_client.pub_goal.get_num_connections() > 0 and
+                   cls.client.action_client.pub_cancel.get_num_connections() > 0, 30.0, period=0.1)
 
     @classmethod
     def tearDownClass(cls):

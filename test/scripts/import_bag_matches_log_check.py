@@ -11,10 +11,8 @@ import os
 import shutil
 import subprocess
 import tempfile
-import time
 import unittest
 
-import roslib.packages
 import rosbag
 import rospy
 import rostest
@@ -26,7 +24,8 @@ from std_srvs.srv import Trigger
 from sensor_msgs.msg import CameraInfo, LaserScan
 from tf2_msgs.msg import TFMessage
 
-from mapper_test_support import FOCAL, HEIGHT, WIDTH, stripes_image
+from locale_test_support import tool, wait_until
+from locale_test_support.camera_images import FOCAL, HEIGHT, WIDTH, stripes_image
 
 ROOT = os.path.abspath(os.path.join(os.path.dirname(os.path.realpath(__file__)), "..", ".."))
 ROOM = (-1.5, -1.5, 2.5, 1.5)  # the walls: x0, y0, x1, y1 (m, in odom)
@@ -117,10 +116,7 @@ class ImportBagMatchesLogs(unittest.TestCase):
 
     def play_and_save(self, bag, name, readings, sensor="laser", rate=4):
         """The bag played into a cleared mapper; the saved map's bytes (of `sensor`)."""
-        deadline = time.time() + 30.0
-        while self.status is None and time.time() < deadline:
-            time.sleep(0.1)
-        self.assertIsNotNone(self.status, "no mapper status")
+        self.assertTrue(wait_until(lambda: self.status is not None, 30.0, period=0.1), "no mapper status")
         rospy.ServiceProxy("/himm_mapper/reset", Trigger)()
         # -d 1: a second after advertising each topic, for the mapper to connect; else the bag's one
         # /tf_static message can go out before it listens (1 run in 10: every reading "unknown frame").
@@ -128,9 +124,7 @@ class ImportBagMatchesLogs(unittest.TestCase):
                               capture_output=True, text=True, timeout=120)
         self.assertEqual(play.returncode, 0, play.stderr)
         status = lambda: next((s for s in self.status.sensors if s.name == sensor), None)
-        deadline = time.time() + 10.0
-        while (status() is None or status().readings_used < readings) and time.time() < deadline:
-            time.sleep(0.1)
+        wait_until(lambda: status() is not None and status().readings_used >= readings, 10.0, period=0.1)
         self.assertEqual(status().readings_used, readings, "status %s" % status())
         saved = rospy.ServiceProxy("/himm_mapper/save_locale_maps", SaveLocaleMaps)(name=name)
         self.assertTrue(saved.success, saved.message)
@@ -138,9 +132,8 @@ class ImportBagMatchesLogs(unittest.TestCase):
             return f.read()
 
     def offline(self, log, name, scans):
-        tool = roslib.packages.find_node("locale_import", "log_to_maps")[0]
-        run = subprocess.run([tool, log, self.tmp, name, "--frame", "0,0,0"], capture_output=True, text=True,
-                             timeout=60)
+        run = subprocess.run([tool("locale_import", "log_to_maps"), log, self.tmp, name, "--frame", "0,0,0"],
+                             capture_output=True, text=True, timeout=60)
         self.assertEqual(run.returncode, 0, run.stdout + run.stderr)
         self.assertIn("inserted %d scans" % scans, run.stdout)
         with open(os.path.join(self.tmp, name + "_laser.pgm"), "rb") as f:
@@ -148,10 +141,9 @@ class ImportBagMatchesLogs(unittest.TestCase):
 
     def offline_bag(self, bag, name, expect="", sensor="laser"):
         """The bag through bag_to_maps with the live mapper's configuration file (no master)."""
-        tool = roslib.packages.find_node("locale_mapping", "bag_to_maps")[0]
         config = os.path.join(os.path.dirname(os.path.realpath(__file__)), "..", "config", "mapper_bag_test.yaml")
-        run = subprocess.run([tool, bag, self.tmp, name, "--config", config], capture_output=True, text=True,
-                             timeout=60)
+        run = subprocess.run([tool("locale_mapping", "bag_to_maps"), bag, self.tmp, name, "--config", config],
+                             capture_output=True, text=True, timeout=60)
         self.assertEqual(run.returncode, 0, run.stdout + run.stderr)
         self.assertIn(expect, run.stdout)
         self.last_offline_output = run.stdout + run.stderr
@@ -181,8 +173,8 @@ class ImportBagMatchesLogs(unittest.TestCase):
 
     def test_2_a_simulated_drive_as_a_bag_a_carmen_log_and_a_rawlog(self):
         prefix = os.path.join(self.tmp, "eb312")
-        tool = roslib.packages.find_node("locale_sim", "sim_drive_logs")[0]
-        run = subprocess.run([tool, "--world", os.path.join(ROOT, "maps", "eb_floor3.world.yaml"), "--robot",
+        run = subprocess.run([tool("locale_sim", "sim_drive_logs"), "--world",
+                              os.path.join(ROOT, "maps", "eb_floor3.world.yaml"), "--robot",
                               os.path.join(ROOT, "src", "locale_sim", "config", "rome.yaml"), "--locale", "room_eb312",
                               "--seed", "5", "--out", prefix], capture_output=True, text=True, timeout=120)
         self.assertEqual(run.returncode, 0, run.stdout + run.stderr)

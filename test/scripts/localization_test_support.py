@@ -1,36 +1,10 @@
-"""Shared by the localization rostests: the package tools, and a locale database trained on a small
-dataset the simulator builds (no downloaded data)."""
+"""Shared by the localization rostests: a locale database trained on a small dataset the simulator builds
+(no downloaded data)."""
 
 import os
 import subprocess
 
-import roslib.packages
-
-
-def tool(package, name):
-    """An executable of a package, found as roslaunch finds it (Debian's ROS has no rosrun)."""
-    return roslib.packages.find_node(package, name)[0]
-
-
-def start_node(package, executable, name, params):
-    """Sets the node's private params and starts it in the background (stop it with stop_node). Its
-    output goes to <ROS log directory>/<name>.out (what a failed rostest is diagnosed from)."""
-    import rospkg
-    import rospy
-
-    for key, value in params.items():
-        rospy.set_param("/%s/%s" % (name, key), value)
-    log_dir = rospkg.get_log_dir()
-    os.makedirs(log_dir, exist_ok=True)
-    with open(os.path.join(log_dir, name + ".out"), "w") as out:
-        env = dict(os.environ, ROSCONSOLE_STDOUT_LINE_BUFFERED="1")  # roscpp's lines as they come
-        return subprocess.Popen([tool(package, executable), "__name:=" + name], stdout=out,
-                                stderr=subprocess.STDOUT, env=env)
-
-
-def stop_node(process):
-    process.terminate()
-    process.communicate(timeout=10)
+from locale_test_support import tool
 
 
 def build_dataset(world, robot, out, runs, seed):

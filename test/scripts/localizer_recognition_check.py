@@ -21,7 +21,8 @@ from locale_msgs.msg import LocaleBelief
 from locale_msgs.srv import EditLocale, RecogniseLocale
 from std_srvs.srv import Trigger
 
-from localization_test_support import build_dataset, start_node, stop_node, trained_database
+from locale_test_support import start_node, stop_node, wait_until
+from localization_test_support import build_dataset, trained_database
 
 NODE = "/locale_localizer"
 
@@ -145,12 +146,11 @@ class LocalizerRecognition(unittest.TestCase):
             edit = rospy.ServiceProxy("/locale_manager/edit_locale", EditLocale)
             r = edit(EditLocale._request_class(id="room_eb360", action="remove"))
             self.assertTrue(r.success, r.message)
-            deadline = time.time() + 60.0
-            while time.time() < deadline:
+            def retrained():
                 with self.lock:
-                    if self.beliefs and len(self.beliefs[-1].locale_ids) == 19:
-                        break
-                time.sleep(0.2)
+                    return self.beliefs and len(self.beliefs[-1].locale_ids) == 19
+
+            wait_until(retrained, 60.0, period=0.2)
             with self.lock:
                 self.assertEqual(len(self.beliefs[-1].locale_ids), 19)
                 self.assertNotIn("room_eb360", self.beliefs[-1].locale_ids)
@@ -185,12 +185,11 @@ class LocalizerRecognition(unittest.TestCase):
         status.publish(MapperStatus(scanning=True))
         time.sleep(0.5)
         status.publish(MapperStatus(scanning=False))
-        deadline = time.time() + 20.0
-        found = None
-        while time.time() < deadline and found is None:
+        def recognition():
             with self.lock:
-                found = next((b for b in self.beliefs[seen:] if b.source == "recognition"), None)
-            time.sleep(0.1)
+                return next((b for b in self.beliefs[seen:] if b.source == "recognition"), None)
+
+        found = wait_until(recognition, 20.0, period=0.1)
         self.assertIsNotNone(found, "no recognition when the Scan went off")
         self.assertEqual(found.most_likely, "door_d320")
 

@@ -9,7 +9,7 @@ import rospkg
 import rospy
 import rostest
 
-from mapper_test_support import run_node
+from locale_test_support import run_node
 
 ROOT = os.path.join(rospkg.RosPack().get_path("locale_integration_tests"), "..")
 WORLD = os.path.join(ROOT, "maps", "eb_floor3.world.yaml")

@@ -10,6 +10,8 @@ from locale_msgs.msg import MapperStatus
 from nav_msgs.msg import Odometry
 from std_msgs.msg import Bool
 
+from locale_test_support import wait_until
+
 
 class SimDoorwayMapping(unittest.TestCase):
     def test_grids_grow_through_the_doorway(self):
@@ -21,10 +23,7 @@ class SimDoorwayMapping(unittest.TestCase):
         rospy.Subscriber("/ground_truth", Odometry,
                          lambda m: deepest.__setitem__(0, max(deepest[0], m.pose.pose.position.y)))
         rospy.Subscriber("/rome_simulator/exploration_done", Bool, lambda m: done.append(m.data))
-        deadline = time.time() + 150
-        while time.time() < deadline and not done:
-            time.sleep(0.2)
-        self.assertTrue(done, "the exploration did not finish")
+        self.assertTrue(wait_until(lambda: done, 150.0, period=0.2), "the exploration did not finish")
         time.sleep(2.0)
         self.assertGreater(len(samples), 5)
         sonar = [s.get("sonar", 0) for s in samples]

@@ -18,7 +18,8 @@ from locale_msgs.srv import ExploreLocale
 from std_msgs.msg import Bool
 from std_srvs.srv import SetBool, Trigger
 
-from localization_test_support import start_node, stop_node, trained_database
+from locale_test_support import start_node, stop_node
+from localization_test_support import trained_database
 
 LOCALIZER = "/locale_localizer"
 

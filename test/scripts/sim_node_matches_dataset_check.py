@@ -5,11 +5,9 @@ import os
 import shutil
 import subprocess
 import tempfile
-import time
 import unittest
 
 import numpy as np
-import roslib.packages
 import yaml
 import rospy
 import rostest
@@ -17,6 +15,8 @@ from PIL import Image
 from locale_msgs.msg import MapperStatus
 from locale_msgs.srv import SaveLocaleMaps
 from std_msgs.msg import Bool
+
+from locale_test_support import tool as locale_tool, wait_until
 
 
 def frames(directory, name):
@@ -38,20 +38,16 @@ class SimNodeMatchesDataset(unittest.TestCase):
         rospy.Subscriber("/himm_mapper/status", MapperStatus,
                          lambda m: used.append(sum(s.readings_used for s in m.sensors)))
         rospy.Subscriber("/rome_simulator/exploration_done", Bool, lambda m: done.append(m.data))
-        deadline = time.time() + 200
-        while time.time() < deadline and not done:
-            time.sleep(0.2)
-        self.assertTrue(done, "the exploration did not finish")
+        self.assertTrue(wait_until(lambda: done, 200.0, period=0.2), "the exploration did not finish")
         # Wait until the mapper has inserted everything (its count stops changing).
-        while time.time() < deadline and (len(used) < 3 or used[-1] != used[-3] or used[-1] == 0):
-            time.sleep(0.5)
+        wait_until(lambda: len(used) >= 3 and used[-1] == used[-3] and used[-1] > 0, 60.0, period=0.5)
         rospy.wait_for_service("/himm_mapper/save_locale_maps", timeout=10)
         saved = rospy.ServiceProxy("/himm_mapper/save_locale_maps", SaveLocaleMaps)("node_run")
         self.assertTrue(saved.success, saved.message)
 
         out = tempfile.mkdtemp(prefix="sim_node_matches_dataset_")
         try:
-            tool = roslib.packages.find_node("locale_sim", "build_dataset")[0]
+            tool = locale_tool("locale_sim", "build_dataset")
             subprocess.run([tool, "--world", rospy.get_param("~world"), "--robot", rospy.get_param("~robot_description"),
                             "--out", out, "--runs", str(run + 1), "--seed", str(seed), "--jobs", "1",
                             "--locales", locale], check=True, capture_output=True)

@@ -13,6 +13,8 @@ import rostest
 from locale_msgs.msg import MapperStatus
 from nav_msgs.msg import Odometry
 
+from locale_test_support import wait_until
+
 sys.path.insert(0, os.path.join(rospkg.RosPack().get_path("locale_sim_ros"), "scripts"))
 from rome_teleop import Teleop  # noqa: E402  (the program under test)
 
@@ -36,9 +38,7 @@ class SimTeleop(unittest.TestCase):
         rospy.Subscriber("/ground_truth", Odometry, lambda m: truth.__setitem__(0, m))
         rospy.Subscriber("/himm_mapper/status", MapperStatus, lambda m: status.__setitem__(0, m))
         teleop = Teleop()
-        deadline = time.time() + 30
-        while (truth[0] is None or teleop.pose is None) and time.time() < deadline:
-            time.sleep(0.1)
+        wait_until(lambda: truth[0] is not None and teleop.pose is not None, 30.0, period=0.1)
         self.assertIsNotNone(truth[0])
         start = truth[0].pose.pose.position
         start_yaw = yaw(truth[0])

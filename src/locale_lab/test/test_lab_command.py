@@ -9,7 +9,7 @@ import subprocess
 import tempfile
 import unittest
 
-import roslib.packages
+from locale_test_support import tool
 
 HERE = os.path.dirname(os.path.realpath(__file__))  # catkin_ws/src links here: resolve it
 ROOT = os.path.abspath(os.path.join(HERE, "..", "..", ".."))
@@ -28,7 +28,7 @@ class LabCommand(unittest.TestCase):
     def setUpClass(cls):
         cls.tmp = tempfile.mkdtemp(prefix="locale_lab_test_")
         cls.dataset = os.path.join(cls.tmp, "dataset")
-        build = roslib.packages.find_node("locale_sim", "build_dataset")[0]
+        build = tool("locale_sim", "build_dataset")
         subprocess.run([build, "--world", WORLD, "--robot", ROBOT, "--runs", "3", "--seed", "5", "--jobs", "2",
                         "--out", cls.dataset], check=True, capture_output=True, timeout=600)
 

@@ -10,7 +10,7 @@ import subprocess
 import tempfile
 import unittest
 
-import roslib.packages
+from locale_test_support import tool
 
 HERE = os.path.dirname(os.path.realpath(__file__))
 # Two rooms side by side along x (walls: x0, y0, x1, y1 in the log's frame), different in size.
@@ -58,8 +58,8 @@ class LabOnLaserDataset(unittest.TestCase):
                 for name, (x0, y0, x1, y1) in sorted(ROOMS.items()):
                     f.write("  - {id: %s, type: room, frame: [%g, %g, 1.5707963], polygon: [[%g, %g], [%g, %g], "
                             "[%g, %g], [%g, %g]]}\n" % (name, (x0 + x1) / 2, y0, x0, y0, x1, y0, x1, y1, x0, y1))
-            tool = roslib.packages.find_node("locale_import", "log_to_maps")[0]
-            cut = subprocess.run([tool, log, data, "--locales", locales], capture_output=True, text=True, timeout=120)
+            cut = subprocess.run([tool("locale_import", "log_to_maps"), log, data, "--locales", locales],
+                                 capture_output=True, text=True, timeout=120)
             self.assertEqual(cut.returncode, 0, cut.stdout + cut.stderr)
             self.assertIn("6 visits", cut.stdout)
             lab = subprocess.run(["/usr/bin/python3", os.path.join(HERE, "..", "scripts", "locale_lab"), "--dataset",

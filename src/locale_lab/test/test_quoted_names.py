@@ -10,18 +10,15 @@ import subprocess
 import tempfile
 import unittest
 
-import roslib.packages
 import yaml
+
+from locale_test_support import tool
 
 HERE = os.path.dirname(os.path.realpath(__file__))
 ROOT = os.path.abspath(os.path.join(HERE, "..", "..", ".."))
 WORLD = os.path.join(ROOT, "maps", "eb_floor3.world.yaml")
 ROBOT = os.path.join(ROOT, "src", "locale_sim", "config", "rome.yaml")
 NAME = 'Lab "3,12", east'
-
-
-def tool(package, name):
-    return roslib.packages.find_node(package, name)[0]
 
 
 class QuotedNames(unittest.TestCase):

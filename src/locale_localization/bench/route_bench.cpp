@@ -16,6 +16,7 @@
 #include "locale_core/locale_map_io.h"
 #include "locale_localization/recogniser.h"
 #include "locale_topology/belief_filter.h"
+#include "locale_topology/database_file.h"
 
 namespace
 {

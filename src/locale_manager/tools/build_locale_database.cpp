@@ -11,7 +11,7 @@
 
 #include "locale_core/dataset_index.h"
 #include "locale_world/world_io.h"
-#include "locale_topology/locale_database.h"
+#include "locale_topology/database_file.h"
 
 namespace fs = std::filesystem;
 

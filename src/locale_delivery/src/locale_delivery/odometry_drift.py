@@ -9,8 +9,8 @@ class HeadingDrift:
     1 %, a degree a right angle). Each heading fix of a wall measures what built up since the last one;
     this fits the two rates to those fixes by least squares, held towards none by `prior` (a fix or two
     moves them only part of the way), and predicts the error of each motion, so that the door frame is
-    turned as the robot goes, between the walls, where EB 325's loop turned five times along 7 m with no
-    wall beside it and came to a rack 0.2 m off its route. The rates are kept from room to room (they
+    turned as the robot goes between the walls (a loop that turns five times along 7 m with no wall beside
+    it drifts a fifth of a metre off its route without it). The rates are kept from room to room (they
     belong to the robot); restart() begins a new stretch at a fresh door frame."""
 
     def __init__(self, prior=(4.0, 1.0), max_per_metre=math.radians(1.0), max_per_radian=0.05, samples=20):

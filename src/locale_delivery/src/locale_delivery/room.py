@@ -127,9 +127,8 @@ class PassOffset:
     while the sonars either side of ahead hear both, by the door frame elsewhere, moved by how far the
     frame was off the jambs while they were heard (the median over the last `keep` updates, 0.2 m of a
     pass at 20 Hz and 0.2 m/s; at most `limit`). A door frame taken from the corridor's openings alone is
-    0.1 m or more off across, and steering back onto it once the jambs pass out of the beams ran the
-    robot into a jamb (bench run 27 of 5c92ef2: the jambs said 0.09 to 0.15 m left, the frame 0.02 m
-    right, the left bumper touched at 0.12 m left)."""
+    0.1 m or more off across: steering back onto it once the jambs pass out of the beams can run the robot
+    into a jamb."""
 
     def __init__(self, keep=20, limit=0.2):
         self.frame_errors = deque(maxlen=keep)
@@ -179,9 +178,9 @@ class WallFix:
     edges of furniture standing square to them) run along x or y. On a leg along either axis the sonars
     square to it, left and right, hear such a wall as a straight line of echoes; the echoes of the last
     `window` metres, fitted with a line, say how turned the frame is where the robot drives, and the door's
-    wall also how far off across it: odometry's drift, which over EB 340's 9.5 m leg (1.6 degrees) brought
-    the robot 0.27 m towards a bench the route passes 0.55 m off, 0.34 m across the door's wall by the end
-    of its loop, and a room loop's turns add a degree each (the wheel base is known to 1 %). A stretch
+    wall also how far off across it: odometry drifts a degree or two over a 10 m leg (enough to bring the
+    robot a quarter of a metre towards furniture its route passes 0.55 m off), and a room loop's turns add
+    a degree each (the wheel base is known to 1 %). A stretch
     whose fit is not straight within `max_residual` (with the echoes farther than 0.1 m from a first fit
     left out: a gap between benches, a long multipath echo), shorter than `min_span`, or turned more than
     `max_yaw`, is no wall; only echoes within `max_offset` of where the frame has the door's wall count for
@@ -190,8 +189,8 @@ class WallFix:
     degree). Echoes are kept in odometry, so a corrected frame refits them unchanged; a turn off the axis
     starts new stretches. A wall heard on a stretch is remembered where the frame had it when the stretch
     ended; heard again on a later stretch (within `max_shift` of there) it fixes the robot's place across
-    it as well, as the door's wall does: the loop's way back down EB 340's east side, 20 m of driving
-    after its way up, ran 0.35 m off onto the wall. square=False: the door's wall only."""
+    it as well, as the door's wall does (a loop's way back along a wall it drove up 20 m before). square=False:
+    the door's wall only."""
 
     def __init__(self, window=3.0, min_span=1.5, min_points=12, max_offset=0.5, max_residual=0.04,
                  max_yaw=math.radians(4.0), max_heading=math.radians(8.0), reach=2.5, half_door=0.45, square=True,

@@ -54,6 +54,8 @@ enum class RelationKind
 };
 
 std::string toString(RelationKind kind);
+/// @throws std::invalid_argument unless "corridor" or "entered_through".
+RelationKind relationKindOf(const std::string& name);
 
 struct Relation
 {
@@ -127,29 +129,5 @@ private:
   std::vector<Relation> relations_;
   std::map<std::string, int> index_;
 };
-
-/**
- * @brief Reads a database file (YAML, format documented in the package README).
- * @throws DatabaseError naming the file and what is wrong: a missing file, bad YAML (with its line),
- * a missing or bad field, a newer format_version, an unknown locale in a relation.
- */
-LocaleDatabase loadDatabase(const std::string& path);
-
-/// The file's text. Locales, then relations, in database order.
-std::string databaseToYaml(const LocaleDatabase& db);
-
-/**
- * @brief Writes the database atomically. The file it replaces is kept as `path.previous` (one step back
- * is always possible), or, if that file could not be read, set aside as `path.refused` so that a good
- * previous database survives. @throws std::runtime_error naming the file.
- */
-void saveDatabase(const LocaleDatabase& db, const std::string& path);
-
-/**
- * @brief The database at `path`, or, if that file cannot be used, the one at `path.previous`.
- * `problem` receives why the first was refused (empty if it was fine); `from_previous` whether the
- * previous file was used. @throws DatabaseError when neither can be read (with both reasons).
- */
-LocaleDatabase loadDatabaseOrPrevious(const std::string& path, std::string* problem, bool* from_previous);
 
 }  // namespace locale_topology

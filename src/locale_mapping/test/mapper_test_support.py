@@ -1,17 +1,15 @@
-"""What the mapper rostests share: the test robot's tf, reading builders and grid polling."""
+"""What the mapper rostests share: the test robot's tf, reading builders and grid cells."""
 
 import math
-import subprocess
-import time
-
-import roslib.packages
 
 import rospy
 import tf2_ros
 from geometry_msgs.msg import TransformStamped
 from locale_msgs.msg import BumperState, MapperStatus
 from nav_msgs.msg import OccupancyGrid
-from sensor_msgs.msg import Image, Range
+from sensor_msgs.msg import Range
+
+from locale_test_support import wait_until
 
 MAPPER = "/himm_mapper"
 GRID_WIDTH = 100
@@ -70,12 +68,8 @@ class TestRobot:
         ])
 
     def wait_for_mapper(self, timeout=30.0):
-        deadline = time.time() + timeout
-        while time.time() < deadline:
-            if all(p.get_num_connections() > 0 for p in self.pubs.values()) and self.status is not None:
-                return True
-            time.sleep(0.05)
-        return False
+        return wait_until(lambda: all(p.get_num_connections() > 0 for p in self.pubs.values()) and
+                          self.status is not None, timeout)
 
     def sonar(self, index, value, frame=None, stamp=None, min_range=0.15, max_range=10.0):
         msg = Range(radiation_type=Range.ULTRASOUND, field_of_view=math.radians(30), min_range=min_range,
@@ -95,52 +89,10 @@ class TestRobot:
         msg.header.frame_id, msg.header.stamp = "bumper_front", rospy.Time.now()
         self.pubs["bumper_front"].publish(msg)
 
-    def wait_until(self, condition, timeout=10.0):
-        """Polls condition() until it is true; returns its last value."""
-        deadline = time.time() + timeout
-        while time.time() < deadline:
-            if condition():
-                return True
-            time.sleep(0.05)
-        return condition()
-
     def sensor_status(self, name):
         if self.status is None:
             return None
         return next((s for s in self.status.sensors if s.name == name), None)
-
-
-def run_node(package, executable, name, params, timeout=20.0):
-    """Sets params under /name and starts the node; returns (exit code, or None if it kept running, output)."""
-    for key, value in params.items():
-        rospy.set_param("/%s/%s" % (name, key), value)
-    # Found as roslaunch finds it: Debian's ROS has no rosrun.
-    proc = subprocess.Popen([roslib.packages.find_node(package, executable)[0], "__name:=" + name],
-                            stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True)
-    try:
-        out, _ = proc.communicate(timeout=timeout)
-        return proc.returncode, out
-    except subprocess.TimeoutExpired:
-        proc.terminate()
-        out, _ = proc.communicate()
-        return None, out
-
-
-# A side-looking test camera: images 256 x 16 pixels, focal length 246 pixels.
-WIDTH, HEIGHT, FOCAL = 256, 16, 246.0
-
-
-def stripes_image(stamp, columns, encoding="mono8", width=WIDTH):
-    """A dark image with bright vertical stripes starting at `columns` (8 pixels wide)."""
-    channels = 3 if encoding in ("rgb8", "bgr8") else (2 if encoding == "mono16" else 1)
-    row = [40] * width
-    for c in columns:
-        for u in range(max(0, int(c)), min(width, int(c) + 8)):
-            row[u] = 200
-    msg = Image(height=HEIGHT, width=width, encoding=encoding, step=width * channels)
-    msg.header.stamp, msg.header.frame_id = stamp, "camera_left_optical"
-    msg.data = bytes([v for v in row for _ in range(channels)] * HEIGHT)
-    return msg
 
 
 def cell(grid, x, y):

@@ -9,6 +9,7 @@ import rospy
 import rostest
 from std_srvs.srv import Trigger
 
+from locale_test_support import wait_until
 from mapper_test_support import MAPPER, TestRobot, cell, occupancy, sensed_cells
 
 
@@ -41,7 +42,7 @@ class MapperBadReadings(unittest.TestCase):
         def counted():
             s = r.sensor_status("sonar")
             return s is not None and s.readings_used == 5 and s.rejected_unknown_frame == 2
-        self.assertTrue(r.wait_until(counted), "status: %s" % r.sensor_status("sonar"))
+        self.assertTrue(wait_until(counted), "status: %s" % r.sensor_status("sonar"))
         s = r.sensor_status("sonar")
         self.assertEqual(s.rejected_nan, 3)
         self.assertEqual(s.rejected_negative, 2)
@@ -51,7 +52,7 @@ class MapperBadReadings(unittest.TestCase):
         self.assertEqual(s.rejected_no_transform, 0)
         self.assertEqual(s.readings_used, 5)
 
-        self.assertTrue(r.wait_until(lambda: sensed_cells(r.grids.get("sonar")).get((55, 50)) == occupancy(12)))
+        self.assertTrue(wait_until(lambda: sensed_cells(r.grids.get("sonar")).get((55, 50)) == occupancy(12)))
         grid = r.grids["sonar"]
         self.assertEqual(cell(grid, 54, 50), occupancy(1))
         self.assertEqual(cell(grid, 56, 50), -1, "no bad reading reached past the good hit cell")
@@ -61,9 +62,9 @@ class MapperBadReadings(unittest.TestCase):
         # The node is still alive and answering.
         rospy.wait_for_service(MAPPER + "/reset", timeout=5.0)
         self.assertTrue(rospy.ServiceProxy(MAPPER + "/reset", Trigger)().success)
-        self.assertTrue(r.wait_until(lambda: r.sensor_status("sonar").rejected_nan == 0 and
+        self.assertTrue(wait_until(lambda: r.sensor_status("sonar").rejected_nan == 0 and
                                      sensed_cells(r.grids.get("sonar")) == {}))
 
 
 if __name__ == "__main__":
-    rostest.rosrun("locale_integration_tests", "mapper_bad_readings", MapperBadReadings)
+    rostest.rosrun("locale_mapping", "mapper_bad_readings", MapperBadReadings)

@@ -8,6 +8,7 @@ import unittest
 import rospy
 import rostest
 
+from locale_test_support import wait_until
 from mapper_test_support import TestRobot, cell, occupancy, sensed_cells
 
 
@@ -30,7 +31,7 @@ class MapperGridValues(unittest.TestCase):
         expected = {(52, 50): 1, (53, 50): 1, (54, 50): 1, (55, 50): 9,
                     (50, 52): 1, (50, 53): 1, (50, 54): 1, (50, 55): 1, (50, 56): 1, (50, 57): 3}
         expected = {k: occupancy(v) for k, v in expected.items()}
-        ok = self.robot.wait_until(lambda: sensed_cells(self.robot.grids.get("sonar")) == expected)
+        ok = wait_until(lambda: sensed_cells(self.robot.grids.get("sonar")) == expected)
         self.assertTrue(ok, "sonar grid holds %s" % sensed_cells(self.robot.grids.get("sonar")))
         grid = self.robot.grids["sonar"]
         self.assertEqual(cell(grid, 50, 50), -1, "the robot centre is not on any ray")
@@ -49,14 +50,14 @@ class MapperGridValues(unittest.TestCase):
         ir_expected = {(46, 50): occupancy(2), (47, 50): occupancy(2), (48, 50): occupancy(2)}
         bumper_expected = {(50, 48): occupancy(6)}
         grids = self.robot.grids
-        ok = self.robot.wait_until(lambda: sensed_cells(grids.get("infrared")) == ir_expected and
+        ok = wait_until(lambda: sensed_cells(grids.get("infrared")) == ir_expected and
                                    sensed_cells(grids.get("bumper")) == bumper_expected)
         self.assertTrue(ok, "infrared holds %s, bumper %s" % (sensed_cells(grids.get("infrared")),
                                                                sensed_cells(grids.get("bumper"))))
-        self.assertTrue(self.robot.wait_until(
+        self.assertTrue(wait_until(
             lambda: self.robot.sensor_status("bumper") is not None and
             self.robot.sensor_status("bumper").readings_used == 3))
 
 
 if __name__ == "__main__":
-    rostest.rosrun("locale_integration_tests", "mapper_grid_values", MapperGridValues)
+    rostest.rosrun("locale_mapping", "mapper_grid_values", MapperGridValues)

@@ -10,7 +10,9 @@ import tf2_ros
 from nav_msgs.msg import Odometry
 from sensor_msgs.msg import CameraInfo, Image
 
-from mapper_test_support import FOCAL, HEIGHT, WIDTH, TestRobot, sensed_cells, stripes_image as image, transform
+from locale_test_support import wait_until
+from locale_test_support.camera_images import FOCAL, HEIGHT, WIDTH, stripes_image as image
+from mapper_test_support import TestRobot, sensed_cells, transform
 
 
 class MapperVisionImages(unittest.TestCase):
@@ -28,16 +30,14 @@ class MapperVisionImages(unittest.TestCase):
         (optical.transform.rotation.x, optical.transform.rotation.y, optical.transform.rotation.z,
          optical.transform.rotation.w) = (-0.7071068, 0.0, 0.0, 0.7071068)
         static.sendTransform([optical])
-        deadline = time.time() + 20
-        while images.get_num_connections() == 0 and time.time() < deadline:
-            time.sleep(0.05)
+        wait_until(lambda: images.get_num_connections() > 0, 20.0)
 
         def status():
             return robot.sensor_status("vision")
 
         # 1. No camera_info yet.
         images.publish(image(rospy.Time.now(), [100]))
-        self.assertTrue(robot.wait_until(lambda: status() is not None and status().rejected_bad_input == 1))
+        self.assertTrue(wait_until(lambda: status() is not None and status().rejected_bad_input == 1))
         cam = CameraInfo(width=WIDTH, height=HEIGHT)
         cam.K = [FOCAL, 0, WIDTH / 2, 0, FOCAL, HEIGHT / 2, 0, 0, 1]
         info.publish(cam)
@@ -46,7 +46,7 @@ class MapperVisionImages(unittest.TestCase):
         images.publish(image(rospy.Time.now(), [100], encoding="mono16"))
         images.publish(image(rospy.Time.now(), [100], width=200))
         images.publish(image(rospy.Time.now(), [100]))
-        self.assertTrue(robot.wait_until(lambda: status().rejected_bad_input == 4), "status: %s" % status())
+        self.assertTrue(wait_until(lambda: status().rejected_bad_input == 4), "status: %s" % status())
 
         # Good images: the robot drives forward at 0.5 m/s and the camera looks left, so the camera moves
         # to its own right and still edges move left in the image: a stripe at 2 m, f v / 2 = 61.5 px/s.
@@ -61,10 +61,10 @@ class MapperVisionImages(unittest.TestCase):
             time.sleep(0.02)
             images.publish(image(now, [230 - 6.15 * k, 140 - 6.15 * k]))
             time.sleep(0.08)
-        self.assertTrue(robot.wait_until(lambda: status().readings_used >= 2), "status: %s" % status())
+        self.assertTrue(wait_until(lambda: status().readings_used >= 2), "status: %s" % status())
         self.assertEqual(status().rejected_bad_input, 4, "good images are not rejected")
-        self.assertTrue(robot.wait_until(lambda: len(sensed_cells(robot.grids.get("vision"))) > 5))
+        self.assertTrue(wait_until(lambda: len(sensed_cells(robot.grids.get("vision"))) > 5))
 
 
 if __name__ == "__main__":
-    rostest.rosrun("locale_integration_tests", "mapper_vision_images", MapperVisionImages)
+    rostest.rosrun("locale_mapping", "mapper_vision_images", MapperVisionImages)

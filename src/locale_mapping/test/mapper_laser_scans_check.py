@@ -3,7 +3,6 @@
 its own axis (the sonar's HIMM rule), places it with tf at the beam's own time, and counts bad beams."""
 
 import math
-import time
 import unittest
 
 import rospy
@@ -13,6 +12,7 @@ from locale_msgs.msg import MapperStatus
 from nav_msgs.msg import OccupancyGrid
 from sensor_msgs.msg import LaserScan
 
+from locale_test_support import wait_until
 from mapper_test_support import MAPPER, occupancy, sensed_cells, transform
 
 
@@ -28,15 +28,7 @@ class MapperLaserScans(unittest.TestCase):
         cls.static_tf = tf2_ros.StaticTransformBroadcaster()
         cls.static_tf.sendTransform([transform("odom", "base_link", 0.1, 0.1, 0.0),
                                      transform("base_link", "laser", 0.0, 0.0, 0.0)])
-        deadline = time.time() + 30.0
-        while (cls.scans.get_num_connections() == 0 or cls.status is None) and time.time() < deadline:
-            time.sleep(0.05)
-
-    def wait_until(self, condition, timeout=10.0):
-        deadline = time.time() + timeout
-        while time.time() < deadline and not condition():
-            time.sleep(0.05)
-        return condition()
+        wait_until(lambda: cls.scans.get_num_connections() > 0 and cls.status is not None, 30.0)
 
     def laser_status(self):
         return next((s for s in self.status.sensors if s.name == "laser"), None) if self.status else None
@@ -54,9 +46,9 @@ class MapperLaserScans(unittest.TestCase):
                     (51, 50): 1, (52, 50): 1, (53, 50): 1, (54, 50): 1, (55, 50): 3,
                     (50, 51): 1, (50, 52): 3}
         expected = {k: occupancy(v) for k, v in expected.items()}
-        self.assertTrue(self.wait_until(lambda: sensed_cells(self.grid) == expected),
+        self.assertTrue(wait_until(lambda: sensed_cells(self.grid) == expected),
                         "laser grid holds %s" % sensed_cells(self.grid))
-        self.assertTrue(self.wait_until(lambda: self.laser_status() is not None and
+        self.assertTrue(wait_until(lambda: self.laser_status() is not None and
                                         self.laser_status().readings_used == 3 and
                                         self.laser_status().rejected_nan == 1),
                         "status %s" % self.laser_status())
@@ -66,9 +58,9 @@ class MapperLaserScans(unittest.TestCase):
                          ranges=[1.0, 1.0])
         scan.header.frame_id, scan.header.stamp = "laser", rospy.Time.now()
         self.scans.publish(scan)
-        self.assertTrue(self.wait_until(lambda: self.laser_status() is not None and
+        self.assertTrue(wait_until(lambda: self.laser_status() is not None and
                                         self.laser_status().rejected_bad_input >= 1))
 
 
 if __name__ == "__main__":
-    rostest.rosrun("locale_integration_tests", "mapper_laser_scans", MapperLaserScans)
+    rostest.rosrun("locale_mapping", "mapper_laser_scans", MapperLaserScans)

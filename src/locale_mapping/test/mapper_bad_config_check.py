@@ -6,7 +6,7 @@ import unittest
 import rospy
 import rostest
 
-from mapper_test_support import run_node
+from locale_test_support import run_node
 
 GOOD = {
     "plugins": [{"name": "sonar", "type": "locale_mapping::SonarPlugin"}],
@@ -58,4 +58,4 @@ class MapperBadConfig(unittest.TestCase):
 
 
 if __name__ == "__main__":
-    rostest.rosrun("locale_integration_tests", "mapper_bad_config", MapperBadConfig)
+    rostest.rosrun("locale_mapping", "mapper_bad_config", MapperBadConfig)

@@ -14,6 +14,7 @@ from PIL import Image
 from locale_msgs.srv import GetLocaleFeatures, SaveLocaleMaps
 from std_srvs.srv import SetBool, Trigger
 
+from locale_test_support import wait_until
 from mapper_test_support import MAPPER, TestRobot, occupancy, sensed_cells
 
 
@@ -42,7 +43,7 @@ class MapperServices(unittest.TestCase):
         self.assertTrue(self.set_scanning(False).success)
         for _ in range(3):
             r.sonar(0, 0.6)
-        self.assertTrue(r.wait_until(lambda: r.sensor_status("sonar").ignored_not_scanning == 3))
+        self.assertTrue(wait_until(lambda: r.sensor_status("sonar").ignored_not_scanning == 3))
         self.assertFalse(r.status.scanning)
         self.assertEqual(sensed_cells(r.grids.get("sonar")), {})
 
@@ -51,7 +52,7 @@ class MapperServices(unittest.TestCase):
         r.sonar(0, 0.6)
         time.sleep(0.05)
         r.sonar(0, 0.6)
-        self.assertTrue(r.wait_until(lambda: sensed_cells(r.grids.get("sonar")).get((55, 50)) == occupancy(6)))
+        self.assertTrue(wait_until(lambda: sensed_cells(r.grids.get("sonar")).get((55, 50)) == occupancy(6)))
         published = r.grids["sonar"]
 
         result = self.save("room_a")
@@ -106,11 +107,11 @@ class MapperServices(unittest.TestCase):
 
         # Reset clears grids and counters; saving again replaces the earlier maps whole.
         self.assertTrue(self.reset().success)
-        self.assertTrue(r.wait_until(lambda: sensed_cells(r.grids.get("sonar")) == {} and
+        self.assertTrue(wait_until(lambda: sensed_cells(r.grids.get("sonar")) == {} and
                                      r.sensor_status("sonar").readings_used == 0))
         self.assertTrue(self.save("room_a").success)
         self.assertEqual(int((np.array(Image.open(os.path.join(self.directory, "room_a.tiff"))) > 0).sum()), 0)
 
 
 if __name__ == "__main__":
-    rostest.rosrun("locale_integration_tests", "mapper_services", MapperServices)
+    rostest.rosrun("locale_mapping", "mapper_services", MapperServices)
