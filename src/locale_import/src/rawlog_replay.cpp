@@ -129,10 +129,8 @@ RawlogReplay replayRawlog(const Rawlog& log, const RawlogReplayOptions& options)
 {
   if (options.beam_step < 1)
     throw std::invalid_argument("beam_step must be >= 1, got " + std::to_string(options.beam_step));
-  const locale_core::SensorGridInserter laser(laserGridSpec(options.rules));
-  locale_core::SensorGridSpec sonar_spec = laserGridSpec(options.rules);
-  sonar_spec.name = "sonar";
-  const locale_core::SensorGridInserter sonar(sonar_spec);
+  const locale_core::SensorGridInserter laser(rangeGridSpec("laser", options.rules));
+  const locale_core::SensorGridInserter sonar(rangeGridSpec("sonar", options.rules));
   RawlogReplay out;
   out.laser = out.sonar = locale_core::HimmGrid(options.geometry);
   out.records = log.records;

@@ -4,13 +4,8 @@
 #include <atomic>
 #include <cmath>
 #include <deque>
-#include <iomanip>
-#include <limits>
-#include <cstdio>
 #include <mutex>
-#include <sstream>
 #include <stdexcept>
-#include <thread>
 
 #include "locale_core/dataset_index.h"
 #include "locale_core/grid_builder.h"

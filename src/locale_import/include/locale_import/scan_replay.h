@@ -7,6 +7,7 @@
 #include <cstddef>
 #include <limits>
 #include <optional>
+#include <string>
 #include <utility>
 #include <vector>
 
@@ -33,8 +34,8 @@ struct Scan2D
   std::vector<float> ranges;
 };
 
-/// The laser grid's spec: the range model with these rules.
-locale_core::SensorGridSpec laserGridSpec(const locale_core::HimmUpdateRules& rules);
+/// A grid of range readings (a laser's beams, a sonar ring) named `name`: the range model with these rules.
+locale_core::SensorGridSpec rangeGridSpec(const std::string& name, const locale_core::HimmUpdateRules& rules);
 
 /**
  * @brief Inserts every beam_step-th beam of `scan` into `grid`, whose frame is `frame` (in the scan's
