@@ -1,5 +1,9 @@
 #include "locale_mapping/camera_stream.h"
 
+#include "locale_mapping/msg_conversion.h"
+
+#include <tf2/exceptions.h>
+
 #include <algorithm>
 #include <cmath>
 
@@ -92,11 +96,27 @@ std::string CameraStream::check(const sensor_msgs::Image& image) const
   return "";
 }
 
-std::vector<PendingReading> CameraStream::addImage(const sensor_msgs::Image& image, double axis_yaw, double speed,
-                                                   double heading, std::string* problem)
+std::string CameraStream::lookUpAxis(const tf2::BufferCore& tf, const std::string& base_frame,
+                                     const std::string& frame)
+{
+  if (axis_yaw_)
+    return "";
+  try
+  {
+    axis_yaw_ = toOpticalPose2D(tf.lookupTransform(base_frame, frame, ros::Time(0)).transform).theta;
+    return "";
+  }
+  catch (const tf2::TransformException& e)
+  {
+    return "no transform " + base_frame + " -> " + frame + " yet: " + e.what();
+  }
+}
+
+std::vector<PendingReading> CameraStream::addImage(const sensor_msgs::Image& image, const OdometryMotion& motion,
+                                                   std::string* problem)
 {
   std::vector<PendingReading> out;
-  *problem = check(image);
+  *problem = axis_yaw_ ? check(image) : "the optical axis is not known yet";
   std::vector<uint8_t> grey;
   if (problem->empty() && !toGrey(image, &grey))
     *problem = "image data shorter than its step and height say";
@@ -109,7 +129,8 @@ std::vector<PendingReading> CameraStream::addImage(const sensor_msgs::Image& ima
   recent_stamps_.push_back(image.header.stamp);
   while (recent_stamps_.size() > static_cast<size_t>(2 * options_.window_rows))
     recent_stamps_.pop_front();
-  const double t = image.header.stamp.toSec(), axis_heading = heading + axis_yaw;
+  const double axis_yaw = *axis_yaw_, speed = motion.speed;
+  const double t = image.header.stamp.toSec(), axis_heading = motion.heading + axis_yaw;
   // The camera's velocity to the left of its optical axis when the robot drives forward.
   const auto points = lmv_ ? lmv_->addRow(t, row, -speed * std::sin(axis_yaw), axis_heading)
                            : fmv_->addRow(t, row, speed * std::cos(axis_yaw), axis_heading);

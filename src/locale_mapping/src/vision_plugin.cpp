@@ -5,7 +5,6 @@
 #include <nav_msgs/Odometry.h>
 #include <sensor_msgs/CameraInfo.h>
 #include <sensor_msgs/Image.h>
-#include <tf2/exceptions.h>
 
 #include <memory>
 #include <optional>
@@ -66,9 +65,6 @@ private:
     ros::Subscriber image_sub, info_sub;
     ros::Publisher epi_pub, traces_pub;
     CameraStream stream;
-    std::string frame;
-    bool axis_known = false;
-    double axis_yaw = 0.0;  // the optical axis' heading in the base frame
   };
 
   void onOdometry(const nav_msgs::Odometry::ConstPtr& msg)
@@ -92,34 +88,19 @@ private:
       return rejectBadInput(camera.topic + ": " + bad);
     if (!odometry_)
       return rejectBadInput("no odometry yet: LMV needs the robot's speed");
-    if (!camera.axis_known && !lookUpAxis(camera, image->header.frame_id))
+    std::string problem = camera.stream.lookUpAxis(*context_.tf, base_frame_, image->header.frame_id);
+    if (!problem.empty())
+    {
+      ROS_WARN_THROTTLE(5.0, "[%s] %s", name().c_str(), problem.c_str());
       return;
-    std::string problem;
-    const auto readings = camera.stream.addImage(*image, camera.axis_yaw, odometry_->speed, odometry_->heading, &problem);
+    }
+    const auto readings = camera.stream.addImage(*image, *odometry_, &problem);
     if (!problem.empty())
       return rejectBadInput(camera.topic + ": " + problem);
     for (const auto& r : readings)
       enqueue(r);
     if (debug_images_)
       publishDebug(camera, image->header);
-  }
-
-  /// The optical axis' heading in the base frame, once (camera mounts are static).
-  bool lookUpAxis(Camera& camera, const std::string& frame)
-  {
-    try
-    {
-      camera.axis_yaw = toOpticalPose2D(context_.tf->lookupTransform(base_frame_, frame, ros::Time(0)).transform).theta;
-      camera.frame = frame;
-      camera.axis_known = true;
-      return true;
-    }
-    catch (const tf2::TransformException& e)
-    {
-      ROS_WARN_THROTTLE(5.0, "[%s] no transform %s -> %s yet: %s", name().c_str(), base_frame_.c_str(), frame.c_str(),
-                        e.what());
-      return false;
-    }
   }
 
   /// The EPI as it is built (mono8) and the last window's traces: used ones green, abandoned red.

@@ -127,40 +127,26 @@ public:
       *problem = "no camera_info yet";
       return {};
     }
-    Camera& camera = cameras_[topic];
-    if (!camera.stream)
-      camera.stream = std::make_unique<locale_mapping::CameraStream>(forward_.count(topic) > 0, config_.lmv);
-    *problem = camera.stream->setInfo(*info->second);
+    auto& camera = cameras_[topic];
+    if (!camera)
+      camera = std::make_unique<locale_mapping::CameraStream>(forward_.count(topic) > 0, config_.lmv);
+    *problem = camera->setInfo(*info->second);
     if (!problem->empty())
       *problem = "its camera_info " + *problem;
     else if (!odometry_)
       *problem = "no odometry on " + odom_topic_ + " yet";
-    else if (!camera.axis_yaw)
-      try
-      {
-        camera.axis_yaw = locale_mapping::toOpticalPose2D(
-                              tf.lookupTransform(config_.base_frame, image.header.frame_id, ros::Time(0)).transform)
-                              .theta;
-      }
-      catch (const tf2::TransformException&)
-      {
-        *problem = "no transform " + config_.base_frame + " -> " + image.header.frame_id;
-      }
+    else
+      *problem = camera->lookUpAxis(tf, config_.base_frame, image.header.frame_id);
     if (!problem->empty())
       return {};
-    return camera.stream->addImage(image, *camera.axis_yaw, odometry_->speed, odometry_->heading, problem);
+    return camera->addImage(image, *odometry_, problem);
   }
 
 private:
-  struct Camera
-  {
-    std::unique_ptr<locale_mapping::CameraStream> stream;
-    std::optional<double> axis_yaw;
-  };
   const locale_mapping::PluginConfig& config_;
   std::set<std::string> forward_;
   std::string odom_topic_;
-  std::map<std::string, Camera> cameras_;                                  // by image topic
+  std::map<std::string, std::unique_ptr<locale_mapping::CameraStream>> cameras_;  // by image topic
   std::map<std::string, sensor_msgs::CameraInfo::ConstPtr> infos_;         // by namespace
   std::optional<locale_mapping::OdometryMotion> odometry_;                 // the latest
 };

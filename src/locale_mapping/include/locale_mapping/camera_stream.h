@@ -8,10 +8,12 @@
 #include <nav_msgs/Odometry.h>
 #include <sensor_msgs/CameraInfo.h>
 #include <sensor_msgs/Image.h>
+#include <tf2/buffer_core.h>
 
 #include <cstdint>
 #include <deque>
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -49,13 +51,19 @@ public:
   std::string check(const sensor_msgs::Image& image) const;
 
   /**
-   * @brief An image into the EPI: the points it located, as readings in the image's (optical) frame,
-   * each stamped with the row it refers to (up to a window earlier: `delay`). `axis_yaw`: the optical
-   * axis' heading in the base frame; `speed` (m/s forward) and `heading` (rad) from odometry. Empty, with
-   * `problem` set, for an image `check` refuses.
+   * @brief The optical axis' heading in the base frame, looked up once for the camera's frame (camera
+   * mounts are static): "" when known, else why not (no transform yet).
    */
-  std::vector<PendingReading> addImage(const sensor_msgs::Image& image, double axis_yaw, double speed,
-                                       double heading, std::string* problem);
+  std::string lookUpAxis(const tf2::BufferCore& tf, const std::string& base_frame, const std::string& frame);
+
+  /**
+   * @brief An image into the EPI: the points it located, as readings in the image's (optical) frame,
+   * each stamped with the row it refers to (up to a window earlier: `delay`). The robot's speed and
+   * heading from odometry. Empty, with `problem` set, for an image `check` refuses or before the axis
+   * is known (lookUpAxis).
+   */
+  std::vector<PendingReading> addImage(const sensor_msgs::Image& image, const OdometryMotion& motion,
+                                       std::string* problem);
 
   bool forward() const { return forward_; }
   const locale_vision::CameraModel* model() const;
@@ -69,6 +77,7 @@ private:
   std::unique_ptr<locale_vision::LateralMotionEpi> lmv_;  // side-looking
   std::unique_ptr<locale_vision::ForwardMotionEpi> fmv_;  // forward-looking
   std::deque<ros::Time> recent_stamps_;  // a located point refers back to the row it was last seen in
+  std::optional<double> axis_yaw_;        // the optical axis' heading in the base frame
 };
 
 }  // namespace locale_mapping
