@@ -2,9 +2,11 @@
 """rostest: the same drive as a bag (tf, tf_static, LaserScan), a CARMEN log (ODOM, FLASER) and an MRPT
 rawlog: `rosbag play --clock` into himm_mapper's LaserPlugin (the live path), bag_to_maps (the bag
 offline, also with the odometry as nav_msgs/Odometry instead of tf) and log_to_maps (the logs offline)
-give the same laser map, file for file. Two drives: a box-shaped room written here, and a run of
-EB 312's exploration driven in our simulator (sim_drive_logs: drifting odometry, a laser ray-cast in
-the building), whose bag is made from its CARMEN log."""
+give the same laser map, file for file, with the same range limit and no-return rule (the mapper's
+configuration, log_to_maps' options). Two drives: a box-shaped room with an open doorway written here
+(beams through it have no return: +Inf in the bag, 81.91 in the log), and a run of EB 312's exploration
+driven in our simulator (sim_drive_logs: drifting odometry, a laser ray-cast in the building), whose bag
+is made from its CARMEN log."""
 
 import math
 import os
@@ -29,21 +31,27 @@ from locale_test_support.camera_images import FOCAL, HEIGHT, WIDTH, stripes_imag
 
 ROOT = os.path.abspath(os.path.join(os.path.dirname(os.path.realpath(__file__)), "..", ".."))
 ROOM = (-1.5, -1.5, 2.5, 1.5)  # the walls: x0, y0, x1, y1 (m, in odom)
+DOORWAY = (-0.4, 0.4)  # an opening in the x1 wall: y from, to
 POSES = [(0.0, 0.0, 0.0), (0.4, 0.1, 0.2), (0.8, -0.2, -0.3), (1.1, 0.3, 0.6), (0.5, 0.5, 2.4)]
 MOUNT = 0.25  # the laser, ahead of the robot's centre
 BEAMS = 181
 MAX_RANGE = 8.0
+NO_RETURN = 81.91  # how the log writes a beam with no return
+# As in config/mapper_bag_test.yaml's laser: echoes beyond 3 m only clear to 3 m, no-returns clear 1 m.
+LIMITS = ["--range-limit", "3", "--no-return-clear", "1"]
 
 
 def box_range(x, y, heading):
-    """The distance from (x, y) along `heading` to the room's walls."""
+    """The distance from (x, y) along `heading` to the room's walls; +Inf out through the doorway."""
     dx, dy = math.cos(heading), math.sin(heading)
     best = math.inf
     for wall, d, origin in ((ROOM[0], dx, x), (ROOM[2], dx, x), (ROOM[1], dy, y), (ROOM[3], dy, y)):
         if abs(d) > 1e-12:
             t = (wall - origin) / d
-            if t > 0:
-                best = min(best, t)
+            if t > 0 and t < best:
+                best = t
+    if abs(dx) > 1e-12 and abs(x + best * dx - ROOM[2]) < 1e-9 and DOORWAY[0] < y + best * dy < DOORWAY[1]:
+        return math.inf
     return best
 
 
@@ -112,7 +120,8 @@ class ImportBagMatchesLogs(unittest.TestCase):
             for t, robot, laser, ranges in scans:
                 f.write("ODOM %r %r %r 0 0 0 %r host %r\n" % (robot + (t, t)))
                 f.write("FLASER %d %s %r %r %r %r %r %r %r host %r\n" % (
-                    (BEAMS, " ".join("%.9g" % r for r in ranges)) + laser + robot + (t, t)))
+                    (BEAMS, " ".join("%.9g" % (r if math.isfinite(r) else NO_RETURN) for r in ranges)) +
+                    laser + robot + (t, t)))
 
     def play_and_save(self, bag, name, readings, sensor="laser", rate=4):
         """The bag played into a cleared mapper; the saved map's bytes (of `sensor`)."""
@@ -131,8 +140,8 @@ class ImportBagMatchesLogs(unittest.TestCase):
         with open(next(p for p in saved.files if p.endswith("%s_%s.pgm" % (name, sensor))), "rb") as f:
             return f.read()
 
-    def offline(self, log, name, scans):
-        run = subprocess.run([tool("locale_import", "log_to_maps"), log, self.tmp, name, "--frame", "0,0,0"],
+    def offline(self, log, name, scans, limits=LIMITS):
+        run = subprocess.run([tool("locale_import", "log_to_maps"), log, self.tmp, name, "--frame", "0,0,0"] + limits,
                              capture_output=True, text=True, timeout=60)
         self.assertEqual(run.returncode, 0, run.stdout + run.stderr)
         self.assertIn("inserted %d scans" % scans, run.stdout)
@@ -161,8 +170,13 @@ class ImportBagMatchesLogs(unittest.TestCase):
         bag, log = os.path.join(self.tmp, "drive.bag"), os.path.join(self.tmp, "drive.clf")
         self.write_bag(bag, scans)
         self.write_carmen(log, scans)
+        self.assertGreater(sum(1 for _, _, _, ranges in scans for r in ranges if math.isinf(r)), 10,
+                           "no beam leaves through the doorway")
         live = self.play_and_save(bag, "bag_drive", BEAMS * len(scans))
         self.assert_same(live, self.offline(log, "log_drive", len(scans)), "CARMEN log")
+        # The limits act: without them the doorway's beams clear 8 m and far walls get their hits.
+        unlimited = self.offline(log, "log_drive_unlimited", len(scans), limits=[])
+        self.assertGreater(sum(1 for u, v in zip(live, unlimited) if u != v), 50)
         self.assert_same(live, self.offline_bag(bag, "offline_bag_drive"), "bag read offline")
         # The same drive recorded with the odometry as nav_msgs/Odometry, not tf.
         odometry_bag = os.path.join(self.tmp, "drive_odometry.bag")

@@ -1,5 +1,6 @@
 #include "locale_core/grid_builder.h"
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 #include <stdexcept>
@@ -14,12 +15,23 @@ bool withinReach(double distance)
 }
 }  // namespace
 
+void RangeLimits::validate() const
+{
+  if (!(range_limit >= 0.0 && range_limit <= kMaxRayLength))
+    throw std::invalid_argument("range_limit must be within 0..1000 m (0: each reading's max_range), got " +
+                                std::to_string(range_limit));
+  if (!(no_return_clear >= 0.0))
+    throw std::invalid_argument("no_return_clear must be >= 0 m (0: a beam with no return clears nothing), got " +
+                                std::to_string(no_return_clear));
+}
+
 void SensorGridSpec::validate() const
 {
   try
   {
     validateMapName(name, "sensor name");
     rules.validate();
+    limits.validate();
     infrared.validate();
     bumper.validate();
     if (!(line_length >= 0.0 && line_length <= kMaxRayLength))
@@ -36,6 +48,8 @@ SensorReading rangeReading(double range, double min_range, double max_range, dou
 {
   SensorReading r;
   r.range_class = classifyRange(range, min_range, max_range);
+  if (r.range_class == RangeClass::kInRange && range >= max_range)
+    r.range_class = RangeClass::kNoDetection;
   r.range = range;
   r.min_range = min_range;
   r.max_range = max_range;
@@ -115,13 +129,23 @@ InsertOutcome SensorGridInserter::insert(const Pose2D& sensor, const SensorReadi
   {
     case SensorModelKind::kRange:
     {
-      // +Inf: nothing within max range; -Inf: closer than the sensor can time, the nearest it reports.
-      const double range = reading.range_class == RangeClass::kNoDetection ? std::numeric_limits<double>::infinity()
-                           : reading.range_class == RangeClass::kDetectionTooClose ? reading.min_range
-                                                                                   : reading.range;
-      if (!withinReach(range < reading.max_range ? range : reading.max_range))
+      const double limit = spec_.limits.range_limit > 0.0 ? std::min(spec_.limits.range_limit, reading.max_range)
+                                                          : reading.max_range;
+      if (reading.range_class == RangeClass::kNoDetection)
+      {
+        const double clear = std::min(spec_.limits.no_return_clear, limit);
+        if (!withinReach(clear))
+          return InsertOutcome::kRejectedRay;
+        if (clear > 0.0)
+          range_.insert(RangeReading{ ray, std::numeric_limits<double>::infinity(), clear }, grid);
+        break;
+      }
+      // -Inf: closer than the sensor can time, the nearest it reports; an echo beyond the limit only clears.
+      const double range =
+          reading.range_class == RangeClass::kDetectionTooClose ? reading.min_range : reading.range;
+      if (!withinReach(range < limit ? range : limit))
         return InsertOutcome::kRejectedRay;
-      range_.insert(RangeReading{ ray, range, reading.max_range }, grid);
+      range_.insert(RangeReading{ ray, range, limit }, grid);
       break;
     }
     case SensorModelKind::kProximity:

@@ -63,6 +63,61 @@ TEST(GridBuilder, LogRangesAtMaxRangeHaveNoEcho)
   EXPECT_EQ(logRangeReading(kNaN, 8.0).range_class, RangeClass::kNaN);
 }
 
+TEST(GridBuilder, ARangeAtItsMaximumIsNoReturn)
+{
+  EXPECT_EQ(rangeReading(8.0, 0.1, 8.0).range_class, RangeClass::kNoDetection);
+  EXPECT_EQ(rangeReading(7.9, 0.1, 8.0).range_class, RangeClass::kInRange);
+  EXPECT_EQ(rangeReading(8.1, 0.1, 8.0).range_class, RangeClass::kOutOfLimits);
+}
+
+TEST(GridBuilder, AnEchoBeyondTheRangeLimitOnlyClearsUpToIt)
+{
+  SensorGridSpec laser = spec("laser", SensorModelKind::kRange);
+  laser.limits.range_limit = 3.0;
+  SensorGridBuilder builder(laser, GridGeometry());
+  builder.insert(Pose2D{ 0.1, 0.1, 0.0 }, rangeReading(6.0, 0.1, 30.0));
+  HimmGrid expected;
+  SonarModel().insert(RangeReading{ Pose2D{ 0.1, 0.1, 0.0 }, kInf, 3.0 }, &expected);
+  EXPECT_EQ(builder.grid(), expected);
+  // Within the limit: the hit as without one.
+  builder.clear();
+  builder.insert(Pose2D{ 0.1, 0.1, 0.0 }, rangeReading(2.0, 0.1, 30.0));
+  expected.clear();
+  SonarModel().insert(RangeReading{ Pose2D{ 0.1, 0.1, 0.0 }, 2.0, 3.0 }, &expected);
+  EXPECT_EQ(builder.grid(), expected);
+  EXPECT_EQ(builder.grid().at(builder.grid().cellOf(2.1, 0.1)), 3);
+}
+
+TEST(GridBuilder, NoReturnClearsAsFarAsItsRuleSays)
+{
+  SensorGridSpec laser = spec("laser", SensorModelKind::kRange);
+  laser.limits.no_return_clear = 1.5;
+  SensorGridBuilder some(laser, GridGeometry());
+  some.insert(Pose2D{ 0.1, 0.1, 0.0 }, logRangeReading(81.91, 50.0));
+  HimmGrid expected;
+  SonarModel().insert(RangeReading{ Pose2D{ 0.1, 0.1, 0.0 }, kInf, 1.5 }, &expected);
+  EXPECT_EQ(some.grid(), expected);
+  // An echo is not a no-return: it still clears all the way to its hit.
+  some.clear();
+  some.insert(Pose2D{ 0.1, 0.1, 0.0 }, logRangeReading(4.0, 50.0));
+  EXPECT_EQ(some.grid().at(some.grid().cellOf(4.1, 0.1)), 3);
+  EXPECT_GT(some.grid().countSensed(), 15);
+
+  laser.limits.no_return_clear = 0.0;
+  SensorGridBuilder none(laser, GridGeometry());
+  EXPECT_EQ(none.insert(Pose2D{ 0.1, 0.1, 0.0 }, rangeReading(kInf, 0.1, 8.0)), InsertOutcome::kInserted);
+  EXPECT_EQ(none.grid().countSensed(), 0);
+
+  // By default a no-return clears up to the range limit, which caps the reading's own maximum.
+  SensorGridSpec capped = spec("laser", SensorModelKind::kRange);
+  capped.limits.range_limit = 2.0;
+  SensorGridBuilder to_limit(capped, GridGeometry());
+  to_limit.insert(Pose2D{ 0.1, 0.1, 0.0 }, rangeReading(kInf, 0.1, 8.0));
+  expected.clear();
+  SonarModel().insert(RangeReading{ Pose2D{ 0.1, 0.1, 0.0 }, kInf, 2.0 }, &expected);
+  EXPECT_EQ(to_limit.grid(), expected);
+}
+
 TEST(GridBuilder, ProximityAndContact)
 {
   LocaleGridBuilder builder = ringBuilder();
@@ -147,4 +202,10 @@ TEST(GridBuilder, BadSpecsAreNamed)
                                  GridGeometry()),
                std::invalid_argument);
   EXPECT_THROW(ringBuilder().insert("laser", Pose2D{}, rangeReading(1.0, 0.1, 5.0)), std::out_of_range);
+  SensorGridSpec limits = spec("laser", SensorModelKind::kRange);
+  limits.limits.range_limit = -1.0;
+  EXPECT_THROW(SensorGridBuilder(limits, GridGeometry()), std::invalid_argument);
+  limits.limits.range_limit = 0.0;
+  limits.limits.no_return_clear = kNaN;
+  EXPECT_THROW(SensorGridBuilder(limits, GridGeometry()), std::invalid_argument);
 }

@@ -27,7 +27,8 @@ namespace
 {
 const char* kUsage =
     "usage: log_to_maps LOG OUT_DIR (NAME | LOCALES [--min-visit S]) [--format carmen|rawlog]\n"
-    "                   [--poses laser|odom|pos] [--beam-step N] [--max-range M] [--start T] [--end T]\n"
+    "                   [--poses laser|odom|pos] [--beam-step N] [--max-range M] [--range-limit M]\n"
+    "                   [--no-return-clear M] [--start T] [--end T]\n"
     "                   [--frame X,Y,THETA] [--trajectory FILE]\n"
     "  NAME         one map set NAME of the whole log (or of --start..--end) in --frame\n"
     "  LOCALES      a dataset instead: every stay of at least --min-visit s (default 20) inside a locale,\n"
@@ -44,7 +45,12 @@ const char* kUsage =
     "               't x y z qx qy qz qw' per line), interpolated at each scan's time, with the laser's\n"
     "               mount as for --poses odom; for either format\n"
     "  --beam-step  every N-th beam (default 1)\n"
-    "  --max-range  m, for FLASER/RLASER scans, which do not say (default 8)\n"
+    "  --max-range  m, the maximum range of FLASER/RLASER scans, which do not state one (default 8): a\n"
+    "               beam at or beyond it has no return (ROBOTLASER1 and RAWLASER1 state theirs; a rawlog\n"
+    "               marks such beams invalid, and they are left out)\n"
+    "  --range-limit  m, for every scan: an echo at or beyond it only clears, up to it (default: none)\n"
+    "  --no-return-clear  m, how far a beam with no return clears (default: up to the range limit or\n"
+    "               the scan's maximum; 0: not at all, for beams that pass through glass and doorways)\n"
     "  --start/--end  the scans' timestamps to keep\n"
     "  --frame      the locale frame in the log's frame (default: the first scan's laser pose);\n"
     "               the grid is 100 x 100 cells of 0.2 m from (-10, -10) in it (rooms of a dataset:\n"
@@ -127,6 +133,7 @@ public:
       o.frame = frame;
       o.geometry = geometry;
       o.trajectory = corrected_;
+      o.limits = options_.limits;
       const locale_import::RawlogReplay r = locale_import::replayRawlog(*rawlog_, o);
       report(r.scans, r.outside, r.without_pose, r.refused, r.frame, r.laser.countSensed() + r.sonar.countSensed());
       if (r.scans > 0)
@@ -287,6 +294,10 @@ int main(int argc, char** argv)
         options.beam_step = static_cast<int>(number(option, value));
       else if (option == "--max-range")
         options.default_max_range = number(option, value);
+      else if (option == "--range-limit")
+        options.limits.range_limit = number(option, value);
+      else if (option == "--no-return-clear")
+        options.limits.no_return_clear = number(option, value);
       else if (option == "--start")
         options.start_time = number(option, value);
       else if (option == "--end")
@@ -307,6 +318,14 @@ int main(int argc, char** argv)
       locale_core::validateMapName(name, "map set name");
     if (options.beam_step < 1)
       throw std::invalid_argument("--beam-step must be >= 1");
+    try
+    {
+      options.limits.validate();
+    }
+    catch (const std::invalid_argument& e)
+    {
+      throw std::invalid_argument(std::string("--range-limit/--no-return-clear: ") + e.what());
+    }
 
     std::vector<locale_import::LocaleRegion> regions;
     if (!locales.empty())

@@ -129,7 +129,7 @@ RawlogReplay replayRawlog(const Rawlog& log, const RawlogReplayOptions& options)
 {
   if (options.beam_step < 1)
     throw std::invalid_argument("beam_step must be >= 1, got " + std::to_string(options.beam_step));
-  const locale_core::SensorGridInserter laser(rangeGridSpec("laser", options.rules));
+  const locale_core::SensorGridInserter laser(rangeGridSpec("laser", options.rules, options.limits));
   const locale_core::SensorGridInserter sonar(rangeGridSpec("sonar", options.rules));
   RawlogReplay out;
   out.laser = out.sonar = locale_core::HimmGrid(options.geometry);

@@ -82,12 +82,14 @@ Trajectory carmenTrajectory(const CarmenLog& log, PoseSource source)
   return t;
 }
 
-locale_core::SensorGridSpec rangeGridSpec(const std::string& name, const locale_core::HimmUpdateRules& rules)
+locale_core::SensorGridSpec rangeGridSpec(const std::string& name, const locale_core::HimmUpdateRules& rules,
+                                          const locale_core::RangeLimits& limits)
 {
   locale_core::SensorGridSpec spec;
   spec.name = name;
   spec.model = locale_core::SensorModelKind::kRange;
   spec.rules = rules;
+  spec.limits = limits;
   return spec;
 }
 
@@ -114,7 +116,7 @@ ReplayResult replayScans(const CarmenLog& log, const ReplayOptions& options, loc
   if (!(options.default_max_range > 0))
     throw std::invalid_argument("the default max range must be > 0 m, got " +
                                 std::to_string(options.default_max_range));
-  const locale_core::SensorGridInserter laser(rangeGridSpec("laser", options.rules));
+  const locale_core::SensorGridInserter laser(rangeGridSpec("laser", options.rules, options.limits));
   const Trajectory odometry = trajectoryOf(log.odometry), corrected = trajectoryOf(log.positions);
   ReplayResult result;
   std::optional<Pose2D> frame = options.frame;

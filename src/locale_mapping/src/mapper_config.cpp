@@ -100,7 +100,21 @@ PluginConfig readPlugin(const YAML::Node& root, const std::string& where, const 
   }
   else if (type == kBumperPlugin)
     p.grid.bumper.contact_increment = keys.increment("contact_increment", p.grid.bumper.contact_increment);
-  else if (type == kLaserPlugin)
+  if (type == kSonarPlugin || type == kLaserPlugin)
+  {
+    locale_core::RangeLimits& limits = p.grid.limits;
+    limits.range_limit = keys.number("range_limit", limits.range_limit);
+    limits.no_return_clear = keys.number("no_return_clear", limits.no_return_clear);
+    try
+    {
+      limits.validate();
+    }
+    catch (const std::invalid_argument& e)
+    {
+      throw std::invalid_argument(keys.name(e.what()));  // the message starts with the field's name
+    }
+  }
+  if (type == kLaserPlugin)
   {
     p.beam_step = keys.integer("beam_step", 1);
     if (p.beam_step < 1)

@@ -1,5 +1,6 @@
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <stdexcept>
 #include <string>
 
@@ -49,11 +50,15 @@ TEST(MapperConfig, RulesAndPluginOptionsReachTheSpecs)
   const MapperConfig c = readMapperConfig(YAML::Load("hit_increment: 4\nplugins: [{name: laser, type: "
                                                      "locale_mapping::LaserPlugin}, {name: ir, type: "
                                                      "locale_mapping::InfraredPlugin}]\n"
-                                                     "laser: {topics: [scan], beam_step: 3}\n"
+                                                     "laser: {topics: [scan], beam_step: 3, range_limit: 8,"
+                                                     " no_return_clear: 0}\n"
                                                      "ir: {topics: [ir/0], line_length: 0.4, detection_increment: 2}\n"),
                                           "");
   EXPECT_EQ(c.plugins[0].beam_step, 3);
   EXPECT_EQ(c.plugins[0].grid.rules.hit_increment, 4);
+  EXPECT_DOUBLE_EQ(c.plugins[0].grid.limits.range_limit, 8.0);
+  EXPECT_DOUBLE_EQ(c.plugins[0].grid.limits.no_return_clear, 0.0);
+  EXPECT_TRUE(std::isinf(c.plugins[1].grid.limits.no_return_clear));  // not a range sensor's option
   EXPECT_DOUBLE_EQ(c.plugins[1].grid.line_length, 0.4);
   EXPECT_EQ(c.plugins[1].grid.infrared.detection_increment, 2);
 }
@@ -70,6 +75,12 @@ TEST(MapperConfig, ProblemsNameTheKey)
   EXPECT_NE(refusal(ok + "miss_decrement: 20\n").find("/m/miss_decrement must be within 1..15"), std::string::npos);
   EXPECT_NE(refusal("plugins: [{name: l, type: locale_mapping::LaserPlugin}]\nl: {topics: [s], beam_step: 0}")
                 .find("/m/l/beam_step"),
+            std::string::npos);
+  EXPECT_NE(refusal("plugins: [{name: l, type: locale_mapping::LaserPlugin}]\nl: {topics: [s], range_limit: -2}")
+                .find("/m/l/range_limit must be within"),
+            std::string::npos);
+  EXPECT_NE(refusal("plugins: [{name: sonar, type: locale_mapping::SonarPlugin}]\n"
+                    "sonar: {topics: [sonar/0], no_return_clear: -1}").find("/m/sonar/no_return_clear"),
             std::string::npos);
   EXPECT_NE(refusal("plugins: [{name: v, type: locale_mapping::VisionPlugin}]\nv: {topics: [c], max_depth: x}")
                 .find("/m/v/max_depth must be a number"),

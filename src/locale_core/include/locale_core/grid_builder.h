@@ -9,6 +9,7 @@
  * inserted is made here once. It is also the one guard: a reading or pose that is not finite, or a ray
  * longer than kMaxRayLength, never reaches a grid.
  */
+#include <limits>
 #include <string>
 #include <vector>
 
@@ -27,12 +28,30 @@ enum class SensorModelKind
   kContact,    ///< a bumper: its contact point (BumperModel)
 };
 
+/**
+ * @brief How far a range sensor's readings act on its grid. Real lasers see through open doors and
+ * windows far beyond the locale, and mark a beam with no return by a value of their own: these say how
+ * much of such beams a map takes.
+ */
+struct RangeLimits
+{
+  /// m: a reading at or beyond it only clears, up to it; 0: up to each reading's own max_range.
+  double range_limit = 0.0;
+  /// m: how far a reading with no return (REP-117 +Inf, a range at max_range, a log's no-return value)
+  /// clears; +Inf: up to the range limit (the HIMM rule); 0: not at all.
+  double no_return_clear = std::numeric_limits<double>::infinity();
+
+  /// @throws std::invalid_argument naming the field.
+  void validate() const;
+};
+
 /// One sensor's grid: its name (the saved frame's) and its model with that model's options.
 struct SensorGridSpec
 {
   std::string name;
   SensorModelKind model = SensorModelKind::kRange;
   HimmUpdateRules rules;           ///< kRange
+  RangeLimits limits;              ///< kRange
   InfraredModelOptions infrared;   ///< kProximity
   double line_length = 0.0;        ///< kProximity: m from the sensor to the line's end; 0: each reading's max range
   BumperModelOptions bumper;       ///< kContact
@@ -52,10 +71,12 @@ struct SensorReading
   bool contact = false;    ///< kContact
 };
 
-/// A ROS-style range (REP-117: +Inf nothing, -Inf too close, NaN invalid), classified by the sensor's limits.
+/// A ROS-style range (REP-117: +Inf nothing, -Inf too close, NaN invalid), classified by the sensor's
+/// limits; a range at max_range is no return too (drivers write one for a beam that saw nothing).
 SensorReading rangeReading(double range, double min_range, double max_range, double bearing = 0.0);
 
-/// A range from a log (CARMEN, rawlog): NaN or negative is invalid; at or beyond max_range, no echo.
+/// A range from a log (CARMEN, rawlog): NaN or negative is invalid; at or beyond max_range (the log's
+/// no-return value or its sensor's maximum), no return.
 SensorReading logRangeReading(double range, double max_range, double bearing = 0.0);
 
 /// A binary proximity reading: a detection or not, its line from min_range to max_range.

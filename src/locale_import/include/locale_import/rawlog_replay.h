@@ -31,6 +31,9 @@ struct RawlogReplayOptions
   std::optional<Trajectory> trajectory;
   locale_core::GridGeometry geometry;  ///< of both grids, in the locale frame
   locale_core::HimmUpdateRules rules;  ///< of both grids
+  /// Of the laser grid: the scans' range limit and no-return rule. MRPT marks a beam with no return
+  /// invalid without saying why, so an invalid beam is left out, whatever the rule.
+  locale_core::RangeLimits limits;
 };
 
 /// What a rawlog holds for the replay, read once (a dataset cuts one log into many windows): its

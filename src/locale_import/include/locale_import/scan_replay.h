@@ -34,8 +34,10 @@ struct Scan2D
   std::vector<float> ranges;
 };
 
-/// A grid of range readings (a laser's beams, a sonar ring) named `name`: the range model with these rules.
-locale_core::SensorGridSpec rangeGridSpec(const std::string& name, const locale_core::HimmUpdateRules& rules);
+/// A grid of range readings (a laser's beams, a sonar ring) named `name`: the range model with these rules
+/// and limits.
+locale_core::SensorGridSpec rangeGridSpec(const std::string& name, const locale_core::HimmUpdateRules& rules,
+                                          const locale_core::RangeLimits& limits = {});
 
 /**
  * @brief Inserts every beam_step-th beam of `scan` into `grid`, whose frame is `frame` (in the scan's
@@ -56,12 +58,13 @@ struct ReplayOptions
 {
   PoseSource poses = PoseSource::kLaser;
   int beam_step = 1;                 ///< every beam_step-th beam
-  double default_max_range = 8.0;    ///< m, for scans that do not say (FLASER, RLASER)
+  double default_max_range = 8.0;    ///< m, for scans that do not say (FLASER, RLASER): no return at or beyond
   double start_time = -std::numeric_limits<double>::infinity();  ///< scans before are left out
   double end_time = std::numeric_limits<double>::infinity();     ///< and after
   /// The locale frame in the log's frame; unset: the pose of the first scan's laser.
   std::optional<Pose2D> frame;
   locale_core::HimmUpdateRules rules;  ///< of the laser grid
+  locale_core::RangeLimits limits;     ///< of the laser grid: every scan's range limit and no-return rule
 };
 
 struct ReplayResult

@@ -27,8 +27,9 @@ struct PluginConfig
 {
   std::string name, type;
   std::vector<std::string> topics;  ///< `<name>/topics`: required, not empty
-  /// How its readings build its grid: the model the type implies, the HIMM rules, and `line_length`,
-  /// `detection_increment`, `no_detection_decrement` (IR) or `contact_increment` (bumpers).
+  /// How its readings build its grid: the model the type implies, the HIMM rules, and `range_limit`,
+  /// `no_return_clear` (sonar, laser), `line_length`, `detection_increment`, `no_detection_decrement` (IR)
+  /// or `contact_increment` (bumpers).
   locale_core::SensorGridSpec grid;
   int beam_step = 1;  ///< LaserPlugin: every beam_step-th beam
   // VisionPlugin
