@@ -69,13 +69,14 @@ locales: dataset
 	  --out $(OUT)/eb_floor3.locales.yaml
 
 # The classification lab on a dataset directory with index.csv (default: the one `make dataset` builds):
-# out/report.md, out/results.json, out/fig_*.png. The world pairs each door with its room.
+# out/report.md, out/results.json, out/fig_*.png. The world pairs each door with its room. Several
+# directories (DATASET="a b") are several buildings in one experiment, without the default world.
 DATASET   ?= $(OUT)/dataset
 BOOTSTRAP ?= 200
 report: build
-	@if [ ! -f $(DATASET)/index.csv ]; then echo "report: no dataset at $(DATASET) (make dataset, or DATASET=dir)"; exit 2; fi
-	@$(IN_WS) $(WS)/devel/lib/locale_lab/locale_lab --dataset $(DATASET) --out $(OUT) --world $(WORLD) \
-	  --bootstrap $(BOOTSTRAP) --seed $(SEED)
+	@for d in $(DATASET); do if [ ! -f $$d/index.csv ]; then echo "report: no dataset at $$d (make dataset, or DATASET=dir)"; exit 2; fi; done
+	@$(IN_WS) $(WS)/devel/lib/locale_lab/locale_lab --dataset $(DATASET) --out $(OUT) \
+	  $(if $(word 2,$(DATASET)),,--world $(WORLD)) --bootstrap $(BOOTSTRAP) --seed $(SEED)
 
 bench: locales
 	@mkdir -p $(OUT)

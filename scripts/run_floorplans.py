@@ -181,7 +181,8 @@ def measure_building(folder, here, name, variant, args):
         if not r:
             continue
         row[t] = {"classes": r["classes"], "patterns": r["patterns"], "best": r["best"],
-                  "best_e632": r["pipelines"][r["best"]]["e632_error"]}
+                  "best_e632": r["pipelines"][r["best"]]["e632_error"],
+                  "seen_once": len(results.get("seen_once", {}).get(t, []))}
         for p in PIPELINES:
             row[t][p] = r["pipelines"][p]["e632_error"]
     return row

@@ -70,7 +70,8 @@ class FloorplansCommand(unittest.TestCase):
         for r in rows:
             self.assertNotIn("error", r)
             for t in ("room", "door"):
-                self.assertEqual(r[t]["classes"], 3 if t == "room" else 4, (r["variant"], t))
+                # A locale the robot could map only once is reported apart, not scored.
+                self.assertEqual(r[t]["classes"] + r[t]["seen_once"], 3 if t == "room" else 4, (r["variant"], t))
                 for e in (r[t]["thesis_mmd"], r[t]["thesis_3nn"], r[t]["best_e632"]):
                     self.assertTrue(0.0 <= e <= 1.0)
         self.assertEqual(summary["plans"]["three_rooms"], {"doorways": 4, "rooms": 3, "look_alike_rooms": 2})

@@ -1,6 +1,6 @@
 """The lab command end to end: a small dataset the simulator builds (3 runs per locale), the report
-and results.json in their documented shape, and bad input (a corrupt map file, a short index row, a missing
-index)."""
+and results.json in their documented shape, two buildings in one experiment with a locale seen once, and
+bad input (a corrupt map file, a short index row, a missing index)."""
 
 import json
 import os
@@ -96,6 +96,34 @@ class LabCommand(unittest.TestCase):
         self.assertEqual(run.returncode, 0, run.stderr)
         self.assertIn("line 5: only 4 of", run.stderr)
         self.assertNotIn("Traceback", run.stderr)
+
+    def test_two_buildings_in_one_experiment_and_a_locale_seen_once(self):
+        # Two copies of the dataset as two buildings; in the second, room_eb312 has one map set left.
+        north, south = os.path.join(self.tmp, "north"), os.path.join(self.tmp, "south")
+        shutil.copytree(self.dataset, north)
+        shutil.copytree(self.dataset, south)
+        index = os.path.join(south, "index.csv")
+        with open(index) as f:
+            lines = [l for l in f.read().splitlines() if "room_eb312_run01" not in l and "room_eb312_run02" not in l]
+        with open(index, "w") as f:
+            f.write("\n".join(lines) + "\n")
+        out = os.path.join(self.tmp, "out_two")
+        run = lab("--dataset", north, south, "--world", WORLD, WORLD, "--out", out, "--bootstrap", "5")
+        self.assertEqual(run.returncode, 0, run.stderr)
+        self.assertIn("rooms seen once, no leave-one-out score: south/room_eb312", run.stderr)
+        with open(os.path.join(out, "results.json")) as f:
+            results = json.load(f)
+        self.assertEqual(results["room"]["classes"], 19, "each building's rooms apart, the one seen once out")
+        self.assertEqual(results["room"]["patterns"], 57)
+        self.assertIn("north/room_eb312", results["room"]["class_ids"])
+        self.assertNotIn("south/room_eb312", results["room"]["class_ids"])
+        self.assertEqual(results["seen_once"]["room"][0]["id"], "south/room_eb312")
+        self.assertEqual(results["door"]["classes"], 20)
+        with open(os.path.join(out, "report.md")) as f:
+            self.assertIn("seen once: no leave-one-out score", f.read())
+        run = lab("--dataset", north, south, "--world", WORLD, "--out", out)
+        self.assertEqual(run.returncode, 2)
+        self.assertIn("one world file per dataset", run.stderr)
 
     def test_a_missing_index_and_a_bad_option_are_refused(self):
         run = lab("--dataset", os.path.join(self.tmp, "nowhere"), "--out", os.path.join(self.tmp, "o"))

@@ -64,6 +64,32 @@ def load_dataset(directory, warn=lambda message: print(message, file=sys.stderr)
     return sets, skipped
 
 
+def load_datasets(directories, worlds=(), warn=lambda message: print(message, file=sys.stderr)):
+    """The map sets of one or more datasets, with {door locale id: room locale id} of their worlds
+    (`worlds`: none, or one per dataset, in the same order). Several datasets are several buildings in one
+    experiment: each locale's id and name then start with its dataset's folder name (`<folder>/`), so two
+    buildings' `room_1` stay two locales."""
+    if worlds and len(worlds) != len(directories):
+        raise DatasetError("give one world file per dataset (%d datasets, %d worlds), or none" %
+                           (len(directories), len(worlds)))
+    labels = [os.path.basename(os.path.normpath(d)) for d in directories]
+    if len(set(labels)) < len(labels):
+        labels = ["%d_%s" % (k, label) for k, label in enumerate(labels)]
+    sets, skipped, room_of_door = [], 0, {}
+    for k, directory in enumerate(directories):
+        these, unreadable = load_dataset(directory, warn)
+        pairs = door_room_pairs(worlds[k]) if worlds else {}
+        if len(directories) > 1:
+            prefix = labels[k] + "/"
+            for s in these:
+                s.locale_id, s.locale_name = prefix + s.locale_id, prefix + s.locale_name
+            pairs = {prefix + door: prefix + room for door, room in pairs.items()}
+        sets += these
+        skipped += unreadable
+        room_of_door.update(pairs)
+    return sets, skipped, room_of_door
+
+
 def read_feature_table(path, locale_type):
     """A dataset_features CSV's rows of one locale type: (X, y, feature names, class ids); labels 0..n-1
     in sorted locale-id order."""

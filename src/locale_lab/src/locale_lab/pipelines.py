@@ -6,6 +6,8 @@ Every pipeline gets the same estimates: resubstitution, holdout, leave-one-out, 
 each with the thesis's binomial interval.
 """
 
+import collections
+
 import numpy as np
 
 import locale_lab_py as lf
@@ -20,11 +22,16 @@ CLASSIFIER_NAMES = {"knn:3": "3-NN", "knn:1": "1-NN", "mmd:diagonal": "MMD (diag
 
 
 class LocaleTable:
-    """The map sets of one locale type, with class labels 0..classes-1 in sorted locale-id order."""
+    """The map sets of one locale type, with class labels 0..classes-1 in sorted locale-id order. A locale
+    with a single map set cannot be recognised under leave-one-out (nothing of it is left to train on):
+    it is kept apart, in `seen_once` (id, name), out of training and testing."""
 
     def __init__(self, locale_type, sets):
         self.locale_type = locale_type
-        self.sets = [s for s in sets if s.locale_type == locale_type]
+        of_type = [s for s in sets if s.locale_type == locale_type]
+        counts = collections.Counter(s.locale_id for s in of_type)
+        self.seen_once = sorted((s.locale_id, s.locale_name) for s in of_type if counts[s.locale_id] == 1)
+        self.sets = [s for s in of_type if counts[s.locale_id] > 1]
         self.class_ids = sorted({s.locale_id for s in self.sets})
         self.class_names = [next(s.locale_name for s in self.sets if s.locale_id == c) for c in self.class_ids]
         self.y = [self.class_ids.index(s.locale_id) for s in self.sets]

@@ -134,6 +134,9 @@ def markdown(results, figures, dataset, skipped):
           "## Headline", "", "```", headline(results), "```", "",
           "The thesis (Table 5.6): rooms E632 %.2f %% (MMD), doors %.2f %% (3-NN)." % (
               100 * THESIS["room"]["e632"], 100 * THESIS["door"]["e632"]), ""]
+    for t, locales in sorted(results.get("seen_once", {}).items()):
+        md += ["%s seen once: no leave-one-out score (left out of training and testing): %s." % (
+            TYPE_TITLES[t].capitalize(), ", ".join("`%s`" % l["id"] for l in locales)), ""]
     numbers = {"room": ("5.1", "5.2", "4.3", "5.1"), "door": ("5.4", "5.5", "4.4", "5.2")}
     for t in ("room", "door"):
         if t not in results:
