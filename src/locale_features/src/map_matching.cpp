@@ -59,6 +59,9 @@ void checkOptions(const MatchOptions& o)
       !(o.blur_sigma_cells > 0.0))
     throw std::invalid_argument("map matching: max_rotation_deg >= 0, rotation_step_deg > 0, max_shift_cells >= 2 "
                                 "and blur_sigma_cells > 0 are required");
+  if (!(o.min_overlap >= 0.0 && o.min_overlap <= 1.0) || !(o.overlap_weight >= 0.0 && std::isfinite(o.overlap_weight)))
+    throw std::invalid_argument("map matching: min_overlap in 0..1 and a finite overlap_weight >= 0 are required, got " +
+                                std::to_string(o.min_overlap) + " and " + std::to_string(o.overlap_weight));
 }
 
 double normalisedCorrelation(const cv::Mat& a, const cv::Mat& b)
@@ -144,9 +147,51 @@ double normalised(double correlation, double norms)
     return correlation / norms;
   return std::abs(correlation) < norms * 1.125 ? (correlation > 0 ? 1.0 : -1.0) : 0.0;
 }
+
+/// For the overlap-only similarity: the spectra of the blurred alignment map's squares and of its sensed
+/// cells, padded (a's side) and per angle rotated and cropped (b's side).
+void prepareSensed(const cv::Mat& image, const cv::Mat& sensed, const MatchOptions& options,
+                   const std::vector<double>& rotations, cv::Point2f centre, cv::Rect crop, int size,
+                   PreparedMaps* out)
+{
+  const int m = margin(options);
+  cv::Mat padded;
+  cv::copyMakeBorder(image.mul(image), padded, m, m, m, m, cv::BORDER_CONSTANT, 0);
+  out->padded_square_spectrum = spectrum(padded, *out->plans, size);
+  cv::copyMakeBorder(sensed, padded, m, m, m, m, cv::BORDER_CONSTANT, 0);
+  out->padded_sensed_spectrum = spectrum(padded, *out->plans, size);
+  out->sensed_cells = cv::sum(sensed)[0];
+  for (double angle : rotations)
+  {
+    const cv::Mat turn = cv::getRotationMatrix2D(centre, angle, 1.0);
+    cv::Mat r, q;
+    cv::warpAffine(image, r, turn, image.size(), cv::INTER_LINEAR, cv::BORDER_CONSTANT, 0);
+    cv::warpAffine(sensed, q, turn, image.size(), cv::INTER_LINEAR, cv::BORDER_CONSTANT, 0);
+    const cv::Mat rotated = r(crop), cells = q(crop);
+    out->rotated_square_spectrum.push_back(spectrum(rotated.mul(rotated), *out->plans, size));
+    out->rotated_sensed_spectrum.push_back(spectrum(cells, *out->plans, size));
+    out->rotated_sensed_cells.push_back(cv::sum(cells)[0]);
+  }
+}
+
+/// The inverse transform of one spectrum times the other's conjugate: their correlation at every shift
+/// (unscaled, the response's rows only).
+void correlate(const cv::Mat& spectrum_a, const cv::Mat& spectrum_b, const SpectrumPlans& plans, cv::Mat& product,
+               cv::Mat& columns, cv::Mat& correlation)
+{
+  const int values = spectrum_a.rows * spectrum_a.cols;
+  const cv::Vec2d* x = spectrum_a.ptr<cv::Vec2d>();
+  const cv::Vec2d* y = spectrum_b.ptr<cv::Vec2d>();
+  cv::Vec2d* p = product.ptr<cv::Vec2d>();
+  for (int i = 0; i < values; ++i)
+    p[i] = { x[i][0] * y[i][0] + x[i][1] * y[i][1], x[i][1] * y[i][0] - x[i][0] * y[i][1] };
+  fftw_execute_dft(plans.columns, complexData(product), complexData(columns));
+  fftw_execute_dft_c2r(plans.rows, complexData(columns), correlation.ptr<double>());
+}
 }  // namespace
 
-PreparedMaps prepareMaps(const std::map<std::string, locale_core::HimmGrid>& maps, const MatchOptions& options)
+PreparedMaps prepareMaps(const std::map<std::string, locale_core::HimmGrid>& maps, const MatchOptions& options,
+                         bool with_rotations)
 {
   checkOptions(options);
   const auto align = maps.find(options.align_sensor);
@@ -161,12 +206,13 @@ PreparedMaps prepareMaps(const std::map<std::string, locale_core::HimmGrid>& map
   PreparedMaps out;
   const cv::Point2f centre((width - 1) / 2.0f, (height - 1) / 2.0f);
   const cv::Rect crop(m, m, width - 2 * m, height - 2 * m);
-  const std::vector<double> rotations = angles(options);
+  const std::vector<double> rotations = with_rotations ? angles(options) : std::vector<double>();
+  cv::Mat align_image, align_sensed;  // for the overlap-only similarity
   for (size_t s = 0; s < options.sensors.size(); ++s)
   {
     const std::string& sensor = options.sensors[s];
     const int threshold = options.thresholds.empty() ? defaultThreshold(sensor) : options.thresholds[s];
-    cv::Mat image = cv::Mat::zeros(height, width, CV_32F);
+    cv::Mat image = cv::Mat::zeros(height, width, CV_32F), sensed = cv::Mat::zeros(height, width, CV_32F);
     const auto it = maps.find(sensor);
     if (it != maps.end())  // a missing map compares as empty: similarity 0
     {
@@ -181,9 +227,20 @@ PreparedMaps prepareMaps(const std::map<std::string, locale_core::HimmGrid>& map
           const int cv = grid.cells()[static_cast<size_t>(y) * width + x];
           if (cv >= threshold && cv > 0)
             image.at<float>(y, x) = cv / 15.0f;  // certainty-weighted: a wall seen often counts more
+          if (cv > 0)
+            sensed.at<float>(y, x) = 1.0f;
         }
     }
+
     cv::GaussianBlur(image, image, cv::Size(0, 0), options.blur_sigma_cells);
+    if (options.sensed_overlap_only && sensor == options.align_sensor)
+    {
+      // Walls are the edge of what was sensed and the blur spreads them past it: so does the mask.
+      const int reach = static_cast<int>(std::ceil(2.0 * options.blur_sigma_cells));
+      cv::dilate(sensed, align_sensed,
+                 cv::getStructuringElement(cv::MORPH_ELLIPSE, cv::Size(2 * reach + 1, 2 * reach + 1)));
+      align_image = image;
+    }
     cv::Mat padded;
     cv::copyMakeBorder(image, padded, m, m, m, m, cv::BORDER_CONSTANT, 0);
     out.padded.push_back(padded);
@@ -200,7 +257,7 @@ PreparedMaps prepareMaps(const std::map<std::string, locale_core::HimmGrid>& map
   const size_t s_align = alignIndex(options);
   const cv::Mat& padded = out.padded[s_align];
   const int size = spectrumSize(padded);
-  out.window_norm = windowNorm(padded, out.rotated[s_align].front().size());
+  out.window_norm = windowNorm(padded, crop.size());
   out.plans = &plansFor(size, out.window_norm.rows);
   out.padded_spectrum = spectrum(padded, *out.plans, size);
   for (const cv::Mat& templ : out.rotated[s_align])
@@ -208,6 +265,8 @@ PreparedMaps prepareMaps(const std::map<std::string, locale_core::HimmGrid>& map
     out.rotated_spectrum.push_back(spectrum(templ, *out.plans, size));
     out.rotated_norm.push_back(cv::countNonZero(templ) == 0 ? 0.0 : std::sqrt(templ.dot(templ)));
   }
+  if (options.sensed_overlap_only)
+    prepareSensed(align_image, align_sensed, options, rotations, centre, crop, size, &out);
   return out;
 }
 
@@ -225,29 +284,48 @@ MatchResult matchMaps(const PreparedMaps& a, const PreparedMaps& b, const MatchO
   size_t best_angle = 0;
   cv::Point best_at;
   const cv::Mat& window_norm = a.window_norm;
-  const int size = a.padded_spectrum.rows, values = a.padded_spectrum.rows * a.padded_spectrum.cols;
+  const bool overlap_only = options.sensed_overlap_only;
+  if (overlap_only && (a.padded_sensed_spectrum.empty() || b.rotated_sensed_spectrum.size() != rotations.size()))
+    throw std::invalid_argument("map matching: map sets prepared with other options");
+  const int size = a.padded_spectrum.rows;
   const SpectrumPlans& plans = *a.plans;  // made in prepareMaps: no planner lock in the pair loop
   const double unscale = 1.0 / (static_cast<double>(size) * size);  // FFTW's inverse is not normalised
   cv::Mat product(a.padded_spectrum.size(), CV_64FC2), columns(a.padded_spectrum.size(), CV_64FC2);
   cv::Mat correlation(window_norm.rows, size, CV_64F);
-  const cv::Vec2d* spectrum_a = a.padded_spectrum.ptr<cv::Vec2d>();
+  cv::Mat squares_a(window_norm.rows, size, CV_64F), squares_b(window_norm.rows, size, CV_64F),
+      shared(window_norm.rows, size, CV_64F);
   for (size_t k = 0; k < rotations.size(); ++k)
   {
     if (b.rotated_norm[k] <= 0.0)
       continue;  // nothing of b left in view at this angle
-    // The correlation at every shift is the inverse transform of one spectrum times the other's conjugate.
-    const cv::Vec2d* spectrum_b = b.rotated_spectrum[k].ptr<cv::Vec2d>();
-    cv::Vec2d* p = product.ptr<cv::Vec2d>();
-    for (int i = 0; i < values; ++i)
-      p[i] = { spectrum_a[i][0] * spectrum_b[i][0] + spectrum_a[i][1] * spectrum_b[i][1],
-               spectrum_a[i][1] * spectrum_b[i][0] - spectrum_a[i][0] * spectrum_b[i][1] };
-    fftw_execute_dft(plans.columns, complexData(product), complexData(columns));
-    fftw_execute_dft_c2r(plans.rows, complexData(columns), correlation.ptr<double>());
+    correlate(a.padded_spectrum, b.rotated_spectrum[k], plans, product, columns, correlation);
+    double smaller = 0.0;
+    if (overlap_only)
+    {
+      // Each map's squares where the other sensed, and the cells both sensed, at every shift.
+      correlate(a.padded_square_spectrum, b.rotated_sensed_spectrum[k], plans, product, columns, squares_a);
+      correlate(a.padded_sensed_spectrum, b.rotated_square_spectrum[k], plans, product, columns, squares_b);
+      correlate(a.padded_sensed_spectrum, b.rotated_sensed_spectrum[k], plans, product, columns, shared);
+      smaller = std::min(a.sensed_cells, b.rotated_sensed_cells[k]);
+      if (smaller <= 0.0)
+        continue;
+    }
     for (int y = 0; y < window_norm.rows; ++y)  // row-major first maximum, as cv::minMaxLoc finds it
       for (int x = 0; x < window_norm.cols; ++x)
       {
-        const double high =
-            normalised(correlation.at<double>(y, x) * unscale, window_norm.at<double>(y, x) * b.rotated_norm[k]);
+        double high;
+        if (overlap_only)
+        {
+          const double share = shared.at<double>(y, x) * unscale / smaller;
+          if (share < options.min_overlap)
+            continue;
+          const double norms = std::sqrt(std::max(0.0, squares_a.at<double>(y, x) * unscale) *
+                                         std::max(0.0, squares_b.at<double>(y, x) * unscale));
+          high = normalised(correlation.at<double>(y, x) * unscale, norms) *
+                 std::pow(std::min(1.0, share), options.overlap_weight);
+        }
+        else
+          high = normalised(correlation.at<double>(y, x) * unscale, window_norm.at<double>(y, x) * b.rotated_norm[k]);
         if (high > best)
         {
           best = high;

@@ -126,6 +126,47 @@ TEST(MapMatching, OtherRoomsAndOtherPostersAreFartherAway)
   EXPECT_LT(D.at<double>(0, 2), D.at<double>(0, 3)) << "a twin room with another poster beats another room";
 }
 
+TEST(MapMatching, ARoomSeenInPartMatchesOverWhatBothSensed)
+{
+  // The whole room: its walls and the free floor inside (certainty 1); the part: the left half of it only.
+  std::map<std::string, locale_core::HimmGrid> whole = room(40, 25, 49.5, 49.5, 0.0), part;
+  locale_core::HimmGrid& sonar = whole["sonar"];
+  for (int y = 38; y <= 61; ++y)
+    for (int x = 30; x <= 69; ++x)
+      if (sonar.at(x, y) == 0)
+        sonar.set({ x, y }, 1);
+  part = whole;
+  for (int y = 0; y < 100; ++y)
+    for (int x = 50; x < 100; ++x)
+      part["sonar"].set({ x, y }, 0);
+  MatchOptions plain;
+  plain.sensors = { "sonar" };
+  MatchOptions overlap = plain;
+  overlap.sensed_overlap_only = true;
+  overlap.overlap_weight = 0.0;
+  const double seen_in_part = matchMaps(prepareMaps(whole, plain), prepareMaps(part, plain), plain).similarity[0];
+  const MatchResult shared = matchMaps(prepareMaps(whole, overlap), prepareMaps(part, overlap), overlap);
+  EXPECT_LT(seen_in_part, 0.85) << "the walls the part never saw count against it";
+  EXPECT_GT(shared.similarity[0], 0.97);
+  EXPECT_EQ(shared.rotation_deg, 0.0);
+  EXPECT_EQ(shared.shift_x, 0);
+  // The overlap weight lowers a match over half of the smaller map's sensed area, not one over all of it.
+  overlap.overlap_weight = 1.0;
+  const PreparedMaps whole_prepared = prepareMaps(whole, overlap);
+  EXPECT_NEAR(matchMaps(whole_prepared, whole_prepared, overlap).similarity[0], 1.0, 1e-6);
+  EXPECT_GT(matchMaps(whole_prepared, prepareMaps(part, overlap), overlap).similarity[0], 0.9)
+      << "the part's own sensed area is all shared";
+  // The room's two halves share too little at every shift of the search: no match.
+  std::map<std::string, locale_core::HimmGrid> other_half = whole;
+  for (int y = 0; y < 100; ++y)
+    for (int x = 0; x < 50; ++x)
+      other_half["sonar"].set({ x, y }, 0);
+  overlap.min_overlap = 0.9;
+  EXPECT_EQ(matchMaps(prepareMaps(part, overlap), prepareMaps(other_half, overlap), overlap).similarity[0], 0.0);
+  overlap.min_overlap = 1.5;
+  EXPECT_THROW(prepareMaps(whole, overlap), std::invalid_argument);
+}
+
 TEST(MapMatching, BadInputIsRefusedByName)
 {
   MatchOptions options;

@@ -30,6 +30,13 @@ struct MatchOptions
   double rotation_step_deg = 2.0;
   int max_shift_cells = 10;        ///< searched both ways in x and y (0.2 m cells: 2 m)
   double blur_sigma_cells = 1.5;   ///< Gaussian blur before correlating: tolerance of small misplacement
+  /// The alignment map's similarity over what both maps sensed only (cells of any certainty > 0): walls
+  /// one map shows where the other never looked (a room seen in part, a doorway passed the other way) do
+  /// not count against it. A shift whose shared sensed area is under `min_overlap` of the smaller map's
+  /// sensed area scores 0; the similarity is multiplied by that share to the power `overlap_weight`.
+  bool sensed_overlap_only = false;
+  double min_overlap = 0.3;
+  double overlap_weight = 0.5;
 };
 
 struct SpectrumPlans;  ///< FFTW plans of one transform size (map_matching.cpp)
@@ -46,10 +53,21 @@ struct PreparedMaps
   std::vector<cv::Mat> rotated_spectrum;  ///< per angle: half spectrum of the rotated, cropped alignment map
   std::vector<double> rotated_norm;       ///< per angle: root of its sum of squares (0: nothing of it left in view)
   const SpectrumPlans* plans = nullptr;   ///< the plans of its spectra's size, made once per size and kept
+  /// With MatchOptions::sensed_overlap_only, the spectra of the alignment map's squares and of its sensed
+  /// cells (0 or 1), padded and per angle as above, and the number of sensed cells in view per angle.
+  cv::Mat padded_square_spectrum, padded_sensed_spectrum;
+  std::vector<cv::Mat> rotated_square_spectrum, rotated_sensed_spectrum;
+  double sensed_cells = 0.0;
+  std::vector<double> rotated_sensed_cells;
 };
 
-/// @throws std::invalid_argument for bad options, grids of different sizes, or a missing alignment map.
-PreparedMaps prepareMaps(const std::map<std::string, locale_core::HimmGrid>& maps, const MatchOptions& options);
+/**
+ * @brief A map set prepared for matching. `with_rotations` false: only what it needs to have others matched
+ * onto it (the `a` of matchMaps), without its rotated copies, for a search over many angles and map sets.
+ * @throws std::invalid_argument for bad options, grids of different sizes, or a missing alignment map.
+ */
+PreparedMaps prepareMaps(const std::map<std::string, locale_core::HimmGrid>& maps, const MatchOptions& options,
+                         bool with_rotations = true);
 
 struct MatchResult
 {
@@ -59,6 +77,7 @@ struct MatchResult
 };
 
 /// The alignment of b onto a and the similarities there. A sensor whose map is empty in either set: 0.
+/// @throws std::invalid_argument when b was prepared without its rotations or with other options.
 MatchResult matchMaps(const PreparedMaps& a, const PreparedMaps& b, const MatchOptions& options);
 
 /// The same alignment search done by cv::matchTemplate (TM_CCORR_NORMED) at every angle, each pair's maps

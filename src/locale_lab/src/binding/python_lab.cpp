@@ -54,9 +54,11 @@ py::list toList(const std::vector<SelectionStep>& steps)
 }
 
 locale_features::MatchOptions matchOptions(const std::vector<std::string>& sensors, double max_rotation_deg,
-                                           double rotation_step_deg, int max_shift_cells, double blur_sigma_cells)
+                                           double rotation_step_deg, int max_shift_cells, double blur_sigma_cells,
+                                           bool sensed_overlap_only = false)
 {
   locale_features::MatchOptions o;
+  o.sensed_overlap_only = sensed_overlap_only;
   o.sensors = sensors;
   o.align_sensor = sensors.empty() ? "" : sensors.front();
   o.max_rotation_deg = max_rotation_deg;
@@ -213,10 +215,10 @@ void defineLab(py::module_& m)
       [](const std::vector<std::map<std::string, py::array_t<uint8_t, py::array::c_style | py::array::forcecast>>>&
              map_sets,
          const std::vector<std::string>& sensors, const std::vector<double>& weights, double max_rotation_deg,
-         double rotation_step_deg, int max_shift_cells, double blur_sigma_cells,
+         double rotation_step_deg, int max_shift_cells, double blur_sigma_cells, bool sensed_overlap_only,
          const std::function<void(int, int)>& progress) {
-        const auto options =
-            matchOptions(sensors, max_rotation_deg, rotation_step_deg, max_shift_cells, blur_sigma_cells);
+        const auto options = matchOptions(sensors, max_rotation_deg, rotation_step_deg, max_shift_cells,
+                                          blur_sigma_cells, sensed_overlap_only);
         std::vector<locale_features::PreparedMaps> prepared;
         for (const auto& set : map_sets)
           prepared.push_back(locale_features::prepareMaps(toGrids(set), options));
@@ -235,9 +237,9 @@ void defineLab(py::module_& m)
       py::arg("map_sets"), py::arg("sensors") = std::vector<std::string>{ "sonar", "vision" },
       py::arg("weights") = std::vector<double>{}, py::arg("max_rotation_deg") = 20.0,
       py::arg("rotation_step_deg") = 2.0, py::arg("max_shift_cells") = 20, py::arg("blur_sigma_cells") = 1.5,
-      py::arg("progress") = nullptr,
+      py::arg("sensed_overlap_only") = false, py::arg("progress") = nullptr,
       "Distances sum(weight * (1 - similarity)) between aligned map sets ({sensor: grid}); the first sensor "
-      "aligns.");
+      "aligns (sensed_overlap_only: its similarity over what both maps sensed, MatchOptions').");
   m.def(
       "match_maps",
       [](const std::map<std::string, py::array_t<uint8_t, py::array::c_style | py::array::forcecast>>& a,

@@ -110,10 +110,11 @@ def log_bayes_pipeline(table, samples, seed):
     return result, trainer
 
 
-def match_distances(table, progress=None):
-    """Aligned map-matching distances between all map sets of the table (sonar aligns, vision compared)."""
+def match_distances(table, progress=None, sensed_overlap_only=False):
+    """Aligned map-matching distances between all map sets of the table (sonar aligns, vision compared);
+    `sensed_overlap_only`: the aligning map compared over what both maps sensed only."""
     return np.asarray(lf.match_distance_matrix([s.maps for s in table.sets], sensors=table.present(MATCH_SENSORS),
-                                               progress=progress))
+                                               sensed_overlap_only=sensed_overlap_only, progress=progress))
 
 
 def distance_pipeline(D, table, samples, seed, classifier, features):
