@@ -22,6 +22,11 @@ here=$(cd "$(dirname "$0")/.." && pwd)
 "$(libexec locale_features features_bench)" | tee -a "$lines"
 /usr/bin/python3 "$here/scripts/bench_sim_node.py" | tee -a "$lines"
 /usr/bin/python3 "$(libexec locale_lab lab_bench.py)" | tee -a "$lines"
+# A real robot's log, where ../shared has it (else one line saying so): revisited places recognised.
+revisit=$("$(libexec locale_import revisit_bench)" "${SHARED:-$here/../shared}/data/logs/mit-cscail.log" \
+  --plot "$(dirname "$out")/revisit_pr.png")
+echo "$revisit"
+grep '^{"bench"' <<<"$revisit" >> "$lines" || true
 # Needs the trained database of `make locales` (the Makefile's bench target builds it first).
 "$(libexec locale_localization route_bench)" --database "$here/out/eb_floor3.locales.yaml" --routes 50 |
   tee -a "$lines"

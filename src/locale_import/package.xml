@@ -12,6 +12,7 @@
   <buildtool_depend>catkin</buildtool_depend>
   <depend>locale_core</depend>
   <depend>locale_world</depend>
+  <depend>locale_features</depend>  <!-- revisit_bench's matchers -->
   <depend>mrpt2</depend>
   <depend>yaml-cpp</depend>
   <test_depend>gtest</test_depend>

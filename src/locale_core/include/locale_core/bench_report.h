@@ -5,6 +5,7 @@
  */
 #pragma once
 
+#include <cmath>
 #include <cstdio>
 
 namespace locale_core
@@ -14,9 +15,13 @@ namespace locale_core
 inline void printBenchLine(const char* name, double ours, double peer, const char* unit, const char* peer_name,
                            bool higher_is_better = true)
 {
-  std::printf("{\"bench\": \"%s\", \"ours\": %.4g, \"peer\": %.4g, \"unit\": \"%s\", \"ratio\": %.2f, "
+  const double ratio = higher_is_better ? ours / peer : peer / ours;
+  char ratio_text[32] = "null";  // JSON has no Inf or NaN: a peer (or ours) of 0 has no ratio
+  if (std::isfinite(ratio))
+    std::snprintf(ratio_text, sizeof ratio_text, "%.2f", ratio);
+  std::printf("{\"bench\": \"%s\", \"ours\": %.4g, \"peer\": %.4g, \"unit\": \"%s\", \"ratio\": %s, "
               "\"peer_name\": \"%s\"}\n",
-              name, ours, peer, unit, higher_is_better ? ours / peer : peer / ours, peer_name);
+              name, ours, peer, unit, ratio_text, peer_name);
   std::fflush(stdout);
 }
 }  // namespace locale_core

@@ -1,0 +1,355 @@
+// Benchmark, not a test: recognition of revisited places on a real robot's log (a CARMEN log with
+// SLAM-corrected poses and the pose graph's loop-closure edges, such as ../shared/data/logs/mit-cscail.log).
+// The drive is cut into windows of a few metres of path; each window's laser HIMM map (in the frame of its
+// centre scan) is matched against the maps of all windows far enough back; the best match is right when
+// it shows the same place (locale_import::RevisitTruth: one window's path passes within 1.5 m of the
+// other's centre, or a loop edge joins their scans). Ours: the alignment searched over the full circle (a
+// place passed the other way round), scored over a run of consecutive windows; the peer: the lab's
+// aligned_1nn search (+-20 degrees) of one window, on the same maps. The poses only place each window's
+// scans in its own map and give the ground truth: no matcher sees where a window is.
+// Prints recall at 99 % and 100 % precision and the time per query.
+#include <opencv2/imgcodecs.hpp>
+#include <opencv2/imgproc.hpp>
+
+#include <atomic>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <fstream>
+#include <iostream>
+#include <map>
+#include <string>
+#include <vector>
+
+#include "locale_core/bench_report.h"
+#include "locale_core/locale_map_io.h"
+#include "locale_core/parallel.h"
+#include "locale_features/map_matching.h"
+#include "locale_import/carmen_log.h"
+#include "locale_import/revisits.h"
+#include "locale_import/scan_replay.h"
+
+namespace
+{
+const char* kUsage =
+    "usage: revisit_bench LOG [--plot PR.png] [--maps DIR] [--answers CSV] [--window M] [--step M] [--gap M]\n"
+    "                     [--radius M] [--sequence N] [--overlap-only 0|1] [--min-overlap F]\n"
+    "                     [--overlap-weight W] [--range-limit M] [--no-return-clear M]\n"
+    "  LOG          a CARMEN log with corrected scan poses and EDGE2 loop edges (absent: one line, exit 0)\n"
+    "  --plot       the precision-recall curves of both matchers as a PNG\n"
+    "  --maps DIR   also save each window's map (map set window_<k>) for a look at them\n"
+    "  --answers CSV  each query's best match by our matcher: windows, score, right, distance of centres\n"
+    "  --window     m of path a window spans (default 8); --step: m between windows (default 2)\n"
+    "  --gap        m of path a candidate lies before the query at least (default 10)\n"
+    "  --radius     m from a window's centre within which another's path shows its place (default 1.5)\n"
+    "  --sequence   ours: windows in a row a match is scored over (default 3; 1: the window alone)\n"
+    "  --overlap-only, --min-overlap, --overlap-weight  ours: the similarity over what both maps sensed\n"
+    "               (MatchOptions' sensed_overlap_only, default 0, min_overlap 0.3, overlap_weight 0.5)\n"
+    "  --range-limit, --no-return-clear  the laser map's limits (log_to_maps' options; default 10 and 0)\n";
+
+struct Matcher
+{
+  std::string name;
+  locale_features::MatchOptions options;
+};
+
+/// Every query's similarity to each of its candidates by `matcher` (row: query window, column: candidate;
+/// -1 where the pair is not matched), both threads of the machine; the time per query.
+struct Similarities
+{
+  std::vector<std::vector<double>> of;
+  double ms_per_query = 0.0;
+};
+
+Similarities matchAll(const Matcher& matcher, const std::vector<locale_core::HimmGrid>& maps,
+                      const std::vector<locale_import::DriveWindow>& windows, double gap)
+{
+  std::vector<locale_features::PreparedMaps> references(maps.size());
+  locale_core::parallelFor(static_cast<int>(maps.size()), [&](int k, bool) {
+    references[static_cast<std::size_t>(k)] = locale_features::prepareMaps({ { "laser", maps[static_cast<std::size_t>(k)] } },
+                                                                          matcher.options, false);
+  });
+  Similarities out;
+  out.of.assign(windows.size(), std::vector<double>(windows.size(), -1.0));
+  std::vector<double> seconds(windows.size(), 0.0);
+  std::atomic<int> queries{ 0 };
+  locale_core::parallelFor(static_cast<int>(windows.size()), [&](int k, bool) {
+    const std::size_t q = static_cast<std::size_t>(k);
+    const std::vector<std::size_t> candidates = locale_import::candidatesOf(windows, q, gap);
+    if (candidates.empty())
+      return;
+    const auto t0 = std::chrono::steady_clock::now();
+    const locale_features::PreparedMaps query = locale_features::prepareMaps({ { "laser", maps[q] } }, matcher.options);
+    for (std::size_t c : candidates)
+      out.of[q][c] = locale_features::matchMaps(references[c], query, matcher.options).similarity[0];
+    seconds[q] = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    ++queries;
+  });
+  double total = 0.0;
+  for (double s : seconds)
+    total += s;
+  out.ms_per_query = queries == 0 ? 0.0 : 1e3 * total / queries;
+  return out;
+}
+
+/**
+ * Each query's best candidate. With `sequence` > 1 a pair's score is the mean similarity of the query's
+ * last `sequence` windows (itself and those before it) to as many consecutive windows ending at the
+ * candidate, run forwards or, for a place passed the other way round, backwards: one corridor segment looks
+ * like many, a few of them in a row seldom do.
+ */
+std::vector<locale_import::RevisitAnswer> answerAll(const Similarities& s,
+                                                    const std::vector<locale_import::DriveWindow>& windows,
+                                                    const locale_import::RevisitTruth& truth, double gap,
+                                                    int sequence)
+{
+  const auto similarity = [&](long q, long c) {
+    const long n = static_cast<long>(windows.size());
+    return q < 0 || c < 0 || q >= n || c >= n ? -1.0 : s.of[static_cast<std::size_t>(q)][static_cast<std::size_t>(c)];
+  };
+  std::vector<locale_import::RevisitAnswer> out;
+  for (std::size_t q = 0; q < windows.size(); ++q)
+  {
+    const std::vector<std::size_t> candidates = locale_import::candidatesOf(windows, q, gap);
+    if (candidates.empty())
+      continue;
+    locale_import::RevisitAnswer a;
+    a.query = q;
+    a.score = -1.0;
+    for (std::size_t c : candidates)
+    {
+      double best = -1.0;
+      for (int direction : { 1, -1 })
+      {
+        double sum = 0.0;
+        int used = 0;
+        for (; used < sequence; ++used)
+        {
+          const double x = similarity(static_cast<long>(q) - used, static_cast<long>(c) - direction * used);
+          if (x < 0.0)
+            break;
+          sum += x;
+        }
+        if (used == sequence)
+          best = std::max(best, sum / used);
+      }
+      if (best < 0.0)  // too early in the drive for a whole run: the pair alone
+        best = similarity(static_cast<long>(q), static_cast<long>(c));
+      if (best > a.score)
+      {
+        a.score = best;
+        a.best = c;
+      }
+      a.has_revisit = a.has_revisit || truth.samePlace(q, c);
+    }
+    a.right = truth.samePlace(q, a.best);
+    out.push_back(a);
+  }
+  return out;
+}
+
+void plot(const std::string& path, const std::vector<std::pair<const char*, std::vector<locale_import::PrecisionRecallPoint>>>& curves)
+{
+  const int size = 480, margin = 50;
+  cv::Mat image(size, size, CV_8UC3, cv::Scalar(255, 255, 255));
+  const auto at = [&](double recall, double precision) {
+    return cv::Point(margin + static_cast<int>(recall * (size - 2 * margin)),
+                     size - margin - static_cast<int>(precision * (size - 2 * margin)));
+  };
+  cv::rectangle(image, at(0, 0), at(1, 1), cv::Scalar(0, 0, 0));
+  for (int k = 1; k < 10; ++k)
+  {
+    cv::line(image, at(k / 10.0, 0), at(k / 10.0, 1), cv::Scalar(225, 225, 225));
+    cv::line(image, at(0, k / 10.0), at(1, k / 10.0), cv::Scalar(225, 225, 225));
+  }
+  const cv::Scalar colours[] = { cv::Scalar(200, 60, 20), cv::Scalar(30, 30, 210) };
+  for (std::size_t c = 0; c < curves.size(); ++c)
+  {
+    cv::Point last = at(0, 1);
+    for (const auto& p : curves[c].second)
+    {
+      const cv::Point here = at(p.recall, p.precision);
+      cv::line(image, last, here, colours[c % 2], 2, cv::LINE_AA);
+      last = here;
+    }
+    cv::putText(image, curves[c].first, cv::Point(margin + 10, margin + 20 + 20 * static_cast<int>(c)),
+                cv::FONT_HERSHEY_SIMPLEX, 0.5, colours[c % 2], 1, cv::LINE_AA);
+  }
+  for (int k = 0; k <= 2; ++k)
+  {
+    const std::string tick = k == 0 ? "0" : k == 1 ? "0.5" : "1";
+    cv::putText(image, tick, at(k / 2.0, 0) + cv::Point(-8, 18), cv::FONT_HERSHEY_SIMPLEX, 0.4, cv::Scalar(0, 0, 0));
+    cv::putText(image, tick, at(0, k / 2.0) + cv::Point(-28, 4), cv::FONT_HERSHEY_SIMPLEX, 0.4, cv::Scalar(0, 0, 0));
+  }
+  cv::putText(image, "recall", cv::Point(size / 2 - 25, size - 15), cv::FONT_HERSHEY_SIMPLEX, 0.5, cv::Scalar(0, 0, 0));
+  cv::putText(image, "precision", cv::Point(5, margin - 15), cv::FONT_HERSHEY_SIMPLEX, 0.5, cv::Scalar(0, 0, 0));
+  const std::string partial = path + ".partial.png";
+  if (!cv::imwrite(partial, image) || std::rename(partial.c_str(), path.c_str()) != 0)
+    std::cerr << "revisit_bench: cannot write " << path << "\n";
+}
+
+void writeAnswers(const std::string& path, const std::vector<locale_import::RevisitAnswer>& answers,
+                  const std::vector<locale_import::DriveWindow>& windows)
+{
+  const std::string partial = path + ".partial";
+  {
+    std::ofstream out(partial);
+    out << "query,best,score,right,has_revisit,centre_distance_m\n";
+    for (const auto& a : answers)
+    {
+      const auto &p = windows[a.query].pose, &q = windows[a.best].pose;
+      out << a.query << ',' << a.best << ',' << a.score << ',' << a.right << ',' << a.has_revisit << ','
+          << std::hypot(p.x - q.x, p.y - q.y) << '\n';
+    }
+    if (!out)
+      std::cerr << "revisit_bench: cannot write " << path << "\n";
+  }
+  if (std::rename(partial.c_str(), path.c_str()) != 0)
+    std::cerr << "revisit_bench: cannot write " << path << "\n";
+}
+
+double number(const std::string& option, const std::string& text)
+{
+  char* end = nullptr;
+  const double v = std::strtod(text.c_str(), &end);
+  if (end == text.c_str() || *end != '\0')
+    throw std::invalid_argument(option + ": '" + text + "' is not a number");
+  return v;
+}
+}  // namespace
+
+int main(int argc, char** argv)
+{
+  if (argc < 2 || argc % 2 != 0)
+  {
+    std::cerr << kUsage;
+    return 2;
+  }
+  const std::string log_path = argv[1];
+  std::string plot_path, maps_dir, answers_path;
+  double window = 8.0, step = 2.0, gap = 10.0, radius = 1.5;
+  int sequence = 3;
+  locale_features::MatchOptions ours_options;
+  ours_options.sensed_overlap_only = false;
+  locale_import::ReplayOptions replay;
+  replay.limits.range_limit = 10.0;
+  replay.limits.no_return_clear = 0.0;
+  try
+  {
+    for (int i = 2; i + 1 < argc; i += 2)
+    {
+      const std::string option = argv[i], value = argv[i + 1];
+      if (option == "--plot")
+        plot_path = value;
+      else if (option == "--maps")
+        maps_dir = value;
+      else if (option == "--answers")
+        answers_path = value;
+      else if (option == "--window")
+        window = number(option, value);
+      else if (option == "--step")
+        step = number(option, value);
+      else if (option == "--gap")
+        gap = number(option, value);
+      else if (option == "--radius")
+        radius = number(option, value);
+      else if (option == "--sequence")
+        sequence = static_cast<int>(number(option, value));
+      else if (option == "--overlap-only")
+        ours_options.sensed_overlap_only = number(option, value) != 0.0;
+      else if (option == "--min-overlap")
+        ours_options.min_overlap = number(option, value);
+      else if (option == "--overlap-weight")
+        ours_options.overlap_weight = number(option, value);
+      else if (option == "--range-limit")
+        replay.limits.range_limit = number(option, value);
+      else if (option == "--no-return-clear")
+        replay.limits.no_return_clear = number(option, value);
+      else
+        throw std::invalid_argument("unknown option " + option);
+    }
+    replay.limits.validate();
+    if (sequence < 1)
+      throw std::invalid_argument("--sequence: at least 1 window");
+  }
+  catch (const std::invalid_argument& e)
+  {
+    std::cerr << "revisit_bench: " << e.what() << "\n" << kUsage;
+    return 2;
+  }
+  std::ifstream in(log_path);
+  if (!in)
+  {
+    std::printf("revisit_bench: no log at %s: skipped\n", log_path.c_str());
+    return 0;
+  }
+  const locale_import::CarmenLog log = locale_import::readCarmenLog(in);
+  in.clear();
+  in.seekg(0);
+  const auto loop_edges = locale_import::readLoopEdges(in);
+  std::vector<locale_import::Pose2D> poses;
+  for (const auto& s : log.scans)
+    poses.push_back(s.laser_pose);
+  const auto windows = locale_import::windowsAlong(poses, window, step);
+
+  // Each window's laser map in the frame of its centre scan's laser: 20 m x 20 m around it.
+  std::vector<locale_core::HimmGrid> maps(windows.size());
+  locale_core::parallelFor(static_cast<int>(windows.size()), [&](int k, bool) {
+    const locale_import::DriveWindow& w = windows[static_cast<std::size_t>(k)];
+    locale_import::CarmenLog part;
+    part.params = log.params;
+    part.scans.assign(log.scans.begin() + static_cast<long>(w.first), log.scans.begin() + static_cast<long>(w.last) + 1);
+    locale_import::ReplayOptions o = replay;
+    o.frame = w.pose;
+    locale_import::replayScans(part, o, &maps[static_cast<std::size_t>(k)]);
+  });
+  if (!maps_dir.empty())
+    for (std::size_t k = 0; k < maps.size(); ++k)
+      locale_core::saveLocaleMaps(maps_dir, "window_" + std::to_string(k), { { "laser", maps[k] } });
+  const locale_import::RevisitTruth truth(windows, poses, loop_edges, radius);
+
+  Matcher ours{ "full circle, runs of " + std::to_string(sequence) + " windows", ours_options },
+      peer{ "aligned_1nn (+-20 deg)", {} };
+  for (Matcher* m : { &ours, &peer })
+  {
+    m->options.align_sensor = "laser";
+    m->options.sensors = { "laser" };
+    m->options.thresholds = { 8 };
+  }
+  ours.options.max_rotation_deg = 180.0;
+  ours.options.rotation_step_deg = 3.0;
+  const Similarities by_ours = matchAll(ours, maps, windows, gap), by_peer = matchAll(peer, maps, windows, gap);
+  const auto answers_a = answerAll(by_ours, windows, truth, gap, sequence);
+  const auto answers_b = answerAll(by_peer, windows, truth, gap, 1);
+  const auto curve_a = locale_import::precisionRecall(answers_a), curve_b = locale_import::precisionRecall(answers_b);
+  std::size_t revisiting = 0;
+  for (const auto& q : answers_a)
+    revisiting += q.has_revisit;
+  std::fprintf(stderr, "revisit_bench: %zu scans, %zu loop edges, %zu windows of %.1f m, %zu queries (%zu revisit a place)\n",
+               log.scans.size(), loop_edges.size(), windows.size(), window, answers_a.size(), revisiting);
+  const auto alone = answerAll(by_ours, windows, truth, gap, 1);
+  for (const auto& [name, answers] : { std::make_pair(ours.name.c_str(), &answers_a), std::make_pair("full circle, one window", &alone),
+                                       std::make_pair(peer.name.c_str(), &answers_b) })
+  {
+    std::size_t right = 0, centres_close = 0;
+    for (const auto& q : *answers)
+    {
+      right += q.right;
+      centres_close += q.right && truth.centresClose(q.query, q.best);
+    }
+    std::fprintf(stderr, "revisit_bench: %s: best match right for %zu of the %zu revisits (%zu with centres within %.1f m), recall %.3f at 99 %% precision\n",
+                 name, right, revisiting, centres_close, radius,
+                 locale_import::recallAtPrecision(locale_import::precisionRecall(*answers), 0.99));
+  }
+  if (!answers_path.empty())
+    writeAnswers(answers_path, answers_a, windows);
+  if (!plot_path.empty())
+    plot(plot_path, { { ours.name.c_str(), curve_a }, { peer.name.c_str(), curve_b } });
+  locale_core::printBenchLine("real_log_revisit_recall_at_99", locale_import::recallAtPrecision(curve_a, 0.99),
+                              locale_import::recallAtPrecision(curve_b, 0.99), "fraction", "aligned_1nn");
+  locale_core::printBenchLine("real_log_revisit_recall_at_100", locale_import::recallAtPrecision(curve_a, 1.0),
+                              locale_import::recallAtPrecision(curve_b, 1.0), "fraction", "aligned_1nn");
+  locale_core::printBenchLine("real_log_revisit_query_ms", by_ours.ms_per_query, by_peer.ms_per_query, "ms", "aligned_1nn", false);
+  return 0;
+}

@@ -1,0 +1,141 @@
+#include "locale_import/revisits.h"
+
+#include <algorithm>
+#include <cmath>
+#include <sstream>
+#include <stdexcept>
+#include <string>
+
+namespace locale_import
+{
+std::vector<std::pair<std::size_t, std::size_t>> readLoopEdges(std::istream& in)
+{
+  std::vector<std::pair<std::size_t, std::size_t>> out;
+  bool loops = false;
+  std::string line;
+  while (std::getline(in, line))
+  {
+    if (line.rfind("#", 0) == 0)
+    {
+      loops = line.find("LOOP EDGES") != std::string::npos;
+      continue;
+    }
+    if (!loops || line.rfind("EDGE2 ", 0) != 0)
+      continue;
+    std::istringstream fields(line.substr(6));
+    long long a = -1, b = -1;
+    if (!(fields >> a >> b) || a < 0 || b < 0 || a == b)
+      continue;  // a malformed edge names no pair
+    out.emplace_back(static_cast<std::size_t>(std::min(a, b)), static_cast<std::size_t>(std::max(a, b)));
+  }
+  std::sort(out.begin(), out.end());
+  out.erase(std::unique(out.begin(), out.end()), out.end());
+  return out;
+}
+
+std::vector<DriveWindow> windowsAlong(const std::vector<Pose2D>& poses, double length, double step)
+{
+  if (!(length > 0.0) || !(step > 0.0))
+    throw std::invalid_argument("windows need a length and a step > 0 m, got " + std::to_string(length) + " and " +
+                                std::to_string(step));
+  std::vector<double> path(poses.size(), 0.0);
+  for (std::size_t k = 1; k < poses.size(); ++k)
+    path[k] = path[k - 1] + std::hypot(poses[k].x - poses[k - 1].x, poses[k].y - poses[k - 1].y);
+  std::vector<DriveWindow> out;
+  if (poses.empty())
+    return out;
+  std::size_t first = 0;
+  for (double start = 0.0; start + length <= path.back() + 1e-9; start += step)
+  {
+    while (first + 1 < poses.size() && path[first] < start)
+      ++first;
+    DriveWindow w;
+    w.first = first;
+    w.last = first;
+    while (w.last + 1 < poses.size() && path[w.last + 1] <= start + length)
+      ++w.last;
+    const double middle = start + 0.5 * length;
+    w.centre = w.first;
+    for (std::size_t k = w.first; k <= w.last; ++k)
+      if (std::abs(path[k] - middle) < std::abs(path[w.centre] - middle))
+        w.centre = k;
+    w.pose = poses[w.centre];
+    w.path_at = path[w.centre];
+    out.push_back(w);
+  }
+  return out;
+}
+
+RevisitTruth::RevisitTruth(const std::vector<DriveWindow>& windows, const std::vector<Pose2D>& poses,
+                           const std::vector<std::pair<std::size_t, std::size_t>>& loop_edges, double radius)
+  : windows_(windows), same_(windows.size(), std::vector<bool>(windows.size(), false)), radius_(radius)
+{
+  for (const auto& [a, b] : loop_edges)
+    for (std::size_t i = 0; i < windows.size(); ++i)
+      if (a >= windows[i].first && a <= windows[i].last)
+        for (std::size_t j = 0; j < windows.size(); ++j)
+          if (b >= windows[j].first && b <= windows[j].last)
+            same_[i][j] = same_[j][i] = true;
+  for (std::size_t i = 0; i < windows.size(); ++i)
+    for (std::size_t j = 0; j < windows.size(); ++j)
+    {
+      const Pose2D& centre = windows[i].pose;
+      for (std::size_t k = windows[j].first; k <= windows[j].last && k < poses.size() && !same_[i][j]; ++k)
+        if (std::hypot(poses[k].x - centre.x, poses[k].y - centre.y) <= radius)
+          same_[i][j] = same_[j][i] = true;
+    }
+}
+
+bool RevisitTruth::centresClose(std::size_t a, std::size_t b) const
+{
+  const Pose2D &p = windows_[a].pose, &q = windows_[b].pose;
+  return std::hypot(p.x - q.x, p.y - q.y) <= radius_;
+}
+
+std::vector<std::size_t> candidatesOf(const std::vector<DriveWindow>& windows, std::size_t query, double gap)
+{
+  std::vector<std::size_t> out;
+  for (std::size_t j = 0; j < windows.size(); ++j)
+    if (windows[j].path_at <= windows[query].path_at - gap)
+      out.push_back(j);
+  return out;
+}
+
+std::vector<PrecisionRecallPoint> precisionRecall(const std::vector<RevisitAnswer>& answers)
+{
+  std::vector<const RevisitAnswer*> sorted;
+  std::size_t revisits = 0;
+  for (const RevisitAnswer& a : answers)
+  {
+    sorted.push_back(&a);
+    revisits += a.has_revisit;
+  }
+  std::stable_sort(sorted.begin(), sorted.end(),
+                   [](const RevisitAnswer* x, const RevisitAnswer* y) { return x->score > y->score; });
+  std::vector<PrecisionRecallPoint> curve;
+  std::size_t accepted = 0, right = 0;
+  for (std::size_t k = 0; k < sorted.size(); ++k)
+  {
+    ++accepted;
+    right += sorted[k]->right;
+    if (k + 1 < sorted.size() && sorted[k + 1]->score == sorted[k]->score)
+      continue;  // one threshold accepts all the answers of one score
+    PrecisionRecallPoint p;
+    p.threshold = sorted[k]->score;
+    p.precision = static_cast<double>(right) / static_cast<double>(accepted);
+    p.recall = revisits == 0 ? 0.0 : static_cast<double>(right) / static_cast<double>(revisits);
+    curve.push_back(p);
+  }
+  return curve;
+}
+
+double recallAtPrecision(const std::vector<PrecisionRecallPoint>& curve, double precision)
+{
+  double best = 0.0;
+  for (const PrecisionRecallPoint& p : curve)
+    if (p.precision >= precision - 1e-12)
+      best = std::max(best, p.recall);
+  return best;
+}
+
+}  // namespace locale_import
