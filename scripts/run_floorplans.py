@@ -55,8 +55,8 @@ def plans_in(folder, wanted):
 
 
 def plan_summary(folder, name, scratch):
-    """The empty plan's world in brief: how many doorways (a door and a room locale each: buildings are
-    measured fewest first, so a run cut off part way has finished as many as it could), rooms, and rooms
+    """The empty plan's world in brief: how many doorways (a door locale each; buildings are measured
+    fewest first, so a run cut off part way has finished as many as it could), rooms, and rooms
     with a look-alike (another room of the same area and perimeter within 5 %: their maps, each in its
     own locale frame, differ only by what the walls look like). None if the world cannot be built."""
     world = os.path.join(scratch, name + ".world.yaml")

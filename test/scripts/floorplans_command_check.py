@@ -71,10 +71,11 @@ class FloorplansCommand(unittest.TestCase):
             self.assertNotIn("error", r)
             for t in ("room", "door"):
                 # A locale the robot could map only once is reported apart, not scored.
-                self.assertEqual(r[t]["classes"] + r[t]["seen_once"], 3 if t == "room" else 4, (r["variant"], t))
+                self.assertEqual(r[t]["classes"] + r[t]["seen_once"], 3 if t == "room" else 2, (r["variant"], t))
                 for e in (r[t]["thesis_mmd"], r[t]["thesis_3nn"], r[t]["best_e632"]):
                     self.assertTrue(0.0 <= e <= 1.0)
-        self.assertEqual(summary["plans"]["three_rooms"], {"doorways": 4, "rooms": 3, "look_alike_rooms": 2})
+        # Two door lines, each one doorway (one locale) though two rooms list it.
+        self.assertEqual(summary["plans"]["three_rooms"], {"doorways": 2, "rooms": 3, "look_alike_rooms": 2})
         self.assertEqual(summary["overall"]["all"]["room"]["best"]["n"], 2)
         with open(os.path.join(self.out, "floorplans.md")) as f:
             table = f.read()

@@ -132,15 +132,19 @@ void World::build()
         throw std::invalid_argument("doorway '" + d.id + "' does not lie on the border of room '" + r.id + "'");
       // The frame's y axis points into the room, x along the doorway (right-handed).
       const Pose2D frame{ c.x, c.y, std::atan2(along.y, along.x) };
-      Locale door_locale;
-      door_locale.id = "door_" + d.id;
-      door_locale.name = r.name + " door" + (r.doors.size() > 1 ? " " + d.id : "");
-      door_locale.type = LocaleType::kDoor;
-      door_locale.room = r.id;
-      door_locale.doorway = d.id;
-      door_locale.frame = frame;
-      door_locale.radius = door_locale_radius_;
-      locales_.push_back(door_locale);
+      // One doorway, one door locale, whichever rooms list it: the one it opens into (d.room) gives it.
+      if (d.room == r.id)
+      {
+        Locale door_locale;
+        door_locale.id = "door_" + d.id;
+        door_locale.name = r.name + " door" + (r.doors.size() > 1 ? " " + d.id : "");
+        door_locale.type = LocaleType::kDoor;
+        door_locale.room = r.id;
+        door_locale.doorway = d.id;
+        door_locale.frame = frame;
+        door_locale.radius = door_locale_radius_;
+        locales_.push_back(door_locale);
+      }
       if (door_id == r.doors.front())
       {
         Locale room_locale;

@@ -158,6 +158,7 @@ World loadWorldFromImages(const std::string& occupancy_path, const std::string& 
           continue;  // not a doorway: a fragment, or a long dividing line
         // The rooms on either side, 0.4 m off the line.
         const Vec2 mid = (a + b) * 0.5, along = (b - a) * (1.0 / width), normal{ -along.y, along.x };
+        std::vector<int> sides;  // indices into rooms
         for (double side : { 1.0, -1.0 })
         {
           const Vec2 probe = mid + normal * (0.4 * side);
@@ -171,12 +172,21 @@ World loadWorldFromImages(const std::string& occupancy_path, const std::string& 
             continue;
           if (doorless_rooms_only && had_door[room_index[label]])
             continue;
-          Room& room = rooms[room_index[label]];
-          Doorway d{ "door" + std::string(doorless_rooms_only ? "g" : "") + std::to_string(k) + "_" + room.id, a, b,
-                     room.id, true };
-          room.doors.push_back(d.id);
-          doorways.push_back(d);
+          sides.push_back(room_index[label]);
         }
+        if (sides.size() == 2 && sides[0] == sides[1])
+          sides.pop_back();  // a line within one room
+        if (sides.empty())
+          continue;
+        // One doorway, one locale, listed by the rooms on both sides; it opens into (its frame's y points
+        // into) the smaller of the two, where the robot passing it sees most of the room.
+        if (sides.size() == 2 && polygonArea(rooms[sides[1]].polygon) < polygonArea(rooms[sides[0]].polygon))
+          std::swap(sides[0], sides[1]);
+        const Doorway d{ "door" + std::string(doorless_rooms_only ? "g" : "") + std::to_string(k), a, b,
+                         rooms[sides[0]].id, true };
+        for (int i : sides)
+          rooms[i].doors.push_back(d.id);
+        doorways.push_back(d);
       }
     };
     findDoorways((labels_image < 128) & (plan > 250), false);

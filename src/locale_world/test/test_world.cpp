@@ -129,8 +129,9 @@ TEST(WorldYaml, ErrorsNameTheFileAndTheItem)
 
 namespace
 {
-// 8 m x 5 m at 5 cm per pixel: two rooms split by a wall at x = 4 m with a 1 m doorway, which the label
-// image closes with a line of grey `door_grey`. Returns the images' paths.
+// 8 m x 5 m at 5 cm per pixel: two rooms split by a wall at x = 5 m (the western one 4.85 m wide, the
+// eastern 2.85 m) with a 1 m doorway, which the label image closes with a line of grey `door_grey`.
+// Returns the images' paths.
 std::pair<std::string, std::string> twoRoomImages(int door_grey, const std::string& name)
 {
   const int w = 160, h = 100;
@@ -143,9 +144,9 @@ std::pair<std::string, std::string> twoRoomImages(int door_grey, const std::stri
   wall(0, h - 2, w - 1, h - 1);
   wall(0, 0, 1, h - 1);
   wall(w - 2, 0, w - 1, h - 1);
-  wall(79, 0, 80, 39);
-  wall(79, 60, 80, h - 1);
-  cv::line(labels, { 79, 40 }, { 79, 59 }, cv::Scalar(door_grey));
+  wall(99, 0, 100, 39);
+  wall(99, 60, 100, h - 1);
+  cv::line(labels, { 99, 40 }, { 99, 59 }, cv::Scalar(door_grey));
   const auto dir = std::filesystem::temp_directory_path();
   const std::string plan_path = (dir / (name + "_plan.png")).string(), label_path = (dir / (name + "_label.png")).string();
   cv::imwrite(plan_path, plan);
@@ -160,7 +161,8 @@ TEST(ImageWorld, GreyDoorLinesOpenRoomsNoDarkLineOpens)
   const auto [plan_path, label_path] = twoRoomImages(160, "locale_world_grey_door");
   const World world = loadWorldFromImages(plan_path, label_path, ImageWorldOptions());
   ASSERT_EQ(world.rooms().size(), 2u);
-  ASSERT_EQ(world.doorways().size(), 2u) << "the grey line opens into both rooms";
+  ASSERT_EQ(world.doorways().size(), 1u) << "the grey line is one doorway";
+  EXPECT_EQ(world.rooms()[0].doors.size() + world.rooms()[1].doors.size(), 2u) << "both rooms list it";
   EXPECT_NEAR(world.doorways().front().width(), 1.0, 0.06);
   EXPECT_NEAR(world.doorways().front().centre().y, 2.5, 0.06);
   std::filesystem::remove(plan_path);
@@ -181,17 +183,27 @@ TEST(ImageWorld, WallsRoomsAndDoorwaysFromOccupancyAndLabelImages)
   const World world = loadWorldFromImages(plan_path, label_path, ImageWorldOptions());
   EXPECT_GT(world.surfaces().size(), 8u);
   ASSERT_EQ(world.rooms().size(), 2u);
-  EXPECT_EQ(world.doorways().size(), 2u) << "the doorway opens into both rooms";
-  EXPECT_EQ(world.locales().size(), 4u);
+  // One doorway, one door locale: the robot passing it either way is at one place.
+  ASSERT_EQ(world.doorways().size(), 1u);
+  EXPECT_EQ(world.locales().size(), 3u);
   const Doorway& d = world.doorways().front();
   EXPECT_NEAR(d.width(), 1.0, 0.06);
-  EXPECT_NEAR(d.centre().x, 3.975, 0.06);
+  EXPECT_NEAR(d.centre().x, 4.975, 0.06);
   EXPECT_NEAR(d.centre().y, 2.5, 0.06);
+  const Room& west = world.rooms()[0].polygon.front().x < 5.0 ? world.rooms()[0] : world.rooms()[1];
+  const Room& east = &west == &world.rooms()[0] ? world.rooms()[1] : world.rooms()[0];
+  EXPECT_EQ(d.room, east.id) << "it opens into the smaller room";
+  EXPECT_EQ(west.doors, std::vector<std::string>{ d.id });
+  EXPECT_EQ(east.doors, std::vector<std::string>{ d.id });
+  // The door locale's y axis points east, into the smaller room; each room's frame into that room.
+  EXPECT_NEAR(world.locale("door_" + d.id).frame.theta, -M_PI / 2, 1e-6);
+  EXPECT_NEAR(world.locale("room_" + east.id).frame.theta, -M_PI / 2, 1e-6);
+  EXPECT_NEAR(world.locale("room_" + west.id).frame.theta, M_PI / 2, 1e-6);
   // Image row 0 is the top: the world's y grows upwards. From (1, 1) the ray east meets the
-  // dividing wall at x = 3.95 m; north, the top wall's inner face at y = 4.9 m.
+  // dividing wall at x = 4.95 m; north, the top wall's inner face at y = 4.9 m.
   RayHit hit;
   ASSERT_TRUE(world.castRay({ 1.0, 1.0 }, 0.0, 20.0, 0.9, &hit));
-  EXPECT_NEAR(hit.distance, 2.95, 1e-9);
+  EXPECT_NEAR(hit.distance, 3.95, 1e-9);
   ASSERT_TRUE(world.castRay({ 1.0, 1.0 }, M_PI / 2, 20.0, 0.9, &hit));
   EXPECT_NEAR(hit.distance, 3.9, 1e-9);
   // And through the doorway nothing until the far wall.

@@ -21,6 +21,13 @@ class WorldFileTest(unittest.TestCase):
         self.assertEqual(pairs["door_d312"], "room_eb312")
         self.assertGreaterEqual(len(world.room("eb312").polygon), 4)
 
+    def test_a_doorway_two_rooms_list_pairs_with_the_room_it_opens_into(self):
+        path = self.write("format_version: 1\n"
+                          "rooms: [{id: big, name: Big, polygon: [[0, 0], [5, 0], [5, 4], [0, 4]], doors: [d1]},\n"
+                          "        {id: small, name: Small, polygon: [[5, 0], [8, 0], [8, 4], [5, 4]], doors: [d1]}]\n"
+                          "doorways: [{id: d1, a: [5, 1.5], b: [5, 2.5], room: small}]\n")
+        self.assertEqual(load_world(path).door_room_pairs(), {"door_d1": "room_small"})
+
     def write(self, text):
         f = tempfile.NamedTemporaryFile("w", suffix=".world.yaml", delete=False)
         f.write(text)

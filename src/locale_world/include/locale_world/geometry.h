@@ -58,6 +58,19 @@ inline bool pointInPolygon(const Vec2& p, const std::vector<Vec2>& polygon)
   return inside;
 }
 
+/// Area enclosed by a simple polygon (the shoelace formula), either winding.
+inline double polygonArea(const std::vector<Vec2>& polygon)
+{
+  double twice = 0.0;
+  for (size_t i = 0; i < polygon.size(); ++i)
+  {
+    const Vec2& a = polygon[i];
+    const Vec2& b = polygon[(i + 1) % polygon.size()];
+    twice += a.x * b.y - b.x * a.y;
+  }
+  return std::abs(twice) / 2.0;
+}
+
 /// Largest distance between two vertices: a polygon's extent.
 inline double polygonDiameter(const std::vector<Vec2>& polygon)
 {

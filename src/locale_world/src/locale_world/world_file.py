@@ -37,8 +37,11 @@ class World:
         return "door_" + doorway_id
 
     def door_room_pairs(self):
-        """{door locale id: room locale id}, a room's doors each paired with it."""
-        return {self.door_locale(d): self.room_locale(r.id) for r in self.rooms for d in r.doors}
+        """{door locale id: room locale id}: each doorway a room lists paired with it, a doorway that two
+        rooms list (one locale) with the room it opens into, as the C++ loader's door locale is."""
+        opens_into = {d.id: d.room for d in self.doorways}
+        return {self.door_locale(d): self.room_locale(r.id) for r in self.rooms for d in r.doors
+                if opens_into.get(d, r.id) == r.id}
 
 
 def _points(value, where):
