@@ -125,15 +125,16 @@ class LabCommand(unittest.TestCase):
         self.assertEqual(run.returncode, 2)
         self.assertIn("one world file per dataset", run.stderr)
 
-    def test_sensed_overlap_matching_is_an_option(self):
-        out = os.path.join(self.tmp, "out_overlap")
-        run = lab("--dataset", self.dataset, "--out", out, "--bootstrap", "5", "--sensed-overlap")
-        self.assertEqual(run.returncode, 0, run.stderr)
-        with open(os.path.join(out, "results.json")) as f:
-            results = json.load(f)
-        self.assertTrue(results["sensed_overlap"])
-        for t in ("room", "door"):
-            self.assertLessEqual(results[t]["pipelines"]["aligned_1nn"]["loo_error"], 0.5, t)
+    def test_sensed_overlap_and_full_circle_matching_are_options(self):
+        for option, key in (("--sensed-overlap", "sensed_overlap"), ("--full-circle", "full_circle")):
+            out = os.path.join(self.tmp, "out" + option.replace("-", "_"))
+            run = lab("--dataset", self.dataset, "--out", out, "--bootstrap", "5", option)
+            self.assertEqual(run.returncode, 0, run.stderr)
+            with open(os.path.join(out, "results.json")) as f:
+                results = json.load(f)
+            self.assertTrue(results[key], option)
+            for t in ("room", "door"):
+                self.assertLessEqual(results[t]["pipelines"]["aligned_1nn"]["loo_error"], 0.5, (option, t))
 
     def test_a_missing_index_and_a_bad_option_are_refused(self):
         run = lab("--dataset", os.path.join(self.tmp, "nowhere"), "--out", os.path.join(self.tmp, "o"))

@@ -110,10 +110,12 @@ def log_bayes_pipeline(table, samples, seed):
     return result, trainer
 
 
-def match_distances(table, progress=None, sensed_overlap_only=False):
+def match_distances(table, progress=None, sensed_overlap_only=False, full_circle=False):
     """Aligned map-matching distances between all map sets of the table (sonar aligns, vision compared);
-    `sensed_overlap_only`: the aligning map compared over what both maps sensed only."""
+    `sensed_overlap_only`: the aligning map compared over what both maps sensed only; `full_circle`: the
+    rotation searched all the way round (+-180 degrees, not +-20), for frames whose direction is unknown."""
     return np.asarray(lf.match_distance_matrix([s.maps for s in table.sets], sensors=table.present(MATCH_SENSORS),
+                                               max_rotation_deg=180.0 if full_circle else 20.0,
                                                sensed_overlap_only=sensed_overlap_only, progress=progress))
 
 
