@@ -60,7 +60,8 @@ void checkOptions(const MatchOptions& o)
     throw std::invalid_argument("map matching: max_rotation_deg >= 0, rotation_step_deg > 0, max_shift_cells >= 2 "
                                 "and blur_sigma_cells > 0 are required");
   if (!(o.min_overlap >= 0.0 && o.min_overlap <= 1.0) || !(o.overlap_weight >= 0.0 && std::isfinite(o.overlap_weight)))
-    throw std::invalid_argument("map matching: min_overlap in 0..1 and a finite overlap_weight >= 0 are required, got " +
+    throw std::invalid_argument("map matching: min_overlap in 0..1 and a finite overlap_weight >= 0 are required, "
+                                "got " +
                                 std::to_string(o.min_overlap) + " and " + std::to_string(o.overlap_weight));
 }
 

@@ -67,8 +67,8 @@ Similarities matchAll(const Matcher& matcher, const std::vector<locale_core::Him
 {
   std::vector<locale_features::PreparedMaps> references(maps.size());
   locale_core::parallelFor(static_cast<int>(maps.size()), [&](int k, bool) {
-    references[static_cast<std::size_t>(k)] = locale_features::prepareMaps({ { "laser", maps[static_cast<std::size_t>(k)] } },
-                                                                          matcher.options, false);
+    const std::size_t i = static_cast<std::size_t>(k);
+    references[i] = locale_features::prepareMaps({ { "laser", maps[i] } }, matcher.options, false);
   });
   Similarities out;
   out.of.assign(windows.size(), std::vector<double>(windows.size(), -1.0));
@@ -149,7 +149,9 @@ std::vector<locale_import::RevisitAnswer> answerAll(const Similarities& s,
   return out;
 }
 
-void plot(const std::string& path, const std::vector<std::pair<const char*, std::vector<locale_import::PrecisionRecallPoint>>>& curves)
+using Curve = std::vector<locale_import::PrecisionRecallPoint>;
+
+void plot(const std::string& path, const std::vector<std::pair<const char*, Curve>>& curves)
 {
   const int size = 480, margin = 50;
   cv::Mat image(size, size, CV_8UC3, cv::Scalar(255, 255, 255));
@@ -299,7 +301,8 @@ int main(int argc, char** argv)
     const locale_import::DriveWindow& w = windows[static_cast<std::size_t>(k)];
     locale_import::CarmenLog part;
     part.params = log.params;
-    part.scans.assign(log.scans.begin() + static_cast<long>(w.first), log.scans.begin() + static_cast<long>(w.last) + 1);
+    part.scans.assign(log.scans.begin() + static_cast<long>(w.first),
+                      log.scans.begin() + static_cast<long>(w.last) + 1);
     locale_import::ReplayOptions o = replay;
     o.frame = w.pose;
     locale_import::replayScans(part, o, &maps[static_cast<std::size_t>(k)]);
@@ -326,10 +329,12 @@ int main(int argc, char** argv)
   std::size_t revisiting = 0;
   for (const auto& q : answers_a)
     revisiting += q.has_revisit;
-  std::fprintf(stderr, "revisit_bench: %zu scans, %zu loop edges, %zu windows of %.1f m, %zu queries (%zu revisit a place)\n",
+  std::fprintf(stderr,
+               "revisit_bench: %zu scans, %zu loop edges, %zu windows of %.1f m, %zu queries (%zu revisit a place)\n",
                log.scans.size(), loop_edges.size(), windows.size(), window, answers_a.size(), revisiting);
   const auto alone = answerAll(by_ours, windows, truth, gap, 1);
-  for (const auto& [name, answers] : { std::make_pair(ours.name.c_str(), &answers_a), std::make_pair("full circle, one window", &alone),
+  for (const auto& [name, answers] : { std::make_pair(ours.name.c_str(), &answers_a),
+                                       std::make_pair("full circle, one window", &alone),
                                        std::make_pair(peer.name.c_str(), &answers_b) })
   {
     std::size_t right = 0, centres_close = 0;
@@ -338,7 +343,9 @@ int main(int argc, char** argv)
       right += q.right;
       centres_close += q.right && truth.centresClose(q.query, q.best);
     }
-    std::fprintf(stderr, "revisit_bench: %s: best match right for %zu of the %zu revisits (%zu with centres within %.1f m), recall %.3f at 99 %% precision\n",
+    std::fprintf(stderr,
+                 "revisit_bench: %s: best match right for %zu of the %zu revisits (%zu with centres within %.1f m), "
+                 "recall %.3f at 99 %% precision\n",
                  name, right, revisiting, centres_close, radius,
                  locale_import::recallAtPrecision(locale_import::precisionRecall(*answers), 0.99));
   }
@@ -350,6 +357,7 @@ int main(int argc, char** argv)
                               locale_import::recallAtPrecision(curve_b, 0.99), "fraction", "aligned_1nn");
   locale_core::printBenchLine("real_log_revisit_recall_at_100", locale_import::recallAtPrecision(curve_a, 1.0),
                               locale_import::recallAtPrecision(curve_b, 1.0), "fraction", "aligned_1nn");
-  locale_core::printBenchLine("real_log_revisit_query_ms", by_ours.ms_per_query, by_peer.ms_per_query, "ms", "aligned_1nn", false);
+  locale_core::printBenchLine("real_log_revisit_query_ms", by_ours.ms_per_query, by_peer.ms_per_query, "ms",
+                              "aligned_1nn", false);
   return 0;
 }
