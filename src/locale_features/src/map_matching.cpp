@@ -213,7 +213,10 @@ PreparedMaps prepareMaps(const std::map<std::string, locale_core::HimmGrid>& map
   {
     const std::string& sensor = options.sensors[s];
     const int threshold = options.thresholds.empty() ? defaultThreshold(sensor) : options.thresholds[s];
-    cv::Mat image = cv::Mat::zeros(height, width, CV_32F), sensed = cv::Mat::zeros(height, width, CV_32F);
+    const bool keep_sensed = options.sensed_overlap_only && sensor == options.align_sensor;
+    cv::Mat image = cv::Mat::zeros(height, width, CV_32F), sensed;
+    if (keep_sensed)
+      sensed = cv::Mat::zeros(height, width, CV_32F);
     const auto it = maps.find(sensor);
     if (it != maps.end())  // a missing map compares as empty: similarity 0
     {
@@ -228,13 +231,12 @@ PreparedMaps prepareMaps(const std::map<std::string, locale_core::HimmGrid>& map
           const int cv = grid.cells()[static_cast<size_t>(y) * width + x];
           if (cv >= threshold && cv > 0)
             image.at<float>(y, x) = cv / 15.0f;  // certainty-weighted: a wall seen often counts more
-          if (cv > 0)
+          if (keep_sensed && cv > 0)
             sensed.at<float>(y, x) = 1.0f;
         }
     }
-
     cv::GaussianBlur(image, image, cv::Size(0, 0), options.blur_sigma_cells);
-    if (options.sensed_overlap_only && sensor == options.align_sensor)
+    if (keep_sensed)
     {
       // Walls are the edge of what was sensed and the blur spreads them past it: so does the mask.
       const int reach = static_cast<int>(std::ceil(2.0 * options.blur_sigma_cells));
@@ -293,23 +295,24 @@ MatchResult matchMaps(const PreparedMaps& a, const PreparedMaps& b, const MatchO
   const double unscale = 1.0 / (static_cast<double>(size) * size);  // FFTW's inverse is not normalised
   cv::Mat product(a.padded_spectrum.size(), CV_64FC2), columns(a.padded_spectrum.size(), CV_64FC2);
   cv::Mat correlation(window_norm.rows, size, CV_64F);
-  cv::Mat squares_a(window_norm.rows, size, CV_64F), squares_b(window_norm.rows, size, CV_64F),
-      shared(window_norm.rows, size, CV_64F);
+  cv::Mat squares_a, squares_b, shared;  // the overlap-only similarity's correlations
+  if (overlap_only)
+    for (cv::Mat* m : { &squares_a, &squares_b, &shared })
+      m->create(window_norm.rows, size, CV_64F);
   for (size_t k = 0; k < rotations.size(); ++k)
   {
     if (b.rotated_norm[k] <= 0.0)
       continue;  // nothing of b left in view at this angle
+    const double smaller = overlap_only ? std::min(a.sensed_cells, b.rotated_sensed_cells[k]) : 0.0;
+    if (overlap_only && smaller <= 0.0)
+      continue;
     correlate(a.padded_spectrum, b.rotated_spectrum[k], plans, product, columns, correlation);
-    double smaller = 0.0;
     if (overlap_only)
     {
       // Each map's squares where the other sensed, and the cells both sensed, at every shift.
       correlate(a.padded_square_spectrum, b.rotated_sensed_spectrum[k], plans, product, columns, squares_a);
       correlate(a.padded_sensed_spectrum, b.rotated_square_spectrum[k], plans, product, columns, squares_b);
       correlate(a.padded_sensed_spectrum, b.rotated_sensed_spectrum[k], plans, product, columns, shared);
-      smaller = std::min(a.sensed_cells, b.rotated_sensed_cells[k]);
-      if (smaller <= 0.0)
-        continue;
     }
     for (int y = 0; y < window_norm.rows; ++y)  // row-major first maximum, as cv::minMaxLoc finds it
       for (int x = 0; x < window_norm.cols; ++x)
