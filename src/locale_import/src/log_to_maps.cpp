@@ -15,6 +15,7 @@
 #include <string>
 #include <vector>
 
+#include "locale_core/command_line.h"
 #include "locale_core/dataset_index.h"
 #include "locale_core/himm_grid.h"
 #include "locale_core/locale_map_io.h"
@@ -25,6 +26,8 @@
 
 namespace
 {
+using locale_core::optionNumber;
+
 const char* kUsage =
     "usage: log_to_maps LOG OUT_DIR (NAME | LOCALES [--min-visit S]) [--format carmen|rawlog]\n"
     "                   [--poses laser|odom|pos] [--beam-step N] [--max-range M] [--range-limit M]\n"
@@ -56,15 +59,6 @@ const char* kUsage =
     "               the grid is 100 x 100 cells of 0.2 m from (-10, -10) in it (rooms of a dataset:\n"
     "               from (-10, -2), 18 m into the room, as the simulator's datasets)\n";
 
-double number(const std::string& option, const std::string& text)
-{
-  char* end = nullptr;
-  const double value = std::strtod(text.c_str(), &end);
-  if (end == text.c_str() || *end != '\0')
-    throw std::invalid_argument(option + ": '" + text + "' is not a number");
-  return value;
-}
-
 /// An option's X,Y,THETA.
 locale_core::Pose2D pose(const std::string& option, const std::string& text)
 {
@@ -72,7 +66,7 @@ locale_core::Pose2D pose(const std::string& option, const std::string& text)
   std::string x, y, theta;
   if (!std::getline(in, x, ',') || !std::getline(in, y, ',') || !std::getline(in, theta))
     throw std::invalid_argument(option + " must be X,Y,THETA, got '" + text + "'");
-  return locale_core::Pose2D{ number(option, x), number(option, y), number(option, theta) };
+  return locale_core::Pose2D{ optionNumber(option, x), optionNumber(option, y), optionNumber(option, theta) };
 }
 
 /// The log, read once; grids of any window and frame from it.
@@ -277,7 +271,7 @@ int main(int argc, char** argv)
       else if (option == "--labels")
         labels = value;
       else if (option == "--resolution")
-        resolution = number(option, value);
+        resolution = optionNumber(option, value);
       else if (option == "--align")
         align = pose(option, value);
       else if (option == "--origin")
@@ -285,23 +279,23 @@ int main(int argc, char** argv)
         const std::size_t comma = value.find(',');
         if (comma == std::string::npos)
           throw std::invalid_argument("--origin must be X,Y, got '" + value + "'");
-        origin_x = number(option, value.substr(0, comma));
-        origin_y = number(option, value.substr(comma + 1));
+        origin_x = optionNumber(option, value.substr(0, comma));
+        origin_y = optionNumber(option, value.substr(comma + 1));
       }
       else if (option == "--min-visit")
-        min_visit = number(option, value);
+        min_visit = optionNumber(option, value);
       else if (option == "--beam-step")
-        options.beam_step = static_cast<int>(number(option, value));
+        options.beam_step = static_cast<int>(optionNumber(option, value));
       else if (option == "--max-range")
-        options.default_max_range = number(option, value);
+        options.default_max_range = optionNumber(option, value);
       else if (option == "--range-limit")
-        options.limits.range_limit = number(option, value);
+        options.limits.range_limit = optionNumber(option, value);
       else if (option == "--no-return-clear")
-        options.limits.no_return_clear = number(option, value);
+        options.limits.no_return_clear = optionNumber(option, value);
       else if (option == "--start")
-        options.start_time = number(option, value);
+        options.start_time = optionNumber(option, value);
       else if (option == "--end")
-        options.end_time = number(option, value);
+        options.end_time = optionNumber(option, value);
       else if (option == "--frame")
         options.frame = pose(option, value);
       else

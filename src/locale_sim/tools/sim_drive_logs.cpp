@@ -20,6 +20,7 @@
 #include <vector>
 
 #include "locale_core/atomic_file.h"
+#include "locale_core/command_line.h"
 #include "locale_sim/exploration.h"
 #include "locale_sim/robot_description.h"
 #include "locale_sim/simulator.h"
@@ -55,13 +56,7 @@ int main(int argc, char** argv)
   }
   try
   {
-    const auto num = [&](const char* key) {
-      char* end = nullptr;
-      const double v = std::strtod(a[key].c_str(), &end);
-      if (end == a[key].c_str() || *end != '\0')
-        throw std::invalid_argument(std::string(key) + ": '" + a[key] + "' is not a number");
-      return v;
-    };
+    const auto num = [&](const char* key) { return locale_core::optionNumber(key, a[key]); };
     const int beams = static_cast<int>(num("--beams"));
     const double rate = num("--rate"), max_range = num("--max-range"), height = num("--laser-height"),
                  mount = num("--mount");
