@@ -17,12 +17,16 @@
 #include <cstdio>
 #include <cstdlib>
 #include <fstream>
+#include <functional>
 #include <iostream>
 #include <map>
+#include <sstream>
 #include <string>
 #include <vector>
 
+#include "locale_core/atomic_file.h"
 #include "locale_core/bench_report.h"
+#include "locale_core/command_line.h"
 #include "locale_core/locale_map_io.h"
 #include "locale_core/parallel.h"
 #include "locale_features/map_matching.h"
@@ -32,6 +36,8 @@
 
 namespace
 {
+using locale_core::optionNumber;
+
 const char* kUsage =
     "usage: revisit_bench LOG [--plot PR.png] [--maps DIR] [--answers CSV] [--window M] [--step M] [--gap M]\n"
     "                     [--radius M] [--sequence N] [--overlap-only 0|1] [--min-overlap F]\n"
@@ -186,39 +192,23 @@ void plot(const std::string& path, const std::vector<std::pair<const char*, Curv
   }
   cv::putText(image, "recall", cv::Point(size / 2 - 25, size - 15), cv::FONT_HERSHEY_SIMPLEX, 0.5, cv::Scalar(0, 0, 0));
   cv::putText(image, "precision", cv::Point(5, margin - 15), cv::FONT_HERSHEY_SIMPLEX, 0.5, cv::Scalar(0, 0, 0));
-  const std::string partial = path + ".partial.png";
-  if (!cv::imwrite(partial, image) || std::rename(partial.c_str(), path.c_str()) != 0)
-    std::cerr << "revisit_bench: cannot write " << path << "\n";
+  locale_core::writeFileAtomically(path, [&](const std::string& tmp) { return cv::imwrite(tmp, image); });
 }
 
 void writeAnswers(const std::string& path, const std::vector<locale_import::RevisitAnswer>& answers,
                   const std::vector<locale_import::DriveWindow>& windows)
 {
-  const std::string partial = path + ".partial";
+  std::ostringstream out;
+  out << "query,best,score,right,has_revisit,centre_distance_m\n";
+  for (const auto& a : answers)
   {
-    std::ofstream out(partial);
-    out << "query,best,score,right,has_revisit,centre_distance_m\n";
-    for (const auto& a : answers)
-    {
-      const auto &p = windows[a.query].pose, &q = windows[a.best].pose;
-      out << a.query << ',' << a.best << ',' << a.score << ',' << a.right << ',' << a.has_revisit << ','
-          << std::hypot(p.x - q.x, p.y - q.y) << '\n';
-    }
-    if (!out)
-      std::cerr << "revisit_bench: cannot write " << path << "\n";
+    const auto &p = windows[a.query].pose, &q = windows[a.best].pose;
+    out << a.query << ',' << a.best << ',' << a.score << ',' << a.right << ',' << a.has_revisit << ','
+        << std::hypot(p.x - q.x, p.y - q.y) << '\n';
   }
-  if (std::rename(partial.c_str(), path.c_str()) != 0)
-    std::cerr << "revisit_bench: cannot write " << path << "\n";
+  locale_core::writeTextFileAtomically(path, out.str());
 }
 
-double number(const std::string& option, const std::string& text)
-{
-  char* end = nullptr;
-  const double v = std::strtod(text.c_str(), &end);
-  if (end == text.c_str() || *end != '\0')
-    throw std::invalid_argument(option + ": '" + text + "' is not a number");
-  return v;
-}
 }  // namespace
 
 int main(int argc, char** argv)
@@ -249,25 +239,25 @@ int main(int argc, char** argv)
       else if (option == "--answers")
         answers_path = value;
       else if (option == "--window")
-        window = number(option, value);
+        window = optionNumber(option, value);
       else if (option == "--step")
-        step = number(option, value);
+        step = optionNumber(option, value);
       else if (option == "--gap")
-        gap = number(option, value);
+        gap = optionNumber(option, value);
       else if (option == "--radius")
-        radius = number(option, value);
+        radius = optionNumber(option, value);
       else if (option == "--sequence")
-        sequence = static_cast<int>(number(option, value));
+        sequence = static_cast<int>(optionNumber(option, value));
       else if (option == "--overlap-only")
-        ours_options.sensed_overlap_only = number(option, value) != 0.0;
+        ours_options.sensed_overlap_only = optionNumber(option, value) != 0.0;
       else if (option == "--min-overlap")
-        ours_options.min_overlap = number(option, value);
+        ours_options.min_overlap = optionNumber(option, value);
       else if (option == "--overlap-weight")
-        ours_options.overlap_weight = number(option, value);
+        ours_options.overlap_weight = optionNumber(option, value);
       else if (option == "--range-limit")
-        replay.limits.range_limit = number(option, value);
+        replay.limits.range_limit = optionNumber(option, value);
       else if (option == "--no-return-clear")
-        replay.limits.no_return_clear = number(option, value);
+        replay.limits.no_return_clear = optionNumber(option, value);
       else
         throw std::invalid_argument("unknown option " + option);
     }
@@ -290,6 +280,14 @@ int main(int argc, char** argv)
   in.clear();
   in.seekg(0);
   const auto loop_edges = locale_import::readLoopEdges(in);
+  if (log.skipped > 0)
+    std::fprintf(stderr, "revisit_bench: %s: %zu malformed lines skipped (%s)\n", log_path.c_str(), log.skipped,
+                 log.problems.empty() ? "" : log.problems.front().c_str());
+  if (log.scans.empty())
+  {
+    std::fprintf(stderr, "revisit_bench: %s: no laser scans\n", log_path.c_str());
+    return 1;
+  }
   std::vector<locale_import::Pose2D> poses;
   for (const auto& s : log.scans)
     poses.push_back(s.laser_pose);
@@ -349,10 +347,21 @@ int main(int argc, char** argv)
                  name, right, revisiting, centres_close, radius,
                  locale_import::recallAtPrecision(locale_import::precisionRecall(*answers), 0.99));
   }
+  // A file that cannot be written is named; the other one and the bench lines below still count.
+  const auto save = [](const std::function<void()>& write) {
+    try
+    {
+      write();
+    }
+    catch (const std::runtime_error& e)
+    {
+      std::fprintf(stderr, "revisit_bench: %s\n", e.what());
+    }
+  };
   if (!answers_path.empty())
-    writeAnswers(answers_path, answers_a, windows);
+    save([&] { writeAnswers(answers_path, answers_a, windows); });
   if (!plot_path.empty())
-    plot(plot_path, { { ours.name.c_str(), curve_a }, { peer.name.c_str(), curve_b } });
+    save([&] { plot(plot_path, { { ours.name.c_str(), curve_a }, { peer.name.c_str(), curve_b } }); });
   locale_core::printBenchLine("real_log_revisit_recall_at_99", locale_import::recallAtPrecision(curve_a, 0.99),
                               locale_import::recallAtPrecision(curve_b, 0.99), "fraction", "aligned_1nn");
   locale_core::printBenchLine("real_log_revisit_recall_at_100", locale_import::recallAtPrecision(curve_a, 1.0),

@@ -68,8 +68,10 @@ std::vector<DriveWindow> windowsAlong(const std::vector<Pose2D>& poses, double l
 
 RevisitTruth::RevisitTruth(const std::vector<DriveWindow>& windows, const std::vector<Pose2D>& poses,
                            const std::vector<std::pair<std::size_t, std::size_t>>& loop_edges, double radius)
-  : windows_(windows), same_(windows.size(), std::vector<bool>(windows.size(), false)), radius_(radius)
+  : same_(windows.size(), std::vector<bool>(windows.size(), false)), radius_(radius)
 {
+  for (const DriveWindow& w : windows)
+    centres_.push_back(w.pose);
   for (const auto& [a, b] : loop_edges)
     for (std::size_t i = 0; i < windows.size(); ++i)
       if (a >= windows[i].first && a <= windows[i].last)
@@ -88,7 +90,7 @@ RevisitTruth::RevisitTruth(const std::vector<DriveWindow>& windows, const std::v
 
 bool RevisitTruth::centresClose(std::size_t a, std::size_t b) const
 {
-  const Pose2D &p = windows_[a].pose, &q = windows_[b].pose;
+  const Pose2D &p = centres_[a], &q = centres_[b];
   return std::hypot(p.x - q.x, p.y - q.y) <= radius_;
 }
 

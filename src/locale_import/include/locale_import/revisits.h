@@ -2,8 +2,8 @@
 /**
  * @file revisits.h
  * @brief Recognition of revisited places along one drive: the drive cut into windows of a few metres of
- * path, which windows show the same place (their centres close, or a loop-closure edge between their
- * scans), and the precision-recall of a matcher that names, for each window, its best match among the
+ * path, which windows show the same place (one's path passes close to the other's centre, or a
+ * loop-closure edge joins their scans), and the precision-recall of a matcher that names, for each window, its best match among the
  * windows far enough back in time.
  */
 #include <cstddef>
@@ -50,7 +50,7 @@ public:
   bool centresClose(std::size_t a, std::size_t b) const;
 
 private:
-  const std::vector<DriveWindow>& windows_;
+  std::vector<Pose2D> centres_;          // per window, its centre scan's pose
   std::vector<std::vector<bool>> same_;  // per window pair
   double radius_;
 };
