@@ -10,7 +10,7 @@ CMAKE_ARGS := -DCMAKE_BUILD_TYPE=Release -DPYTHON_EXECUTABLE=/usr/bin/python3
 # devel/setup.bash is not `set -u` safe; source it in a plain shell.
 IN_WS     := cd $(WS) && source devel/setup.bash &&
 
-.PHONY: all deps build tests test demo demo-mapping dataset features locales report bench bench-delivery floorplans clean
+.PHONY: all deps build tests test demo demo-mapping dataset features locales report real-like bench bench-delivery floorplans clean
 
 all: build
 
@@ -78,7 +78,27 @@ report: build
 	@$(IN_WS) $(WS)/devel/lib/locale_lab/locale_lab --dataset $(DATASET) --out $(OUT) \
 	  $(if $(word 2,$(DATASET)),,--world $(WORLD)) --bootstrap $(BOOTSTRAP) --seed $(SEED)
 
-bench: locales
+# The default world as a robot of the real logs sees it: a front laser only (rome_front_laser.yaml: 180
+# degrees, 30 m, no return at max_range, through windows), rooms visited in part (in a few metres and out),
+# doorways passed straight through (inward on even runs, outward on odd: frames 180 degrees apart),
+# map frames from the robot's own path, REAL_LIKE_PEOPLE people walking by. The dataset in
+# out/real_like_dataset, the lab's report in out/real_like/ (report.md, results.json, figures).
+REAL_LIKE_ROBOT      ?= $(CURDIR)/src/locale_sim/config/rome_front_laser.yaml
+REAL_LIKE_DOOR_VISIT ?= pass
+REAL_LIKE_PEOPLE     ?= 3
+REAL_LIKE_LAB        ?=
+real-like: build
+	@mkdir -p $(OUT) && rm -rf $(OUT)/real_like_dataset.partial
+	@$(WS)/devel/lib/locale_sim/build_dataset --world $(WORLD) --robot $(REAL_LIKE_ROBOT) --runs $(RUNS) --seed $(SEED) \
+	  --jobs $(JOBS) --sensors laser --room-visit partial --door-visit $(REAL_LIKE_DOOR_VISIT) --frame path \
+	  --people $(REAL_LIKE_PEOPLE) --out $(OUT)/real_like_dataset.partial
+	@rm -rf $(OUT)/real_like_dataset.old && { [ ! -d $(OUT)/real_like_dataset ] || \
+	  mv $(OUT)/real_like_dataset $(OUT)/real_like_dataset.old; } && \
+	  mv $(OUT)/real_like_dataset.partial $(OUT)/real_like_dataset && rm -rf $(OUT)/real_like_dataset.old
+	@$(IN_WS) $(WS)/devel/lib/locale_lab/locale_lab --dataset $(OUT)/real_like_dataset --out $(OUT)/real_like \
+	  --world $(WORLD) --bootstrap $(BOOTSTRAP) --seed $(SEED) $(REAL_LIKE_LAB)
+
+bench: locales real-like
 	@mkdir -p $(OUT)
 	@$(IN_WS) bash $(CURDIR)/scripts/run_bench.sh $(OUT)/bench.json
 

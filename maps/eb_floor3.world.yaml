@@ -3,19 +3,19 @@ format_version: 1
 name: "EB floor 3"
 defaults: {rough_specular_threshold_deg: 70, smooth_specular_threshold_deg: 15, door_height: 2.1, door_locale_radius: 3.0}
 surfaces:
-  - {id: eb312_back, kind: wall, points: [[1.0, 6.4], [4.2, 6.4]], closed: false, height: 2.5, smooth: false, intensity: 0.55, bands: [[0.535, 1.339, 0.85]]}
+  - {id: eb312_back, kind: wall, points: [[1.0, 6.4], [4.2, 6.4]], closed: false, height: 2.5, smooth: false, intensity: 0.55, bands: [[0.535, 1.339, 0.85]], windows: [[1.067, 2.133]]}
   - {id: eb312_west, kind: wall, points: [[1.0, 2.4], [1.0, 6.4]], closed: false, height: 2.5, smooth: false, intensity: 0.55, bands: [[1.764, 2.686, 0.85]]}
   - {id: eb312_east, kind: wall, points: [[4.2, 2.4], [4.2, 6.4]], closed: false, height: 2.5, smooth: false, intensity: 0.55}
   - {id: eb312_desk, kind: table, points: [[1.3, 5.3], [2.9, 5.3], [2.9, 6.1], [1.3, 6.1]], closed: true, height: 0.75, smooth: false, intensity: 0.4}
   - {id: eb312_cabinet, kind: cabinet, points: [[3.6, 3.6], [4.1, 3.6], [4.1, 4.5], [3.6, 4.5]], closed: true, height: 1.8, smooth: false, intensity: 0.3}
   - {id: eb312_whiteboard, kind: whiteboard, points: [[1.02, 3.4], [1.02, 5.8]], closed: false, height: 2.0, smooth: true, intensity: 0.95}
-  - {id: eb320_back, kind: wall, points: [[4.6, 7.4], [10.6, 7.4]], closed: false, height: 2.5, smooth: false, intensity: 0.55, bands: [[1.897, 2.894, 0.15], [3.781, 4.7, 0.15]]}
+  - {id: eb320_back, kind: wall, points: [[4.6, 7.4], [10.6, 7.4]], closed: false, height: 2.5, smooth: false, intensity: 0.55, bands: [[1.897, 2.894, 0.15], [3.781, 4.7, 0.15]], windows: [[2.0, 4.0]]}
   - {id: eb320_west, kind: wall, points: [[4.6, 2.4], [4.6, 7.4]], closed: false, height: 2.5, smooth: false, intensity: 0.55, bands: [[1.175, 2.058, 0.85]]}
   - {id: eb320_east, kind: wall, points: [[10.6, 2.4], [10.6, 7.4]], closed: false, height: 2.5, smooth: false, intensity: 0.55}
   - {id: eb320_table, kind: table, points: [[6.1, 4.0], [9.1, 4.0], [9.1, 5.6], [6.1, 5.6]], closed: true, height: 0.75, smooth: false, intensity: 0.4}
   - {id: eb320_shelf, kind: cabinet, points: [[4.7, 6.9], [7.1, 6.9], [7.1, 7.3], [4.7, 7.3]], closed: true, height: 2.0, smooth: false, intensity: 0.35, bands: [[0.3, 0.5, 0.15], [1.0, 1.2, 0.8], [1.6, 1.9, 0.15]]}
   - {id: eb320_whiteboard, kind: whiteboard, points: [[4.62, 3.4], [4.62, 5.8]], closed: false, height: 2.0, smooth: true, intensity: 0.95}
-  - {id: eb330_back, kind: wall, points: [[11.0, 8.4], [19.0, 8.4]], closed: false, height: 2.5, smooth: false, intensity: 0.55, bands: [[2.892, 3.4, 0.85], [6.297, 7.105, 0.15]]}
+  - {id: eb330_back, kind: wall, points: [[11.0, 8.4], [19.0, 8.4]], closed: false, height: 2.5, smooth: false, intensity: 0.55, bands: [[2.892, 3.4, 0.85], [6.297, 7.105, 0.15]], windows: [[3.0, 5.0]]}
   - {id: eb330_west, kind: wall, points: [[11.0, 2.4], [11.0, 8.4]], closed: false, height: 2.5, smooth: false, intensity: 0.55, bands: [[2.555, 3.46, 0.85]]}
   - {id: eb330_east, kind: wall, points: [[19.0, 2.4], [19.0, 8.4]], closed: false, height: 2.5, smooth: false, intensity: 0.55}
   - {id: eb330_bench1, kind: table, points: [[12.0, 4.4], [14.4, 4.4], [14.4, 5.2], [12.0, 5.2]], closed: true, height: 0.9, smooth: false, intensity: 0.4}
@@ -23,7 +23,7 @@ surfaces:
   - {id: eb330_rack, kind: cabinet, points: [[18.3, 6.6], [18.9, 6.6], [18.9, 8.2], [18.3, 8.2]], closed: true, height: 1.9, smooth: false, intensity: 0.25}
   - {id: eb330_cabinet, kind: cabinet, points: [[11.1, 7.8], [12.3, 7.8], [12.3, 8.3], [11.1, 8.3]], closed: true, height: 1.8, smooth: false, intensity: 0.3}
   - {id: eb330_whiteboard, kind: whiteboard, points: [[11.02, 3.4], [11.02, 5.8]], closed: false, height: 2.0, smooth: true, intensity: 0.95}
-  - {id: eb340_back, kind: wall, points: [[19.4, 9.4], [31.4, 9.4]], closed: false, height: 2.5, smooth: false, intensity: 0.55, bands: [[3.927, 4.688, 0.15], [7.486, 8.26, 0.15]]}
+  - {id: eb340_back, kind: wall, points: [[19.4, 9.4], [31.4, 9.4]], closed: false, height: 2.5, smooth: false, intensity: 0.55, bands: [[3.927, 4.688, 0.15], [7.486, 8.26, 0.15]], windows: [[5.0, 7.0]]}
   - {id: eb340_west, kind: wall, points: [[19.4, 2.4], [19.4, 9.4]], closed: false, height: 2.5, smooth: false, intensity: 0.55, bands: [[4.199, 4.952, 0.15]]}
   - {id: eb340_east, kind: wall, points: [[31.4, 2.4], [31.4, 9.4]], closed: false, height: 2.5, smooth: false, intensity: 0.55}
   - {id: eb340_bench0, kind: table, points: [[20.9, 4.9], [23.4, 4.9], [23.4, 5.7], [20.9, 5.7]], closed: true, height: 0.9, smooth: false, intensity: 0.4}
@@ -32,7 +32,7 @@ surfaces:
   - {id: eb340_ac, kind: ac_unit, points: [[30.0, 8.6], [31.3, 8.6], [31.3, 9.3], [30.0, 9.3]], closed: true, height: 1.2, smooth: true, intensity: 0.8}
   - {id: eb340_shelves, kind: cabinet, points: [[19.5, 6.4], [20.0, 6.4], [20.0, 8.9], [19.5, 8.9]], closed: true, height: 2.0, smooth: false, intensity: 0.3}
   - {id: eb340_whiteboard, kind: whiteboard, points: [[31.38, 3.4], [31.38, 5.8]], closed: false, height: 2.0, smooth: true, intensity: 0.95}
-  - {id: eb350_back, kind: wall, points: [[31.8, 8.4], [39.8, 8.4]], closed: false, height: 2.5, smooth: false, intensity: 0.55, bands: [[2.892, 3.4, 0.85], [6.297, 7.105, 0.85]]}
+  - {id: eb350_back, kind: wall, points: [[31.8, 8.4], [39.8, 8.4]], closed: false, height: 2.5, smooth: false, intensity: 0.55, bands: [[2.892, 3.4, 0.85], [6.297, 7.105, 0.85]], windows: [[3.0, 5.0]]}
   - {id: eb350_west, kind: wall, points: [[31.8, 2.4], [31.8, 8.4]], closed: false, height: 2.5, smooth: false, intensity: 0.55, bands: [[2.555, 3.46, 0.85]]}
   - {id: eb350_east, kind: wall, points: [[39.8, 2.4], [39.8, 8.4]], closed: false, height: 2.5, smooth: false, intensity: 0.55}
   - {id: eb350_bench1, kind: table, points: [[32.8, 4.4], [35.2, 4.4], [35.2, 5.2], [32.8, 5.2]], closed: true, height: 0.9, smooth: false, intensity: 0.4}
@@ -40,13 +40,13 @@ surfaces:
   - {id: eb350_rack, kind: cabinet, points: [[39.1, 6.6], [39.7, 6.6], [39.7, 8.2], [39.1, 8.2]], closed: true, height: 1.9, smooth: false, intensity: 0.25}
   - {id: eb350_cabinet, kind: cabinet, points: [[31.9, 7.8], [33.1, 7.8], [33.1, 8.3], [31.9, 8.3]], closed: true, height: 1.8, smooth: false, intensity: 0.3}
   - {id: eb350_whiteboard, kind: whiteboard, points: [[31.82, 3.4], [31.82, 5.8]], closed: false, height: 2.0, smooth: true, intensity: 0.95}
-  - {id: eb315_back, kind: wall, points: [[1.0, -4.0], [5.0, -4.0]], closed: false, height: 2.5, smooth: false, intensity: 0.55, bands: [[2.597, 3.441, 0.85]]}
+  - {id: eb315_back, kind: wall, points: [[1.0, -4.0], [5.0, -4.0]], closed: false, height: 2.5, smooth: false, intensity: 0.55, bands: [[2.597, 3.441, 0.85]], windows: [[1.333, 2.667]]}
   - {id: eb315_west, kind: wall, points: [[1.0, -4.0], [1.0, 0.0]], closed: false, height: 2.5, smooth: false, intensity: 0.55, bands: [[2.365, 3.226, 0.15]]}
   - {id: eb315_east, kind: wall, points: [[5.0, -4.0], [5.0, 0.0]], closed: false, height: 2.5, smooth: false, intensity: 0.55}
   - {id: eb315_desk, kind: table, points: [[1.3, -3.7], [2.9, -3.7], [2.9, -2.9], [1.3, -2.9]], closed: true, height: 0.75, smooth: false, intensity: 0.4}
   - {id: eb315_cabinet, kind: cabinet, points: [[4.4, -2.1], [4.9, -2.1], [4.9, -1.2], [4.4, -1.2]], closed: true, height: 1.8, smooth: false, intensity: 0.3}
   - {id: eb315_whiteboard, kind: whiteboard, points: [[1.02, -1.0], [1.02, -3.4]], closed: false, height: 2.0, smooth: true, intensity: 0.95}
-  - {id: eb325_back, kind: wall, points: [[5.4, -9.0], [20.4, -9.0]], closed: false, height: 2.5, smooth: false, intensity: 0.55, bands: [[2.893, 3.552, 0.85], [5.617, 6.536, 0.85]]}
+  - {id: eb325_back, kind: wall, points: [[5.4, -9.0], [20.4, -9.0]], closed: false, height: 2.5, smooth: false, intensity: 0.55, bands: [[2.893, 3.552, 0.85], [5.617, 6.536, 0.85]], windows: [[6.5, 8.5]]}
   - {id: eb325_west, kind: wall, points: [[5.4, -9.0], [5.4, 0.0]], closed: false, height: 2.5, smooth: false, intensity: 0.55, bands: [[1.137, 1.716, 0.25]]}
   - {id: eb325_east, kind: wall, points: [[20.4, -9.0], [20.4, 0.0]], closed: false, height: 2.5, smooth: false, intensity: 0.55}
   - {id: eb325_table0, kind: table, points: [[7.4, -4.0], [9.6, -4.0], [9.6, -3.0], [7.4, -3.0]], closed: true, height: 0.75, smooth: false, intensity: 0.4}
@@ -58,20 +58,20 @@ surfaces:
   - {id: eb325_rack2, kind: cabinet, points: [[15.4, -7.3], [16.6, -7.3], [16.6, -6.5], [15.4, -6.5]], closed: true, height: 2.0, smooth: false, intensity: 0.25}
   - {id: eb325_ac, kind: ac_unit, points: [[18.9, -8.9], [20.3, -8.9], [20.3, -8.2], [18.9, -8.2]], closed: true, height: 1.2, smooth: true, intensity: 0.8}
   - {id: eb325_whiteboard, kind: whiteboard, points: [[20.38, -1.0], [20.38, -3.4]], closed: false, height: 2.0, smooth: true, intensity: 0.95}
-  - {id: eb335_back, kind: wall, points: [[20.8, -4.0], [25.8, -4.0]], closed: false, height: 2.5, smooth: false, intensity: 0.55, bands: [[0.863, 1.748, 0.85], [3.144, 3.974, 0.15]]}
+  - {id: eb335_back, kind: wall, points: [[20.8, -4.0], [25.8, -4.0]], closed: false, height: 2.5, smooth: false, intensity: 0.55, bands: [[0.863, 1.748, 0.85], [3.144, 3.974, 0.15]], windows: [[1.667, 3.333]]}
   - {id: eb335_west, kind: wall, points: [[20.8, -4.0], [20.8, 0.0]], closed: false, height: 2.5, smooth: false, intensity: 0.55, bands: [[0.773, 1.701, 0.85]]}
   - {id: eb335_east, kind: wall, points: [[25.8, -4.0], [25.8, 0.0]], closed: false, height: 2.5, smooth: false, intensity: 0.55}
   - {id: eb335_desk, kind: table, points: [[21.1, -3.7], [22.7, -3.7], [22.7, -2.9], [21.1, -2.9]], closed: true, height: 0.75, smooth: false, intensity: 0.4}
   - {id: eb335_cabinet, kind: cabinet, points: [[25.2, -2.1], [25.7, -2.1], [25.7, -1.2], [25.2, -1.2]], closed: true, height: 1.8, smooth: false, intensity: 0.3}
   - {id: eb335_whiteboard, kind: whiteboard, points: [[20.82, -1.0], [20.82, -3.4]], closed: false, height: 2.0, smooth: true, intensity: 0.95}
-  - {id: eb345_back, kind: wall, points: [[26.2, -4.0], [31.2, -4.0]], closed: false, height: 2.5, smooth: false, intensity: 0.55, bands: [[0.863, 1.748, 0.85], [3.144, 3.974, 0.15]]}
+  - {id: eb345_back, kind: wall, points: [[26.2, -4.0], [31.2, -4.0]], closed: false, height: 2.5, smooth: false, intensity: 0.55, bands: [[0.863, 1.748, 0.85], [3.144, 3.974, 0.15]], windows: [[1.667, 3.333]]}
   - {id: eb345_west, kind: wall, points: [[26.2, -4.0], [26.2, 0.0]], closed: false, height: 2.5, smooth: false, intensity: 0.55, bands: [[0.773, 1.701, 0.85]]}
   - {id: eb345_east, kind: wall, points: [[31.2, -4.0], [31.2, 0.0]], closed: false, height: 2.5, smooth: false, intensity: 0.55}
   - {id: eb345_desk, kind: table, points: [[26.5, -3.7], [28.1, -3.7], [28.1, -2.9], [26.5, -2.9]], closed: true, height: 0.75, smooth: false, intensity: 0.4}
   - {id: eb345_cabinet, kind: cabinet, points: [[30.6, -2.1], [31.1, -2.1], [31.1, -1.2], [30.6, -1.2]], closed: true, height: 1.8, smooth: false, intensity: 0.3}
   - {id: eb345_ac, kind: ac_unit, points: [[29.9, -3.9], [31.1, -3.9], [31.1, -3.3], [29.9, -3.3]], closed: true, height: 1.0, smooth: true, intensity: 0.8}
   - {id: eb345_whiteboard, kind: whiteboard, points: [[26.22, -1.0], [26.22, -3.4]], closed: false, height: 2.0, smooth: true, intensity: 0.95}
-  - {id: eb360_back, kind: wall, points: [[31.6, -8.0], [41.6, -8.0]], closed: false, height: 2.5, smooth: false, intensity: 0.55, bands: [[2.115, 3.066, 0.15], [7.847, 8.359, 0.25]]}
+  - {id: eb360_back, kind: wall, points: [[31.6, -8.0], [41.6, -8.0]], closed: false, height: 2.5, smooth: false, intensity: 0.55, bands: [[2.115, 3.066, 0.15], [7.847, 8.359, 0.25]], windows: [[4.0, 6.0]]}
   - {id: eb360_west, kind: wall, points: [[31.6, -8.0], [31.6, 0.0]], closed: false, height: 2.5, smooth: false, intensity: 0.55, bands: [[4.582, 5.343, 0.15]]}
   - {id: eb360_east, kind: wall, points: [[41.6, -8.0], [41.6, 0.0]], closed: false, height: 2.5, smooth: false, intensity: 0.55}
   - {id: eb360_table, kind: table, points: [[34.1, -5.0], [39.1, -5.0], [39.1, -2.5], [34.1, -2.5]], closed: true, height: 0.75, smooth: false, intensity: 0.35}
@@ -90,7 +90,7 @@ surfaces:
   - {id: corridor_s4, kind: wall, points: [[27.7, 0.0], [35.6, 0.0]], closed: false, height: 2.5, smooth: false, intensity: 0.55, bands: [[0.0, 0.12, 0.12], [3.55, 4.35, 0.8], [7.78, 7.9, 0.12]]}
   - {id: corridor_s5, kind: wall, points: [[36.5, 0.0], [43.0, 0.0]], closed: false, height: 2.5, smooth: false, intensity: 0.55, bands: [[0.0, 0.12, 0.12], [2.85, 3.65, 0.8]]}
   - {id: corridor_west, kind: wall, points: [[0.0, 0.0], [0.0, 2.4]], closed: false, height: 2.5, smooth: false, intensity: 0.55}
-  - {id: corridor_east, kind: wall, points: [[43.0, 0.0], [43.0, 2.4]], closed: false, height: 2.5, smooth: true, intensity: 0.7}
+  - {id: corridor_east, kind: wall, points: [[43.0, 0.0], [43.0, 2.4]], closed: false, height: 2.5, smooth: true, intensity: 0.7, windows: [[0.0, 2.4]]}
 rooms:
   - {id: eb312, name: "EB 312", polygon: [[1.0, 2.4], [4.2, 2.4], [4.2, 6.4], [1.0, 6.4]], doors: [d312]}
   - {id: eb320, name: "EB 320", polygon: [[4.6, 2.4], [10.6, 2.4], [10.6, 7.4], [4.6, 7.4]], doors: [d320]}

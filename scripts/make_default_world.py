@@ -42,11 +42,14 @@ class Builder:
     def __init__(self):
         self.surfaces, self.rooms, self.doorways = [], [], []
 
-    def surface(self, sid, kind, points, height=WALL_HEIGHT, closed=False, smooth=False, intensity=0.55, bands=None):
+    def surface(self, sid, kind, points, height=WALL_HEIGHT, closed=False, smooth=False, intensity=0.55, bands=None,
+                windows=None):
         s = {"id": sid, "kind": kind, "points": [[r3(x), r3(y)] for x, y in points], "closed": closed,
              "height": height, "smooth": smooth, "intensity": intensity}
         if bands:
             s["bands"] = [[r3(a), r3(b), v] for a, b, v in bands]
+        if windows:  # glass: a laser passes, sonar and cameras see a wall
+            s["windows"] = [[r3(a), r3(b)] for a, b in windows]
         self.surfaces.append(s)
 
     def box(self, sid, kind, x0, y0, x1, y1, height, intensity=0.45, smooth=False, bands=None):
@@ -144,7 +147,10 @@ def main(path):
             back_bands[-1] = (back_bands[-1][0], back_bands[-1][1], 0.85 if back_bands[-1][2] < 0.5 else 0.15)
         side_bands = poster_bands(poster_rng, depth, 1)
         # Walls: the back and the two sides. The front is the corridor wall, broken at the doorway.
-        b.surface(rid + "_back", "wall", [(rx0, back_y), (rx1, back_y)], bands=back_bands)
+        # The back wall is the outside wall: a window in its middle.
+        window = min(2.0, width / 3)
+        b.surface(rid + "_back", "wall", [(rx0, back_y), (rx1, back_y)], bands=back_bands,
+                  windows=[((width - window) / 2, (width + window) / 2)])
         b.surface(rid + "_west", "wall", [(rx0, ry0), (rx0, ry1)], bands=side_bands)
         b.surface(rid + "_east", "wall", [(rx1, ry0), (rx1, ry1)])
         variant = "ac" if name == "EB 345" else ""
@@ -172,7 +178,7 @@ def main(path):
             b.surface("corridor_%s%d" % (tag, k // 2), "wall", [(a, y), (c, y)], bands=sorted(bands))
     b.surface("corridor_west", "wall", [(0.0, CORRIDOR_Y0), (0.0, CORRIDOR_Y1)])
     b.surface("corridor_east", "wall", [(CORRIDOR_X1, CORRIDOR_Y0), (CORRIDOR_X1, CORRIDOR_Y1)], smooth=True,
-              intensity=0.7)  # a glass door at the end of the corridor
+              intensity=0.7, windows=[(0.0, CORRIDOR_Y1 - CORRIDOR_Y0)])  # a glass door at the end of the corridor
 
     write(path, b)
 

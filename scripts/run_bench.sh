@@ -22,6 +22,9 @@ here=$(cd "$(dirname "$0")/.." && pwd)
 "$(libexec locale_features features_bench)" | tee -a "$lines"
 /usr/bin/python3 "$here/scripts/bench_sim_node.py" | tee -a "$lines"
 /usr/bin/python3 "$(libexec locale_lab lab_bench.py)" | tee -a "$lines"
+# The lab's report on the real-like dataset (`make real-like`, which the Makefile's bench target runs first).
+/usr/bin/python3 "$(libexec locale_lab lab_results_bench.py)" "$here/out/real_like/results.json" --prefix real_like |
+  tee -a "$lines"
 # A real robot's log, where ../shared has it (else one line saying so): revisited places recognised.
 revisit=$("$(libexec locale_import revisit_bench)" "${SHARED:-$here/../shared}/data/logs/mit-cscail.log" \
   --plot "$(dirname "$out")/revisit_pr.png")

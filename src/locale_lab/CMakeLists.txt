@@ -22,7 +22,7 @@ set_target_properties(locale_lab_py PROPERTIES
   LIBRARY_OUTPUT_DIRECTORY ${CATKIN_DEVEL_PREFIX}/${CATKIN_GLOBAL_PYTHON_DESTINATION})
 install(TARGETS locale_lab_py LIBRARY DESTINATION ${CATKIN_GLOBAL_PYTHON_DESTINATION})
 
-catkin_install_python(PROGRAMS scripts/locale_lab scripts/lab_bench.py
+catkin_install_python(PROGRAMS scripts/locale_lab scripts/lab_bench.py scripts/lab_results_bench.py
   DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
 
 if(CATKIN_ENABLE_TESTING)

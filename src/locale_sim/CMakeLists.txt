@@ -55,6 +55,7 @@ if(CATKIN_ENABLE_TESTING)
     test/test_sensors.cpp
     test/test_motion.cpp
     test/test_dataset.cpp
+    test/test_laser_and_visits.cpp
     WORKING_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR}/test)
   target_link_libraries(locale_sim_tests locale_sim ${GTEST_MAIN_LIBRARIES})
   # The small worlds built in code (world_fixtures.h) are locale_world's test fixtures.

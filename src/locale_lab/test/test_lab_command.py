@@ -66,6 +66,41 @@ class LabCommand(unittest.TestCase):
             with open(os.path.join(out, figure), "rb") as f:
                 self.assertEqual(f.read(8), b"\x89PNG\r\n\x1a\n", figure)
 
+    def test_a_real_like_dataset_and_its_bench_lines(self):
+        real_like = os.path.join(self.tmp, "real_like")
+        robot = os.path.join(ROOT, "src", "locale_sim", "config", "rome_front_laser.yaml")
+        subprocess.run([tool("locale_sim", "build_dataset"), "--world", WORLD, "--robot", robot, "--runs", "3",
+                        "--seed", "5", "--jobs", "2", "--sensors", "laser", "--room-visit", "partial",
+                        "--door-visit", "pass", "--frame", "path", "--people", "2", "--out", real_like],
+                       check=True, capture_output=True, timeout=600)
+        self.assertTrue(os.path.isfile(os.path.join(real_like, "door_d330", "door_d330_run01_laser.pgm")))
+        self.assertFalse(os.path.exists(os.path.join(real_like, "door_d330", "door_d330_run01_sonar.pgm")))
+        out = os.path.join(self.tmp, "out_real_like")
+        run = lab("--dataset", real_like, "--out", out, "--world", WORLD, "--bootstrap", "10")
+        self.assertEqual(run.returncode, 0, run.stderr)
+        self.assertIn("laser map stands in", run.stderr)
+        bench = os.path.join(HERE, "..", "scripts", "lab_results_bench.py")
+        results = os.path.join(out, "results.json")
+        lines = subprocess.run(["/usr/bin/python3", bench, results, "--prefix", "real_like"], capture_output=True,
+                               text=True, timeout=60, check=True).stdout.splitlines()
+        with open(results) as f:
+            r = json.load(f)
+        self.assertEqual(len(lines), 2)
+        for line, kind, peer in zip(lines, ("room", "door"), ("thesis_mmd", "thesis_3nn")):
+            entry = json.loads(line)
+            self.assertEqual(entry["bench"], "real_like_%ss_e632" % kind)
+            self.assertEqual(entry["peer_name"], peer)
+            self.assertEqual(entry["pipeline"], r[kind]["best"])
+            self.assertAlmostEqual(entry["ours"], 100 * r[kind]["pipelines"][r[kind]["best"]]["e632_error"], places=1)
+            self.assertAlmostEqual(entry["peer"], 100 * r[kind]["pipelines"][peer]["e632_error"], places=1)
+        broken = os.path.join(self.tmp, "broken_results.json")
+        with open(broken, "w") as f:
+            f.write("{\"room\": {}}")
+        run = subprocess.run(["/usr/bin/python3", bench, broken, "--prefix", "x"], capture_output=True, text=True,
+                             timeout=60)
+        self.assertEqual(run.returncode, 1)
+        self.assertIn("broken_results.json", run.stderr)
+
     def test_a_corrupt_map_file_is_named_and_skipped(self):
         broken = os.path.join(self.tmp, "broken")
         shutil.copytree(self.dataset, broken)

@@ -4,6 +4,7 @@
 #include <atomic>
 #include <cmath>
 #include <deque>
+#include <limits>
 #include <mutex>
 #include <stdexcept>
 
@@ -15,22 +16,31 @@ namespace locale_sim
 {
 namespace
 {
-/// The grids of a run, in the order of the saved frames: sonar, IR and bumper as the mapper's plugins
+/// The grids of a run, in the order of the saved frames: sonar, IR, bumper and laser as the mapper's plugins
 /// configure them, and the vision map (lateral-motion vision: HIMM along each line of sight).
-std::vector<locale_core::SensorGridSpec> datasetGrids(const locale_core::HimmUpdateRules& rules)
+std::vector<locale_core::SensorGridSpec> datasetGrids(const std::vector<std::string>& sensors,
+                                                      const locale_core::HimmUpdateRules& rules,
+                                                      const locale_core::RangeLimits& laser_limits)
 {
-  std::vector<locale_core::SensorGridSpec> specs(4);
-  const locale_core::SensorModelKind models[] = { locale_core::SensorModelKind::kRange,
-                                                  locale_core::SensorModelKind::kProximity,
-                                                  locale_core::SensorModelKind::kContact,
-                                                  locale_core::SensorModelKind::kRange };
-  for (size_t k = 0; k < specs.size(); ++k)
+  std::vector<locale_core::SensorGridSpec> specs;
+  for (const std::string& name : sensors)
   {
-    specs[k].name = datasetSensors()[k];
-    specs[k].model = models[k];
-    specs[k].rules = rules;
+    locale_core::SensorGridSpec spec;
+    spec.name = name;
+    spec.model = name == "infrared" ? locale_core::SensorModelKind::kProximity :
+                 name == "bumper"   ? locale_core::SensorModelKind::kContact :
+                                      locale_core::SensorModelKind::kRange;
+    spec.rules = rules;
+    if (name == "laser")
+      spec.limits = laser_limits;
+    specs.push_back(spec);
   }
   return specs;
+}
+
+std::vector<std::string> recordedSensors(const RobotDescription& robot, const DatasetOptions& options)
+{
+  return options.sensors.empty() ? datasetSensors(robot) : options.sensors;
 }
 
 /// Places every reading in the run's map frame through the odometry, as the robot itself would, and
@@ -40,14 +50,20 @@ class HimmRecorder : public SensorSink
 {
 public:
   HimmRecorder(const RobotDescription& robot, const Pose2D& map_frame, const locale_core::GridGeometry& geometry,
-               const locale_core::HimmUpdateRules& rules, const locale_vision::LmvOptions& lmv, bool ground_truth,
-               bool forward_motion_vision)
+               const DatasetOptions& options)
     : robot_(robot)
-    , ground_truth_(ground_truth)
+    , ground_truth_(options.map_with_ground_truth)
     , map_inverse_(map_frame.inverse())
-    , grids_(datasetGrids(rules), geometry)
-    , lmv_(lmv)
+    , grids_(datasetGrids(recordedSensors(robot, options), options.rules, options.laser_limits), geometry)
+    , lmv_(options.lmv)
   {
+    sonar_ = grids_.indexOf("sonar");
+    infrared_ = grids_.indexOf("infrared");
+    bumper_ = grids_.indexOf("bumper");
+    vision_ = grids_.indexOf("vision");
+    laser_ = grids_.indexOf("laser");
+    const locale_vision::LmvOptions& lmv = options.lmv;
+    const bool forward_motion_vision = options.forward_motion_vision;
     const auto camera = locale_vision::CameraModel::fromFieldOfView(robot.cameras.width, robot.cameras.fov);
     locale_vision::FmvOptions fmv;
     fmv.tracking = lmv;
@@ -70,6 +86,8 @@ public:
 
   void onCamera(double time, const CameraImage& image) override
   {
+    if (vision_ < 0)
+      return;
     const Pose2D mount = robot_.cameras.cameras[image.index].mount;
     // The camera's velocity to its own left when the robot drives forward at `speed`.
     const double lateral_velocity = -speed_ * std::sin(mount.theta);
@@ -80,43 +98,61 @@ public:
                             ? fmvs_[image.index].addRow(time, row, speed_ * std::cos(mount.theta), heading)
                             : epis_[image.index].addRow(time, row, lateral_velocity, heading);
     for (const auto& p : points)
-      grids_.insert(kVision, map_inverse_.compose(odometryAt(p.time).compose(mount)),
+      grids_.insert(vision_, map_inverse_.compose(odometryAt(p.time).compose(mount)),
                     locale_core::lineOfSight(p.depth, p.lateral, lmv_.min_depth));
   }
 
   void onSonar(double, const std::vector<SonarReading>& readings) override
   {
+    if (sonar_ < 0)
+      return;
     for (const auto& r : readings)
-      grids_.insert(kSonar, map_inverse_.compose(odometry_.compose(robot_.sonarMount(r.index))),
+      grids_.insert(sonar_, map_inverse_.compose(odometry_.compose(robot_.sonarMount(r.index))),
                     locale_core::rangeReading(static_cast<float>(r.range), static_cast<float>(robot_.sonar.min_range),
                                               static_cast<float>(robot_.sonar.max_range)));
   }
 
   void onInfrared(double, const std::vector<InfraredReading>& readings) override
   {
+    if (infrared_ < 0)
+      return;
     for (const auto& r : readings)
-      grids_.insert(kInfrared, map_inverse_.compose(odometry_.compose(robot_.infraredMount(r.index))),
+      grids_.insert(infrared_, map_inverse_.compose(odometry_.compose(robot_.infraredMount(r.index))),
                     locale_core::proximityReading(r.detected, static_cast<float>(robot_.infrared.min_range),
                                                   static_cast<float>(robot_.infrared.max_range)));
   }
 
   void onBumpers(double, const std::vector<BumperReading>& readings) override
   {
+    if (bumper_ < 0)
+      return;
     for (const auto& r : readings)
-      grids_.insert(kBumper, map_inverse_.compose(odometry_.compose(robot_.bumperMount(r.index))),
+      grids_.insert(bumper_, map_inverse_.compose(odometry_.compose(robot_.bumperMount(r.index))),
                     locale_core::contactReading(r.contact));
+  }
+
+  void onLaser(double, const LaserScan& scan) override
+  {
+    if (laser_ < 0)
+      return;
+    const LaserDescription& l = robot_.laser;
+    const Pose2D sensor = map_inverse_.compose(odometry_.compose(l.mount));
+    for (size_t i = 0; i < scan.ranges.size(); ++i)
+    {
+      // The driver's no-return value, known from its configuration, is no return (REP-117 +Inf).
+      const float range = scan.ranges[i] == static_cast<float>(l.no_return) ? std::numeric_limits<float>::infinity()
+                                                                            : scan.ranges[i];
+      grids_.insert(laser_, sensor,
+                    locale_core::rangeReading(range, static_cast<float>(scan.min_range),
+                                              static_cast<float>(scan.max_range),
+                                              scan.angle_min + static_cast<double>(i) * scan.angle_increment));
+    }
   }
 
   std::vector<locale_core::SensorGrid> grids() const { return grids_.grids(); }
 
 private:
-  enum Sensor
-  {
-    kSonar,
-    kInfrared,
-    kBumper,
-    kVision
-  };
+  int sonar_ = -1, infrared_ = -1, bumper_ = -1, vision_ = -1, laser_ = -1;
 
   /// The odometry at an earlier physics step (camera rows refer back to when they were taken).
   Pose2D odometryAt(double time) const
@@ -144,6 +180,38 @@ const std::vector<std::string>& datasetSensors()
 {
   static const std::vector<std::string> sensors{ "sonar", "infrared", "bumper", "vision" };
   return sensors;
+}
+
+std::vector<std::string> datasetSensors(const RobotDescription& robot)
+{
+  std::vector<std::string> sensors{ "sonar" };
+  if (robot.infrared.count > 0)
+    sensors.push_back("infrared");
+  if (!robot.bumpers.bumpers.empty())
+    sensors.push_back("bumper");
+  if (!sideCameras(robot).empty())
+    sensors.push_back("vision");
+  if (robot.laser.present())
+    sensors.push_back("laser");
+  return sensors;
+}
+
+void DatasetOptions::validate(const RobotDescription& robot) const
+{
+  const std::vector<std::string> available = datasetSensors(robot);
+  for (const std::string& name : sensors)
+    if (std::find(available.begin(), available.end(), name) == available.end())
+    {
+      std::string known;
+      for (const std::string& a : available)
+        known += (known.empty() ? "" : ", ") + a;
+      throw std::invalid_argument("robot '" + robot.name + "' cannot record a '" + name + "' map (it has: " + known +
+                                  ")");
+    }
+  if (people < 0)
+    throw std::invalid_argument("people must be >= 0");
+  laser_limits.validate();
+  exploration.validate();
 }
 
 bool looksSideways(const Pose2D& mount)
@@ -190,10 +258,21 @@ std::vector<locale_core::SensorGrid> mapLocaleRun(const World& world, const Robo
   SimulatorOptions sim_options = runSimulatorOptions(world, robot, locale, run, options.seed);
   if (options.forward_motion_vision)
     sim_options.camera_mask = ~0u;  // the forward camera too
+  // Sensors whose map is not recorded are not simulated (each has its own noise stream: no other changes).
+  const std::vector<std::string> recorded = recordedSensors(robot, options);
+  const auto records = [&](const char* name) {
+    return std::find(recorded.begin(), recorded.end(), name) != recorded.end();
+  };
+  sim_options.sonar = records("sonar");
+  sim_options.infrared = records("infrared");
+  sim_options.bumpers = records("bumper");
+  sim_options.cameras = sim_options.cameras && records("vision");
+  sim_options.laser = records("laser");
+  sim_options.people = options.people;
+  sim_options.people_centre = locale.frame.position();
   Simulator sim(world, robot, plan.start, sim_options);
   WaypointFollower follower(plan, options.exploration.max_duration);
-  HimmRecorder recorder(robot, plan.map_frame, gridFor(locale, options), options.rules, options.lmv,
-                        options.map_with_ground_truth, options.forward_motion_vision);
+  HimmRecorder recorder(robot, plan.map_frame, gridFor(locale, options), options);
   // Whole seconds until the follower is done: the run ends at follower.runEnd().
   while (!follower.done())
     sim.run(1.0, &recorder, &follower);
@@ -226,6 +305,7 @@ std::vector<locale_core::DatasetIndexRow> buildDataset(const World& world, const
 {
   if (options.runs < 1 || options.jobs < 1)
     throw std::invalid_argument("runs and jobs must be >= 1");
+  options.validate(robot);
   std::vector<const Locale*> locales;
   if (options.locales.empty())
     for (const Locale& l : world.locales())

@@ -210,7 +210,139 @@ std::vector<Vec2> roomLoop(const World& world, const Locale& locale, const Vec2&
   const Lattice lattice(world, lo, hi, clearance, [&](const Vec2& p) { return locale.contains(p); });
   return drivable(world, lattice, start, candidates, clearance);
 }
+/// m from the doorway along -y (the corridor side) to the corridor's middle: where clearance peaks.
+double corridorOffset(const World& world, const std::function<Vec2(double, double)>& at)
+{
+  double best_y = 1.2, best = -1.0;
+  for (double y = 0.6; y <= 3.0 + 1e-9; y += 0.1)
+  {
+    const double c = world.clearance(at(0.0, -y), kFurnitureHeight, 3.0);
+    if (c > best + 1e-6)
+    {
+      best = c;
+      best_y = y;
+    }
+    else if (c < best - 0.3)
+      break;  // past the middle, into the far wall
+  }
+  return best_y;
+}
+
+/// Inside the building (walls all around), free, and not inside furniture: where a route may go from the
+/// corridor. A point beyond the outer walls is far from every surface, so clearance alone would take it.
+bool indoorsFree(const World& world, const Vec2& p, double clearance)
+{
+  if (!freeAt(world, p, clearance))
+    return false;
+  for (int k = 0; k < 8; ++k)
+  {
+    locale_world::RayHit hit;
+    if (!world.castRay(p, k * M_PI / 4, 100.0, kFurnitureHeight, &hit))
+      return false;
+  }
+  return true;
+}
+
+/// Inside the footprint of a closed surface (a table, a cabinet): far from its edges, yet not free.
+bool insideFurniture(const World& world, const Vec2& p)
+{
+  for (const auto& s : world.surfaces())
+    if (s.closed && s.height >= kFurnitureHeight && locale_world::pointInPolygon(p, s.points))
+      return true;
+  return false;
+}
+
+/// Free points of a room (0.5 m lattice) from `near` to `far` metres deep into it (y in the room's frame).
+std::vector<Vec2> roomPointsAt(const World& world, const Locale& locale, double near, double far, double clearance)
+{
+  Vec2 lo{ 1e9, 1e9 }, hi{ -1e9, -1e9 };
+  for (const Vec2& p : locale.region)
+  {
+    lo = { std::min(lo.x, p.x), std::min(lo.y, p.y) };
+    hi = { std::max(hi.x, p.x), std::max(hi.y, p.y) };
+  }
+  const Pose2D to_frame = locale.frame.inverse();
+  std::vector<Vec2> points;
+  for (double x = lo.x + 0.25; x < hi.x; x += 0.5)
+    for (double y = lo.y + 0.25; y < hi.y; y += 0.5)
+    {
+      const Vec2 p{ x, y };
+      const double depth = to_frame.compose(Pose2D{ x, y, 0.0 }).y;
+      if (depth >= near && depth <= far && locale.contains(p) && freeAt(world, p, clearance) &&
+          !insideFurniture(world, p))
+        points.push_back(p);
+    }
+  return points;
+}
+
+/// The heading from a to b.
+double headingTo(const Vec2& a, const Vec2& b)
+{
+  return std::atan2(b.y - a.y, b.x - a.x);
+}
+
+/// Where a route (start, then waypoints) passes nearest a point, and its direction of travel there.
+Pose2D nearestOnRoute(const Vec2& start, const std::vector<Vec2>& waypoints, const Vec2& point)
+{
+  Pose2D best{ start.x, start.y, waypoints.empty() ? 0.0 : headingTo(start, waypoints.front()) };
+  double best_d = (start - point).norm();
+  Vec2 a = start;
+  for (const Vec2& b : waypoints)
+  {
+    const Vec2 ab = b - a;
+    const double length2 = ab.dot(ab);
+    if (length2 > 1e-12)
+    {
+      const double t = std::clamp((point - a).dot(ab) / length2, 0.0, 1.0);
+      const Vec2 q = a + ab * t;
+      if ((q - point).norm() < best_d - 1e-9)
+      {
+        best_d = (q - point).norm();
+        best = { q.x, q.y, headingTo(a, b) };
+      }
+    }
+    a = b;
+  }
+  return best;
+}
 }  // namespace
+
+const char* visitStyleName(VisitStyle style)
+{
+  switch (style)
+  {
+    case VisitStyle::kExplore:
+      return "explore";
+    case VisitStyle::kPartial:
+      return "partial";
+    case VisitStyle::kPass:
+      return "pass";
+    case VisitStyle::kCorridor:
+      return "corridor";
+  }
+  return "?";
+}
+
+VisitStyle visitStyleFromName(const std::string& name)
+{
+  for (VisitStyle s : { VisitStyle::kExplore, VisitStyle::kPartial, VisitStyle::kPass, VisitStyle::kCorridor })
+    if (name == visitStyleName(s))
+      return s;
+  throw std::invalid_argument("unknown visit style '" + name + "' (known: explore, partial, pass, corridor)");
+}
+
+void ExplorationOptions::validate() const
+{
+  if (room_visit != VisitStyle::kExplore && room_visit != VisitStyle::kPartial)
+    throw std::invalid_argument(std::string("a room cannot be visited by '") + visitStyleName(room_visit) +
+                                "' (explore or partial)");
+  if (door_visit == VisitStyle::kPartial)
+    throw std::invalid_argument("a doorway cannot be visited by 'partial' (explore, pass or corridor)");
+  if (!(partial_depth_min > 0.0 && partial_depth_max >= partial_depth_min))
+    throw std::invalid_argument("partial visits need 0 < partial_depth_min <= partial_depth_max");
+  if (!(path_frame_offset >= 0.0 && path_frame_heading >= 0.0))
+    throw std::invalid_argument("path_frame_offset and path_frame_heading must be >= 0");
+}
 
 ExplorationPlan planExploration(const World& world, const Locale& locale, int run, uint64_t seed,
                                 const ExplorationOptions& options)
@@ -226,7 +358,109 @@ ExplorationPlan planExploration(const World& world, const Locale& locale, int ru
   const double c = options.clearance;
   auto at = [&](double x, double y) { return frame.compose(Pose2D{ x, y, 0.0 }).position(); };
 
-  if (locale.type == LocaleType::kRoom)
+  options.validate();
+  const bool even_run = run % 2 == 0;
+  if (locale.type == LocaleType::kRoom && options.room_visit == VisitStyle::kPartial)
+  {
+    // In from the corridor, to one or two points a few metres in, and back out past the doorway.
+    const double rc = std::max(c, options.room_clearance);
+    const double side = std::uniform_int_distribution<int>(0, 1)(rng) ? 1.0 : -1.0;
+    const double corridor = corridorOffset(world, at);
+    Vec2 start = at(side * uniform(rng, 0.3, 1.5), -corridor);
+    if (!indoorsFree(world, start, c))
+      start = at(0.0, -corridor);
+    const Vec2 entry = at(0.0, -0.7);
+    plan.start = { start.x, start.y, headingTo(start, entry) };
+    const double depth = uniform(rng, options.partial_depth_min, options.partial_depth_max);
+    std::vector<Vec2> reach = roomPointsAt(world, locale, std::max(1.2, depth - 0.75), depth + 0.75, rc);
+    if (reach.empty())
+      reach = roomPointsAt(world, locale, 1.2, depth + 0.75, c);
+    std::shuffle(reach.begin(), reach.end(), rng);
+    reach.resize(std::min<size_t>(reach.size(), std::uniform_int_distribution<int>(1, 2)(rng)));
+    const double out_side = std::uniform_int_distribution<int>(0, 1)(rng) ? 1.0 : -1.0;
+    std::vector<Vec2> candidates{ entry, at(0.0, 0.7) };
+    candidates.insert(candidates.end(), reach.begin(), reach.end());
+    Vec2 exit = at(out_side * uniform(rng, 0.8, 2.2), -corridor);
+    if (!indoorsFree(world, exit, c))
+      exit = at(-out_side * 0.8, -corridor);
+    candidates.insert(candidates.end(), { at(0.0, 0.7), entry, exit });
+    Vec2 lo = frame.position() - Vec2{ 3.0, 3.0 }, hi = frame.position() + Vec2{ 3.0, 3.0 };
+    for (const Vec2& p : locale.region)
+    {
+      lo = { std::min(lo.x, p.x), std::min(lo.y, p.y) };
+      hi = { std::max(hi.x, p.x), std::max(hi.y, p.y) };
+    }
+    const Vec2 door = frame.position();
+    const Lattice lattice(world, lo, hi, c,
+                          [&](const Vec2& p) { return locale.contains(p) || (p - door).norm() <= 3.0; });
+    plan.waypoints = drivable(world, lattice, start, candidates, c);
+  }
+  else if (locale.type == LocaleType::kDoor && options.door_visit == VisitStyle::kPass)
+  {
+    // Straight through the doorway: into the room on even runs, out of it on odd runs.
+    const double corridor = corridorOffset(world, at);
+    const double side = std::uniform_int_distribution<int>(0, 1)(rng) ? 1.0 : -1.0;
+    Vec2 outside = at(side * uniform(rng, 0.5, 2.5), -corridor);
+    if (!indoorsFree(world, outside, c))
+      outside = at(0.0, -corridor);
+    // A free point about door_depth into the room (the room of the doorway: Locale::room).
+    const double depth = options.door_depth + uniform(rng, -0.4, 0.4);
+    Vec2 inside = at(0.0, 0.9);
+    const auto& room = std::find_if(world.locales().begin(), world.locales().end(), [&](const Locale& l) {
+      return l.type == LocaleType::kRoom && l.room == locale.room;
+    });
+    if (room != world.locales().end())
+    {
+      // Within the doorway's region (its lattice's reach).
+      const auto near_door = [&](double near, double far) {
+        std::vector<Vec2> points = roomPointsAt(world, *room, near, far, c);
+        points.erase(std::remove_if(points.begin(), points.end(),
+                                    [&](const Vec2& p) { return (p - frame.position()).norm() > locale.radius; }),
+                     points.end());
+        return points;
+      };
+      std::vector<Vec2> reach = near_door(depth - 0.5, depth + 0.5);
+      if (reach.empty())
+        reach = near_door(1.2, depth + 0.5);
+      // Nearest the doorway's axis first: a pass goes through, not sideways.
+      std::sort(reach.begin(), reach.end(), [&](const Vec2& a, const Vec2& b) {
+        return std::abs(frame.inverse().compose(Pose2D{ a.x, a.y, 0.0 }).x) <
+               std::abs(frame.inverse().compose(Pose2D{ b.x, b.y, 0.0 }).x);
+      });
+      if (!reach.empty())
+        inside = reach[std::uniform_int_distribution<size_t>(0, std::min<size_t>(reach.size(), 3) - 1)(rng)];
+    }
+    const Vec2 from = even_run ? outside : inside, to = even_run ? inside : outside;
+    const Vec2 near = even_run ? at(0.0, -0.7) : at(0.0, 0.7), far = even_run ? at(0.0, 0.7) : at(0.0, -0.7);
+    plan.start = { from.x, from.y, headingTo(from, near) };
+    const Vec2 centre = frame.position();
+    const double r = locale.radius + 0.5;
+    const Lattice lattice(world, centre - Vec2{ r, r }, centre + Vec2{ r, r }, c,
+                          [&](const Vec2& p) { return (p - centre).norm() <= r; });
+    plan.waypoints = drivable(world, lattice, from, { near, far, to }, c);
+  }
+  else if (locale.type == LocaleType::kDoor && options.door_visit == VisitStyle::kCorridor)
+  {
+    // Along the corridor past the doorway, eastward in the frame on even runs, westward on odd ones.
+    const double corridor = corridorOffset(world, at);
+    const double way = even_run ? 1.0 : -1.0;
+    const double reach = locale.radius + uniform(rng, -0.5, 0.0);
+    const double lane = corridor + uniform(rng, -0.2, 0.2);
+    // Ends beyond the building's end or in the way are brought nearer the doorway.
+    double from_reach = reach, to_reach = reach;
+    while (from_reach > 1.0 && !indoorsFree(world, at(-way * from_reach, -lane), c))
+      from_reach -= 0.25;
+    while (to_reach > 1.0 && !indoorsFree(world, at(way * to_reach, -lane), c))
+      to_reach -= 0.25;
+    const Vec2 from = at(-way * from_reach, -lane), to = at(way * to_reach, -lane);
+    plan.start = { from.x, from.y, headingTo(from, at(0.0, -lane)) };
+    const Vec2 centre = frame.position();
+    const double r = locale.radius + 1.0;
+    const Lattice lattice(world, centre - Vec2{ r, r }, centre + Vec2{ r, r }, c,
+                          [&](const Vec2& p) { return (p - centre).norm() <= r; });
+    plan.waypoints = drivable(world, lattice, from, { at(0.0, -lane), to }, c);
+  }
+  else if (locale.type == LocaleType::kRoom)
   {
     Vec2 start = at(uniform(rng, -0.15, 0.15), uniform(rng, 0.6, 0.9));
     if (!freeAt(world, start, c))
@@ -269,6 +503,18 @@ ExplorationPlan planExploration(const World& world, const Locale& locale, int ru
   if (plan.waypoints.size() < 2)
     throw std::runtime_error("locale '" + locale.id + "' run " + std::to_string(run) +
                              ": no collision-free path (clearance " + std::to_string(c) + " m)");
+  if (options.frame_from_path)
+  {
+    const Pose2D passing = nearestOnRoute(plan.start.position(), plan.waypoints, frame.position());
+    const auto noise = [&](double sigma) {
+      return sigma > 0.0 ? std::normal_distribution<double>(0.0, sigma)(rng) : 0.0;
+    };
+    const double dx = noise(options.path_frame_offset), dy = noise(options.path_frame_offset);
+    plan.map_frame = { passing.x + dx, passing.y + dy,
+                       locale_core::normalizeAngle(passing.theta - M_PI / 2 + noise(options.path_frame_heading)) };
+    plan.map_error = frame.inverse().compose(plan.map_frame);
+    return plan;
+  }
   // The run's map frame: the locale frame as the robot perceived the doorway this time.
   const double radius = options.map_offset_max * std::sqrt(uniform(rng, 0.0, 1.0));
   const double bearing = uniform(rng, -M_PI, M_PI);

@@ -2,6 +2,7 @@
 
 #include <yaml-cpp/yaml.h>
 
+#include <cmath>
 #include <stdexcept>
 
 namespace locale_sim
@@ -74,6 +75,23 @@ void RobotDescription::validate() const
   probability(infrared.false_detection, "infrared.false_detection");
   probability(infrared.missed_detection, "infrared.missed_detection");
   probability(odometry.slip_probability, "odometry.slip_probability");
+  if (laser.beams < 0 || laser.beams == 1)
+    throw std::invalid_argument("robot description: laser.beams must be 0 (no laser) or >= 2");
+  if (laser.present())
+  {
+    if (!(laser.fov > 0.0 && laser.fov <= 2.0 * M_PI))
+      throw std::invalid_argument("robot description: laser.fov_deg must be within 0..360");
+    if (!(laser.max_range > laser.min_range && laser.min_range >= 0.0))
+      throw std::invalid_argument("robot description: laser needs 0 <= min_range < max_range");
+    if (!(laser.noise >= 0.0))
+      throw std::invalid_argument("robot description: laser.noise must be >= 0");
+    probability(laser.dropout, "laser.dropout");
+    positive(laser.period, "laser.period");
+    if (!(laser.height > 0.0))
+      throw std::invalid_argument("robot description: laser.height must be > 0");
+    if (std::isnan(laser.no_return) || (std::isfinite(laser.no_return) && laser.no_return < 0.0))
+      throw std::invalid_argument("robot description: laser.no_return must be inf, max_range or a range >= 0");
+  }
 }
 
 RobotDescription loadRobotDescription(const std::string& path)
@@ -191,6 +209,40 @@ RobotDescription loadRobotDescription(const std::string& path)
     for (const auto& n : c["list"])
       r.cameras.cameras.push_back(CameraDescription{
           n["name"].as<std::string>(), { n["x"].as<double>(), n["y"].as<double>(), n["yaw_deg"].as<double>() * kDeg } });
+  }
+  where = "laser";
+  const YAML::Node l = root["laser"];
+  integer(l, "beams", r.laser.beams);
+  num(l, "fov_deg", r.laser.fov, kDeg);
+  num(l, "x", r.laser.mount.x);
+  num(l, "y", r.laser.mount.y);
+  num(l, "yaw_deg", r.laser.mount.theta, kDeg);
+  num(l, "height", r.laser.height);
+  num(l, "min_range", r.laser.min_range);
+  num(l, "max_range", r.laser.max_range);
+  num(l, "noise", r.laser.noise);
+  num(l, "dropout", r.laser.dropout);
+  num(l, "period", r.laser.period);
+  if (l && l["no_return"])
+  {
+    const std::string value = l["no_return"].as<std::string>();
+    if (value == "inf" || value == ".inf")
+      r.laser.no_return = std::numeric_limits<double>::infinity();
+    else if (value == "max_range")
+      r.laser.no_return = r.laser.max_range;
+    else
+      num(l, "no_return", r.laser.no_return);
+  }
+  if (l && l["sees_through_windows"])
+  {
+    try
+    {
+      r.laser.sees_through_windows = l["sees_through_windows"].as<bool>();
+    }
+    catch (const YAML::Exception&)
+    {
+      throw std::runtime_error(path + ": laser.sees_through_windows must be true or false");
+    }
   }
   try
   {

@@ -1,6 +1,7 @@
 #include "locale_sim/simulator.h"
 
 #include <algorithm>
+#include <cmath>
 #include <stdexcept>
 
 namespace locale_sim
@@ -69,6 +70,139 @@ Simulator::Simulator(const World& world, const RobotDescription& robot, const Po
   infrared_rng_.seed(splitmix(state));
   camera_rng_.seed(splitmix(state));
   pixel_noise_rng_ = cv::RNG(splitmix(state));
+  laser_rng_.seed(splitmix(state));  // after the others: a laser or people change no other stream
+  people_rng_.seed(splitmix(state));
+  next_laser_ = robot_.laser.period;
+  if (options_.people < 0 || !(options_.people_radius > 0.0))
+    throw std::invalid_argument("people must be >= 0 and people_radius > 0 m");
+  placePeople();
+}
+
+namespace
+{
+constexpr double kPeopleFloorClearance = 0.35;  // m from a person's centre to anything they would walk into
+
+bool walkable(const World& world, const Vec2& p)
+{
+  return world.clearance(p, 0.05, kPeopleFloorClearance + 0.1) >= kPeopleFloorClearance;
+}
+}  // namespace
+
+bool Simulator::pickGoal(Person* person)
+{
+  std::uniform_real_distribution<double> unit(0.0, 1.0);
+  for (int attempt = 0; attempt < 50; ++attempt)
+  {
+    const double r = options_.people_radius * std::sqrt(unit(people_rng_));
+    const double a = 2.0 * M_PI * unit(people_rng_);
+    const Vec2 goal = options_.people_centre + Vec2{ r * std::cos(a), r * std::sin(a) };
+    if (!walkable(world_, goal))
+      continue;
+    const double length = (goal - person->position).norm();
+    bool free = true;
+    for (double s = 0.2; s < length && free; s += 0.2)
+      free = walkable(world_, person->position + (goal - person->position) * (s / length));
+    if (free)
+    {
+      person->goal = goal;
+      person->speed = 0.6 + 0.6 * unit(people_rng_);
+      return true;
+    }
+  }
+  return false;
+}
+
+void Simulator::placePeople()
+{
+  std::uniform_real_distribution<double> unit(0.0, 1.0);
+  people_.clear();
+  for (int k = 0; k < options_.people; ++k)
+  {
+    Person person;
+    for (int attempt = 0; attempt < 200; ++attempt)
+    {
+      const double r = options_.people_radius * std::sqrt(unit(people_rng_));
+      const double a = 2.0 * M_PI * unit(people_rng_);
+      person.position = options_.people_centre + Vec2{ r * std::cos(a), r * std::sin(a) };
+      if (walkable(world_, person.position) && (person.position - truth_.position()).norm() > 1.5)
+        break;
+    }
+    person.goal = person.position;
+    pickGoal(&person);
+    people_.push_back(person);
+  }
+}
+
+void Simulator::movePeople(double dt)
+{
+  for (Person& p : people_)
+  {
+    if (p.wait > 0.0)
+    {
+      p.wait -= dt;
+      continue;
+    }
+    const Vec2 to = p.goal - p.position;
+    const double left = to.norm();
+    if (left < 1e-6)
+    {
+      p.wait = 3.0 * std::uniform_real_distribution<double>(0.0, 1.0)(people_rng_);
+      pickGoal(&p);
+      continue;
+    }
+    const double step = std::min(left, p.speed * dt);
+    const Vec2 next = p.position + to * (step / left);
+    if ((next - truth_.position()).norm() < robot_.base.radius + 0.5)
+      continue;  // people let the robot pass
+    p.position = next;
+  }
+}
+
+double Simulator::personDistance(const Vec2& origin, double angle, double max_range) const
+{
+  double best = std::numeric_limits<double>::infinity();
+  const Vec2 dir = direction(angle);
+  for (const Person& p : people_)
+  {
+    // |origin + t dir - centre| = radius, the nearer root in front of the origin.
+    const Vec2 d = origin - p.position;
+    const double b = d.dot(dir), c = d.dot(d) - kPersonRadius * kPersonRadius;
+    const double disc = b * b - c;
+    if (disc < 0.0)
+      continue;
+    const double t = -b - std::sqrt(disc);
+    if (t >= 0.0 && t < max_range)
+      best = std::min(best, t);
+  }
+  return best;
+}
+
+LaserScan Simulator::fireLaser()
+{
+  const LaserDescription& l = robot_.laser;
+  LaserScan scan;
+  scan.angle_min = l.bearing(0);
+  scan.angle_increment = l.beams < 2 ? 0.0 : l.fov / (l.beams - 1);
+  scan.min_range = l.min_range;
+  scan.max_range = l.max_range;
+  scan.ranges.resize(static_cast<size_t>(std::max(0, l.beams)));
+  const Pose2D sensor = truth_.compose(l.mount);
+  std::uniform_real_distribution<double> unit(0.0, 1.0);
+  for (int i = 0; i < l.beams; ++i)
+  {
+    const double angle = sensor.theta + l.bearing(i);
+    RayHit hit;
+    double range = world_.castRay(sensor.position(), angle, l.max_range, l.height, &hit, -1, l.sees_through_windows)
+                       ? hit.distance
+                       : std::numeric_limits<double>::infinity();
+    range = std::min(range, personDistance(sensor.position(), angle, l.max_range));
+    if (std::isfinite(range))
+      range = std::max(l.min_range, range + gaussian(laser_rng_, l.noise));
+    if (!std::isfinite(range) || range >= l.max_range || (l.dropout > 0.0 && unit(laser_rng_) < l.dropout))
+      range = l.no_return;
+    scan.ranges[static_cast<size_t>(i)] = static_cast<float>(range);
+  }
+  return scan;
 }
 
 void Simulator::setSwitches(const SensorSwitches& switches)
@@ -152,6 +286,8 @@ void Simulator::stepPhysics(double dt)
   const double measured_right = measure(right, n.right_scale_error);
   const double believed_base = b.wheel_base * (1.0 + n.wheel_base_error);
   odometry_ = integrate(odometry_, (measured_left + measured_right) / 2, (measured_right - measured_left) / believed_base);
+  if (!people_.empty())
+    movePeople(dt);
   time_ += dt;
 }
 
@@ -211,6 +347,13 @@ void Simulator::run(double duration, SensorSink* sink, Controller* controller)
       }
       next_camera_ += r.cameras.period;
     }
+    if (options_.laser && r.laser.present() && time_ + 1e-9 >= next_laser_)
+    {
+      const LaserScan scan = fireLaser();
+      next_laser_ += r.laser.period;
+      if (sink)
+        sink->onLaser(time_, scan);
+    }
   }
 }
 
@@ -224,7 +367,17 @@ double Simulator::sonarEcho(const Pose2D& sensor)
   {
     const double offset = s.cone_rays == 1 ? 0.0 : (static_cast<double>(j) / (s.cone_rays - 1) - 0.5) * s.cone;
     RayHit hit;
-    if (!world_.castRay(sensor.position(), sensor.theta + offset, s.max_range, s.height, &hit))
+    const bool met = world_.castRay(sensor.position(), sensor.theta + offset, s.max_range, s.height, &hit);
+    if (!people_.empty())  // a person in front of the surface echoes from any angle
+    {
+      const double person = personDistance(sensor.position(), sensor.theta + offset, met ? hit.distance : s.max_range);
+      if (std::isfinite(person))
+      {
+        first = std::min(first, person);
+        continue;
+      }
+    }
+    if (!met)
       continue;
     if (j == s.cone_rays / 2)
     {

@@ -4,6 +4,7 @@
 #include <cstdlib>
 #include <cstring>
 #include <string>
+#include <vector>
 
 #include <unistd.h>
 
@@ -12,11 +13,37 @@
 
 namespace
 {
+std::vector<std::string> commaList(const std::string& list)
+{
+  std::vector<std::string> items;
+  size_t start = 0;
+  while (start <= list.size())
+  {
+    const size_t comma = list.find(',', start);
+    const std::string item = list.substr(start, comma == std::string::npos ? std::string::npos : comma - start);
+    if (!item.empty())
+      items.push_back(item);
+    if (comma == std::string::npos)
+      break;
+    start = comma + 1;
+  }
+  return items;
+}
+
 void usage()
 {
   std::fprintf(stderr,
                "usage: build_dataset --world WORLD.yaml --robot ROBOT.yaml --out DIR [--runs N] [--seed S] [--jobs J]\n"
-               "                     [--locales id,id,...] [--skip-unexplorable]\n");
+               "                     [--locales id,id,...] [--skip-unexplorable] [--sensors name,name,...]\n"
+               "                     [--room-visit explore|partial] [--door-visit explore|pass|corridor]\n"
+               "                     [--frame planned|path] [--people N]\n"
+               "  --sensors      the maps each run records (default: all the robot has: sonar, infrared, bumper,\n"
+               "                 vision, and laser if its description has one)\n"
+               "  --room-visit   explore: loops through the room (the thesis's); partial: in a few metres and out\n"
+               "  --door-visit   explore: in and out again; pass: through it, inward on even runs, outward on odd;\n"
+               "                 corridor: along the corridor past it, both ways\n"
+               "  --frame        planned: the locale frame perturbed; path: from the robot's path at the doorway\n"
+               "  --people N     N people walking near the locale in every run\n");
 }
 }  // namespace
 
@@ -60,19 +87,34 @@ int main(int argc, char** argv)
     else if (arg == "--skip-unexplorable")
       options.skip_unexplorable = true;
     else if (arg == "--locales")
+      options.locales = commaList(value());
+    else if (arg == "--sensors")
+      options.sensors = commaList(value());
+    else if (arg == "--people")
+      options.people = static_cast<int>(number(value()));
+    else if (arg == "--room-visit" || arg == "--door-visit")
     {
-      const std::string list = value();
-      size_t start = 0;
-      while (start <= list.size())
+      const std::string name = value();
+      try
       {
-        const size_t comma = list.find(',', start);
-        const std::string id = list.substr(start, comma == std::string::npos ? std::string::npos : comma - start);
-        if (!id.empty())
-          options.locales.push_back(id);
-        if (comma == std::string::npos)
-          break;
-        start = comma + 1;
+        (arg == "--room-visit" ? options.exploration.room_visit : options.exploration.door_visit) =
+            locale_sim::visitStyleFromName(name);
       }
+      catch (const std::invalid_argument& e)
+      {
+        std::fprintf(stderr, "build_dataset: %s: %s\n", arg.c_str(), e.what());
+        return 2;
+      }
+    }
+    else if (arg == "--frame")
+    {
+      const std::string name = value();
+      if (name != "planned" && name != "path")
+      {
+        std::fprintf(stderr, "build_dataset: --frame wants planned or path, got '%s'\n", name.c_str());
+        return 2;
+      }
+      options.exploration.frame_from_path = name == "path";
     }
     else
     {

@@ -1,5 +1,5 @@
 // sim_drive_logs: one exploration run of a locale driven in the simulator (locale_sim: drifting
-// odometry, the exploration planner's route) with a planar laser ray-cast in the world, written as a
+// odometry, the exploration planner's route) with the simulator's planar laser, written as a
 // CARMEN log (PREFIX.clf: ODOM, FLASER in the odometry frame, POS with the true pose) and as an MRPT
 // rawlog (PREFIX.rawlog: CObservationOdometry and CObservation2DRangeScan): the same drive in two
 // formats, for the import tests (a bag of it is made from the CARMEN log).
@@ -63,13 +63,23 @@ int main(int argc, char** argv)
     if (beams < 2 || rate <= 0 || max_range <= 0)
       throw std::invalid_argument("--beams must be >= 2, --rate and --max-range > 0");
     const locale_world::World world = locale_world::loadWorld(a["--world"]);
-    const locale_sim::RobotDescription robot = locale_sim::loadRobotDescription(a["--robot"]);
     const locale_world::Locale& locale = world.locale(a["--locale"]);
     const uint64_t seed = static_cast<uint64_t>(num("--seed"));
     const locale_sim::ExplorationPlan plan = locale_sim::planExploration(world, locale, static_cast<int>(num("--run")), seed);
+    // The simulator's laser as a CARMEN driver reports it: noiseless here, no return at max_range.
+    locale_sim::RobotDescription robot = locale_sim::loadRobotDescription(a["--robot"]);
+    robot.laser.beams = beams;
+    robot.laser.fov = M_PI;
+    robot.laser.mount = { mount, 0.0, 0.0 };
+    robot.laser.height = height;
+    robot.laser.min_range = 0.0;
+    robot.laser.max_range = max_range;
+    robot.laser.noise = robot.laser.dropout = 0.0;
+    robot.laser.no_return = max_range;
+    robot.laser.period = 1.0 / rate;
     locale_sim::SimulatorOptions options;
     options.seed = seed;
-    options.sonar = options.infrared = options.bumpers = options.cameras = false;  // the laser is cast here
+    options.sonar = options.infrared = options.bumpers = options.cameras = false;
     locale_sim::Simulator sim(world, robot, plan.start, options);
     locale_sim::WaypointFollower follower(plan);
 
@@ -81,54 +91,62 @@ int main(int argc, char** argv)
     {
       mrpt::io::CFileGZOutputStream file(rawlog_path + ".tmp");
       auto rawlog = mrpt::serialization::archiveFrom(file);
-      while (!follower.done())  // the follower ends a run at its max_duration
+      // Each scan written with the poses of the physics step it was taken in.
+      struct Writer : locale_sim::SensorSink
       {
-        sim.run(1.0 / rate, nullptr, &follower);
-        const double t = sim.time();
-        const locale_core::Pose2D odom = sim.odometryPose(), truth = sim.truePose();
-        const locale_core::Pose2D laser_truth = truth.compose({ mount, 0.0, 0.0 });
-        const locale_core::Pose2D laser_odom = odom.compose({ mount, 0.0, 0.0 });
-        std::vector<float> ranges(static_cast<size_t>(beams));
-        for (int i = 0; i < beams; ++i)
+        std::ostringstream* clf;
+        mrpt::serialization::CArchive* rawlog;
+        double mount;
+        int* scans;
+        locale_core::Pose2D odom, truth;
+        void onMotion(double, const locale_core::Pose2D& o, const locale_core::Pose2D& t, double, double) override
         {
-          locale_world::RayHit hit;
-          const double angle = laser_truth.theta - M_PI / 2 + i * M_PI / (beams - 1);
-          ranges[static_cast<size_t>(i)] = static_cast<float>(
-              world.castRay(laser_truth.position(), angle, max_range, height, &hit) ? hit.distance : max_range);
+          odom = o;
+          truth = t;
         }
-        clf << "ODOM " << g17(odom.x) << " " << g17(odom.y) << " " << g17(odom.theta) << " 0 0 0 " << g17(t)
-            << " sim " << g17(t) << "\n";
-        clf << "FLASER " << beams;
-        for (float r : ranges)
+        void onLaser(double t, const locale_sim::LaserScan& scan) override
         {
-          char b[24];
-          std::snprintf(b, sizeof(b), " %.9g", r);
-          clf << b;
-        }
-        clf << " " << g17(laser_odom.x) << " " << g17(laser_odom.y) << " " << g17(laser_odom.theta) << " "
-            << g17(odom.x) << " " << g17(odom.y) << " " << g17(odom.theta) << " " << g17(t) << " sim " << g17(t)
-            << "\n";
-        clf << "POS " << g17(truth.x) << " " << g17(truth.y) << " " << g17(truth.theta) << " " << g17(t) << " sim "
-            << g17(t) << "\n";
+          const locale_core::Pose2D laser_odom = odom.compose({ mount, 0.0, 0.0 });
+          *clf << "ODOM " << g17(odom.x) << " " << g17(odom.y) << " " << g17(odom.theta) << " 0 0 0 " << g17(t)
+               << " sim " << g17(t) << "\n";
+          *clf << "FLASER " << scan.ranges.size();
+          for (float r : scan.ranges)
+          {
+            char b[24];
+            std::snprintf(b, sizeof(b), " %.9g", r);
+            *clf << b;
+          }
+          *clf << " " << g17(laser_odom.x) << " " << g17(laser_odom.y) << " " << g17(laser_odom.theta) << " "
+               << g17(odom.x) << " " << g17(odom.y) << " " << g17(odom.theta) << " " << g17(t) << " sim " << g17(t)
+               << "\n";
+          *clf << "POS " << g17(truth.x) << " " << g17(truth.y) << " " << g17(truth.theta) << " " << g17(t)
+               << " sim " << g17(t) << "\n";
 
-        mrpt::obs::CObservationOdometry o;
-        o.odometry = mrpt::poses::CPose2D(odom.x, odom.y, odom.theta);
-        o.timestamp = mrpt::Clock::fromDouble(t);
-        mrpt::obs::CObservation2DRangeScan s;
-        s.aperture = static_cast<float>(M_PI);
-        s.rightToLeft = true;
-        s.maxRange = static_cast<float>(max_range);
-        s.sensorPose = mrpt::poses::CPose3D(mount, 0, 0, 0, 0, 0);
-        s.resizeScan(ranges.size());
-        for (size_t i = 0; i < ranges.size(); ++i)
-        {
-          s.setScanRange(i, ranges[i]);
-          s.setScanRangeValidity(i, true);
+          mrpt::obs::CObservationOdometry o;
+          o.odometry = mrpt::poses::CPose2D(odom.x, odom.y, odom.theta);
+          o.timestamp = mrpt::Clock::fromDouble(t);
+          mrpt::obs::CObservation2DRangeScan s;
+          s.aperture = static_cast<float>(M_PI);
+          s.rightToLeft = true;
+          s.maxRange = static_cast<float>(scan.max_range);
+          s.sensorPose = mrpt::poses::CPose3D(mount, 0, 0, 0, 0, 0);
+          s.resizeScan(scan.ranges.size());
+          for (size_t i = 0; i < scan.ranges.size(); ++i)
+          {
+            s.setScanRange(i, scan.ranges[i]);
+            s.setScanRangeValidity(i, true);
+          }
+          s.timestamp = o.timestamp;
+          *rawlog << o << s;
+          ++*scans;
         }
-        s.timestamp = o.timestamp;
-        rawlog << o << s;
-        ++scans;
-      }
+      } writer;
+      writer.clf = &clf;
+      writer.rawlog = &rawlog;
+      writer.mount = mount;
+      writer.scans = &scans;
+      while (!follower.done())  // the follower ends a run at its max_duration
+        sim.run(1.0, &writer, &follower);
     }
     if (std::rename((rawlog_path + ".tmp").c_str(), rawlog_path.c_str()) != 0)
       throw std::runtime_error("cannot write " + rawlog_path);

@@ -15,6 +15,14 @@ double Surface::intensityAt(double s) const
   return intensity;
 }
 
+bool Surface::glassAt(double s) const
+{
+  for (const auto& w : windows)
+    if (s >= w.first && s < w.second)
+      return true;
+  return false;
+}
+
 bool Locale::contains(const Vec2& p) const
 {
   if (type == LocaleType::kDoor)
@@ -189,7 +197,7 @@ double World::specularThreshold(const Surface& s) const
 }
 
 bool World::castRay(const Vec2& origin, double angle, double max_range, double sensor_height, RayHit* hit,
-                    int skip_surface) const
+                    int skip_surface, bool through_windows) const
 {
   const Vec2 dir = direction(angle);
   double best = max_range;
@@ -203,6 +211,9 @@ bool World::castRay(const Vec2& origin, double angle, double max_range, double s
       const double t = raySegment(origin, dir, s.a, s.b);
       if (t >= 0.0 && t < best)
       {
+        if (through_windows && !surfaces_[s.surface].windows.empty() &&
+            surfaces_[s.surface].glassAt(s.along_at_a + (origin + dir * t - s.a).norm()))
+          continue;
         best = t;
         best_segment = k;
       }

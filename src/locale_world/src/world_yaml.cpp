@@ -130,6 +130,16 @@ World parseWorld(const std::string& text, const std::string& source)
           ctx.fail(where, "a band must be [from, to, intensity]");
         s.bands.push_back(IntensityBand{ b[0].as<double>(), b[1].as<double>(), b[2].as<double>() });
       }
+    if (const YAML::Node windows = n["windows"])
+      for (const auto& w : windows)
+      {
+        if (!w.IsSequence() || w.size() != 2)
+          ctx.fail(where, "a window must be [from, to], metres along the surface");
+        const double from = w[0].as<double>(), to = w[1].as<double>();
+        if (!(std::isfinite(from) && std::isfinite(to) && from >= 0.0 && to > from))
+          ctx.fail(where, "a window must have 0 <= from < to");
+        s.windows.emplace_back(from, to);
+      }
     surfaces.push_back(s);
     ++index;
   }
@@ -208,6 +218,13 @@ void saveWorld(const World& world, const std::string& path)
       out << YAML::Key << "bands" << YAML::Value << YAML::BeginSeq;
       for (const auto& b : s.bands)
         out << YAML::Flow << YAML::BeginSeq << b.from << b.to << b.intensity << YAML::EndSeq;
+      out << YAML::EndSeq;
+    }
+    if (!s.windows.empty())
+    {
+      out << YAML::Key << "windows" << YAML::Value << YAML::BeginSeq;
+      for (const auto& w : s.windows)
+        out << YAML::Flow << YAML::BeginSeq << w.first << w.second << YAML::EndSeq;
       out << YAML::EndSeq;
     }
     out << YAML::EndMap;

@@ -82,7 +82,7 @@ name: tiny
 surfaces:
   - {id: walls, points: [[0, 0], [4, 0], [4, 4], [0, 4]], closed: true}
   - {id: board, kind: whiteboard, points: [[1, 3.98], [3, 3.98]], smooth: true, intensity: 0.95}
-  - {id: poster, kind: poster, points: [[3.98, 1], [3.98, 3]], bands: [[0.5, 1.0, 0.1]]}
+  - {id: poster, kind: poster, points: [[3.98, 1], [3.98, 3]], bands: [[0.5, 1.0, 0.1]], windows: [[0.2, 0.4]]}
 rooms:
   - {id: r, name: "Room R", polygon: [[0, 0], [4, 0], [4, 4], [0, 4]], doors: [d]}
 doorways:
@@ -101,6 +101,22 @@ doorways:
   ASSERT_EQ(again.surfaces().size(), 3u);
   EXPECT_EQ(again.locales().size(), world.locales().size());
   EXPECT_EQ(again.surfaces()[2].bands.size(), 1u);
+  ASSERT_EQ(again.surfaces()[2].windows.size(), 1u);
+  EXPECT_DOUBLE_EQ(again.surfaces()[2].windows[0].second, 0.4);
+}
+
+TEST(World, ALaserRayPassesAWindowOtherRaysDoNot)
+{
+  Surface glass = fixtures::wall("glass", { { 2, -1 }, { 2, 1 } });
+  glass.windows = { { 0.5, 1.5 } };  // y from -0.5 to 0.5
+  const World world("glass", { glass, fixtures::wall("far", { { 5, -1 }, { 5, 1 } }) }, {}, {});
+  RayHit hit;
+  ASSERT_TRUE(world.castRay({ 0, 0 }, 0.0, 10.0, 0.3, &hit));
+  EXPECT_NEAR(hit.distance, 2.0, 1e-9) << "sonar and cameras see the glass";
+  ASSERT_TRUE(world.castRay({ 0, 0 }, 0.0, 10.0, 0.3, &hit, -1, true));
+  EXPECT_NEAR(hit.distance, 5.0, 1e-9) << "a laser passes it";
+  ASSERT_TRUE(world.castRay({ 0, 0.8 }, 0.0, 10.0, 0.3, &hit, -1, true));
+  EXPECT_NEAR(hit.distance, 2.0, 1e-9) << "beside the window the wall stops a laser too";
 }
 
 TEST(WorldYaml, ErrorsNameTheFileAndTheItem)
@@ -124,6 +140,9 @@ TEST(WorldYaml, ErrorsNameTheFileAndTheItem)
   EXPECT_NE(message("format_version: 1\ndoorways: [{id: d, a: [0, 0], b: [1, 0], room: nowhere}]\n").find("nowhere"),
             std::string::npos);
   EXPECT_NE(message("format_version: [1").find("bad.yaml"), std::string::npos);
+  EXPECT_NE(message("format_version: 1\nsurfaces: [{id: w, points: [[0, 0], [1, 0]], windows: [[0.5, 0.2]]}]\n")
+                .find("window"),
+            std::string::npos);
   EXPECT_THROW(loadWorld("/nonexistent/world.yaml"), std::runtime_error);
 }
 

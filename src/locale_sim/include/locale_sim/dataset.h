@@ -12,6 +12,7 @@
 #include <vector>
 
 #include "locale_core/dataset_index.h"
+#include "locale_core/grid_builder.h"
 #include "locale_core/himm_grid.h"
 #include "locale_core/locale_map_io.h"
 #include "locale_core/sensor_models.h"
@@ -42,10 +43,22 @@ struct DatasetOptions
   /// Grid placement in the map frame (y into the room): doors centred, rooms reaching 18 m in.
   locale_core::GridGeometry door_grid{ 100, 100, 0.2, -10.0, -10.0 };
   locale_core::GridGeometry room_grid{ 100, 100, 0.2, -10.0, -2.0 };
+  /// The maps each run records, of datasetSensors(robot); empty: all of them.
+  std::vector<std::string> sensors;
+  /// The laser map's limits (as the mapper's laser plugin and log_to_maps take them): by default a beam
+  /// acts up to the laser's max_range and one with no return clears that far.
+  locale_core::RangeLimits laser_limits;
+  int people = 0;  ///< people walking within 8 m of the locale during each run (Simulator's people)
+
+  /// @throws std::invalid_argument naming a sensor the robot does not have or a bad option.
+  void validate(const RobotDescription& robot) const;
 };
 
-/// The sensors of every run, in the order of the saved frames.
+/// The thesis robot's maps, in the order of the saved frames: sonar, infrared, bumper, vision.
 const std::vector<std::string>& datasetSensors();
+/// The maps a robot can record, in the order of the saved frames: the thesis's four, then "laser" when
+/// it has a planar laser.
+std::vector<std::string> datasetSensors(const RobotDescription& robot);
 
 /**
  * @brief Explores one locale once and returns its grids (not saved). `record` is the run's index row: its

@@ -6,6 +6,7 @@
 #pragma once
 
 #include <cstdint>
+#include <string>
 #include <vector>
 
 #include "locale_sim/simulator.h"
@@ -13,6 +14,20 @@
 
 namespace locale_sim
 {
+/// How a run visits its locale.
+enum class VisitStyle
+{
+  kExplore,   ///< the thesis's: a room explored in loops from its doorway; a doorway entered and left again
+  kPartial,   ///< rooms: in from the corridor, a few metres into the room, and out again
+  kPass,      ///< doorways: straight through, into the room on even runs and out of it on odd runs
+  kCorridor,  ///< doorways: along the corridor past the doorway without entering, both ways by run parity
+};
+
+/// "explore", "partial", "pass", "corridor".
+const char* visitStyleName(VisitStyle style);
+/// @throws std::invalid_argument naming the unknown style and the known ones.
+VisitStyle visitStyleFromName(const std::string& name);
+
 struct ExplorationOptions
 {
   double map_offset_max = 0.5;                 ///< m: the map frame's origin is this far off the ideal, at most
@@ -24,6 +39,19 @@ struct ExplorationOptions
   double room_clearance = 0.55;
   double door_depth = 2.0;                     ///< m: door locales are mapped this far into the room
   double max_duration = 300.0;                 ///< s: a run ends by then whatever happens
+  VisitStyle room_visit = VisitStyle::kExplore;  ///< kExplore or kPartial
+  VisitStyle door_visit = VisitStyle::kExplore;  ///< kExplore, kPass or kCorridor
+  double partial_depth_min = 1.5, partial_depth_max = 4.0;  ///< m from the doorway a partial visit reaches
+  /// The map frame from the robot's own path, as a robot without a plan of the building takes it: origin
+  /// where the route passes nearest the doorway's centre, y along the direction of travel there, then
+  /// path_frame_offset (m, sigma per axis) and path_frame_heading (rad, sigma) of perception noise. A
+  /// doorway passed out of the room so has a frame turned 180 degrees. Off: the locale frame perturbed
+  /// by map_offset_max and map_heading_max.
+  bool frame_from_path = false;
+  double path_frame_offset = 0.1, path_frame_heading = 3.0 * M_PI / 180;
+
+  /// @throws std::invalid_argument naming a style that does not fit the locale type or a bad depth.
+  void validate() const;
 };
 
 /// One run's plan: where it starts, the waypoints, its speeds and its map frame.

@@ -5,6 +5,7 @@
  */
 #pragma once
 
+#include <limits>
 #include <string>
 #include <vector>
 
@@ -104,6 +105,27 @@ struct CameraSet
   double background = 0.2;
 };
 
+/// A planar scanning laser (a SICK or Hokuyo): beams evenly over its field of view, counter-clockwise from
+/// its right edge, as sensor_msgs/LaserScan orders them.
+struct LaserDescription
+{
+  int beams = 0;                     ///< 0: the robot has no laser
+  double fov = M_PI;                 ///< rad, first to last beam (180, 270 or 360 degrees)
+  Pose2D mount{ 0.25, 0.0, 0.0 };    ///< on the base
+  double height = 0.3;               ///< m: sees tables' legs and low furniture as the walls
+  double min_range = 0.05, max_range = 30.0;  ///< m
+  double noise = 0.01;               ///< m, sigma of the range noise
+  double dropout = 0.002;            ///< probability that a beam returns nothing
+  /// What a beam with no return reads: +Inf (REP-117), or a driver's own value such as max_range or 0.
+  double no_return = std::numeric_limits<double>::infinity();
+  double period = 0.2;               ///< s between scans
+  bool sees_through_windows = true;  ///< glass stretches of a surface (Surface::windows) let it pass
+
+  bool present() const { return beams > 0; }
+  /// rad to the left of the mount's axis of beam i.
+  double bearing(int i) const { return beams < 2 ? 0.0 : -fov / 2 + fov * i / (beams - 1); }
+};
+
 struct RobotDescription
 {
   std::string name = "rome";
@@ -113,6 +135,7 @@ struct RobotDescription
   InfraredDescription infrared;
   BumperSet bumpers;
   CameraSet cameras;
+  LaserDescription laser;
 
   /// Mount poses on the base, in the order of the sensor indices.
   Pose2D sonarMount(int k) const;

@@ -53,6 +53,24 @@ struct CameraImage
   std::vector<uint8_t> pixels;
 };
 
+/// One sweep of the planar laser, as sensor_msgs/LaserScan carries it: beam i at angle_min + i *
+/// angle_increment (to the left of the laser's axis); a beam with no return reads the description's
+/// no_return value.
+struct LaserScan
+{
+  double angle_min = 0.0, angle_increment = 0.0;
+  double min_range = 0.0, max_range = 0.0;
+  std::vector<float> ranges;
+};
+
+/// A person walking through the building: a 0.2 m cylinder the laser and sonar see (legs and body).
+struct Person
+{
+  Vec2 position, goal;
+  double speed = 1.0;   ///< m/s
+  double wait = 0.0;    ///< s left standing at the goal
+};
+
 /// Receives what the simulator produces, in time order.
 class SensorSink
 {
@@ -68,6 +86,7 @@ public:
   virtual void onInfrared(double /*time*/, const std::vector<InfraredReading>& /*readings*/) {}
   virtual void onBumpers(double /*time*/, const std::vector<BumperReading>& /*readings*/) {}
   virtual void onCamera(double /*time*/, const CameraImage& /*image*/) {}
+  virtual void onLaser(double /*time*/, const LaserScan& /*scan*/) {}
 };
 
 /// What the operator can switch while driving (the ROME Cartographer's sensor settings).
@@ -94,6 +113,12 @@ struct SimulatorOptions
   double physics_step = 0.01;  ///< s
   bool sonar = true, infrared = true, bumpers = true, cameras = true;
   unsigned camera_mask = ~0u;  ///< bit k set: camera k renders (when cameras is on)
+  bool laser = true;           ///< the planar laser scans, if the robot has one
+  /// People walking between free points within people_radius of people_centre; they keep 0.8 m from the
+  /// robot (they wait) and walk through each other. Seen by the laser and sonar.
+  int people = 0;
+  Vec2 people_centre;
+  double people_radius = 8.0;  ///< m
 };
 
 class Simulator
@@ -133,8 +158,17 @@ public:
   InfraredReading readInfrared(int index);
   BumperReading readBumper(int index) const;
   CameraImage renderCamera(int index);
+  LaserScan fireLaser();
+  const std::vector<Person>& people() const { return people_; }
+
+  static constexpr double kPersonRadius = 0.2;  ///< m
 
 private:
+  void placePeople();
+  void movePeople(double dt);
+  bool pickGoal(Person* person);
+  /// The nearest person along a ray within max_range, or +Inf.
+  double personDistance(const Vec2& origin, double angle, double max_range) const;
   void stepPhysics(double dt);
   double sonarEcho(const Pose2D& sensor);
 
@@ -151,8 +185,10 @@ private:
   // Separate streams, so enabling one sensor does not change another's noise.
   std::mt19937_64 motion_rng_, sonar_rng_, infrared_rng_, camera_rng_;
   cv::RNG pixel_noise_rng_;  // the cameras' per-pixel noise, a whole image per call
+  std::mt19937_64 laser_rng_, people_rng_;
+  std::vector<Person> people_;
   // When each sensor is next due.
-  double next_sonar_ = 0.0, next_infrared_ = 0.0, next_bumpers_ = 0.0, next_camera_ = 0.0;
+  double next_sonar_ = 0.0, next_infrared_ = 0.0, next_bumpers_ = 0.0, next_camera_ = 0.0, next_laser_ = 0.0;
   int next_sonar_group_ = 0;
 };
 

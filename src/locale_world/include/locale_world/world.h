@@ -10,6 +10,7 @@
 #pragma once
 
 #include <map>
+#include <utility>
 #include <stdexcept>
 #include <string>
 #include <vector>
@@ -37,8 +38,12 @@ struct Surface
   double specular_threshold = 0.0;  ///< radians from the normal beyond which no echo returns; 0: world default
   double intensity = 0.55;          ///< base brightness 0..1
   std::vector<IntensityBand> bands;
+  /// Glass stretches (metres along the surface, from and to): a laser's beam passes through them, while
+  /// sonar and cameras see the surface (a sonar pulse reflects off glass; the cameras see its frame).
+  std::vector<std::pair<double, double>> windows;
 
   double intensityAt(double s) const;
+  bool glassAt(double s) const;
 };
 
 struct Doorway
@@ -129,9 +134,10 @@ public:
    * @brief The nearest surface at least `sensor_height` high along a ray, within max_range.
    * Const and free of shared state: threads may cast rays into one world at once.
    * @param skip_surface a surface to ignore (the one a reflected ray leaves from), or -1.
+   * @param through_windows a laser's ray: surfaces' glass stretches do not stop it.
    */
   bool castRay(const Vec2& origin, double angle, double max_range, double sensor_height, RayHit* hit,
-               int skip_surface = -1) const;
+               int skip_surface = -1, bool through_windows = false) const;
 
   /// Distance from p to the nearest surface at least `min_height` high (capped at `cap`).
   double clearance(const Vec2& p, double min_height, double cap = 5.0) const;
