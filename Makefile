@@ -90,8 +90,8 @@ REAL_LIKE_LAB        ?=
 real-like: build
 	@mkdir -p $(OUT) && rm -rf $(OUT)/real_like_dataset.partial
 	@$(WS)/devel/lib/locale_sim/build_dataset --world $(WORLD) --robot $(REAL_LIKE_ROBOT) --runs $(RUNS) --seed $(SEED) \
-	  --jobs $(JOBS) --sensors laser --room-visit partial --door-visit $(REAL_LIKE_DOOR_VISIT) --frame path \
-	  --people $(REAL_LIKE_PEOPLE) --out $(OUT)/real_like_dataset.partial
+	  --jobs $(JOBS) --real-like --door-visit $(REAL_LIKE_DOOR_VISIT) --people $(REAL_LIKE_PEOPLE) \
+	  --out $(OUT)/real_like_dataset.partial
 	@rm -rf $(OUT)/real_like_dataset.old && { [ ! -d $(OUT)/real_like_dataset ] || \
 	  mv $(OUT)/real_like_dataset $(OUT)/real_like_dataset.old; } && \
 	  mv $(OUT)/real_like_dataset.partial $(OUT)/real_like_dataset && rm -rf $(OUT)/real_like_dataset.old
@@ -112,13 +112,17 @@ bench-delivery: locales
 # out/floorplans/ (floorplans.md, floorplans.json, per building its world, dataset and report) and the
 # table into out/report.md. A run stopped part way goes on where it stopped (finished buildings are kept);
 # FLOORPLAN_FRESH=1 builds them all again. FLOORPLAN_ROWS=dir takes finished rows kept there too (the rows
-# of our own full run: src/locale_import/results/floorplans).
+# of our own full run: src/locale_import/results/floorplans). FLOORPLAN_REAL_LIKE=1: real-like datasets
+# (build_dataset --real-like, the front-laser robot) into out/floorplans_real_like/ (its floorplans.md).
 FLOORPLAN_RUNS ?= 10
 floorplans: build
 	@if [ -z "$(FLOORPLANS)" ]; then echo "floorplans: give the folder, FLOORPLANS=dir"; exit 2; fi
-	@$(IN_WS) /usr/bin/python3 $(CURDIR)/scripts/run_floorplans.py $(FLOORPLANS) $(OUT)/floorplans \
-	  --runs $(FLOORPLAN_RUNS) --jobs $(JOBS) --seed $(SEED) --bootstrap $(BOOTSTRAP) --report $(OUT)/report.md \
-	  $(if $(FLOORPLAN_ROWS),--rows $(abspath $(FLOORPLAN_ROWS))) $(if $(FLOORPLAN_FRESH),--fresh)
+	@$(IN_WS) /usr/bin/python3 $(CURDIR)/scripts/run_floorplans.py $(FLOORPLANS) \
+	  $(OUT)/floorplans$(if $(FLOORPLAN_REAL_LIKE),_real_like) \
+	  --runs $(FLOORPLAN_RUNS) --jobs $(JOBS) --seed $(SEED) --bootstrap $(BOOTSTRAP) \
+	  $(if $(FLOORPLAN_REAL_LIKE),,--report $(OUT)/report.md) \
+	  $(if $(FLOORPLAN_ROWS),--rows $(abspath $(FLOORPLAN_ROWS))) $(if $(FLOORPLAN_FRESH),--fresh) \
+	  $(if $(FLOORPLAN_REAL_LIKE),--real-like)
 
 clean:
 	rm -rf $(WS)/build $(WS)/devel $(OUT)

@@ -35,6 +35,8 @@ from locale_world import load_world
 
 ROOT = os.path.abspath(os.path.join(os.path.dirname(os.path.realpath(__file__)), ".."))
 ROBOT = os.path.join(ROOT, "src", "locale_sim", "config", "rome.yaml")
+# --real-like: the robot of the real logs (a front laser) and build_dataset's real-like preset.
+REAL_LIKE_ROBOT = os.path.join(ROOT, "src", "locale_sim", "config", "rome_front_laser.yaml")
 PIPELINES = ("thesis_mmd", "thesis_3nn")
 
 
@@ -113,8 +115,11 @@ def inputs_of(folder, name, variant, args):
     """What a building's row depends on: the options, the plan images' contents (SHA-256; not their
     modification times, which a copy of the folder changes) and the code (code_fingerprint)."""
     images = [name + (".png" if variant == "empty" else "_furnitures.png"), name + "_gt_segmentation.png"]
-    return {"runs": args.runs, "seed": args.seed, "bootstrap": args.bootstrap, "code": args.code,
-            "images": {i: content_hash(os.path.join(folder, i)) for i in images}}
+    inputs = {"runs": args.runs, "seed": args.seed, "bootstrap": args.bootstrap, "code": args.code,
+              "images": {i: content_hash(os.path.join(folder, i)) for i in images}}
+    if args.real_like:  # absent otherwise, so the thesis-style rows kept before it stay valid
+        inputs["real_like"] = True
+    return inputs
 
 
 def content_hash(path):
@@ -168,7 +173,8 @@ def measure_building(folder, here, name, variant, args):
             os.path.join(folder, name + "_gt_segmentation.png"), "--out", world], log):
         return dict(row, error="image_to_world failed (see %s)" % log)
     dataset = os.path.join(here, "dataset")
-    if run([tool("locale_sim", "build_dataset"), "--world", world, "--robot", ROBOT, "--runs", str(args.runs),
+    style = ["--robot", REAL_LIKE_ROBOT, "--real-like"] if args.real_like else ["--robot", ROBOT]
+    if run([tool("locale_sim", "build_dataset"), "--world", world] + style + ["--runs", str(args.runs),
             "--seed", str(args.seed), "--jobs", str(args.jobs), "--skip-unexplorable", "--out", dataset], log):
         return dict(row, error="build_dataset failed (see %s)" % log)
     if run(["/usr/bin/python3", tool("locale_lab", "locale_lab"), "--dataset", dataset, "--out", here, "--world",
@@ -198,7 +204,9 @@ def spread(values):
 
 def markdown(rows, overall, args, summaries):
     pct = lambda v: "%.1f %%" % (100 * v) if v is not None else "-"
-    lines = ["# The floor-plan experiment", "",
+    lines = ["# The floor-plan experiment" + (", real-like" if args.real_like else ""), "",
+             ("Real-like (`build_dataset --real-like`: a front laser only, rooms visited in part, doorways passed "
+              "both ways, map frames from the path, people walking by). " if args.real_like else "") +
              "Each building's locales mapped %d times (seed %d), the lab's E632 error (B = %d); rooms | doors. "
              "`best`: the lab's best pipeline on leave-one-out. `look-alikes`: the plan's rooms that have another "
              "of the same area and perimeter (within 5 %%), of all its rooms with a doorway." % (
@@ -243,6 +251,8 @@ def main(argv):
     p.add_argument("--report", default="", help="a report to put the table into (its own section)")
     p.add_argument("--rows", default="", help="a folder of finished rows kept elsewhere, taken like this run's own")
     p.add_argument("--fresh", action="store_true", help="build every building again, none taken from an earlier run")
+    p.add_argument("--real-like", action="store_true",
+                   help="real-like datasets: the front-laser robot and build_dataset's --real-like preset")
     args = p.parse_args(argv)
     if not os.path.isdir(args.folder):
         print("run_floorplans: no folder %s" % args.folder, file=sys.stderr)
@@ -274,7 +284,8 @@ def main(argv):
               "look_alike": [r for r in rows if mostly_alike(r)]}
     overall = {key: {t: {pl: spread([r[t][pl if pl != "best" else "best_e632"] for r in group if t in r])
                          for pl in PIPELINES + ("best",)} for t in ("room", "door")} for key, group in groups.items()}
-    summary = {"runs": args.runs, "seed": args.seed, "bootstrap": args.bootstrap, "plans": summaries, "buildings": rows,
+    summary = {"runs": args.runs, "seed": args.seed, "bootstrap": args.bootstrap, "real_like": args.real_like,
+               "plans": summaries, "buildings": rows,
                "overall": overall, "elapsed_s": round(time.time() - started),
                "building_s": sum(r.get("elapsed_s", 0) for r in rows)}
     write_atomically(os.path.join(args.out, "floorplans.json"), json.dumps(summary, indent=1))

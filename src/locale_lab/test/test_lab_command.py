@@ -70,8 +70,7 @@ class LabCommand(unittest.TestCase):
         real_like = os.path.join(self.tmp, "real_like")
         robot = os.path.join(ROOT, "src", "locale_sim", "config", "rome_front_laser.yaml")
         subprocess.run([tool("locale_sim", "build_dataset"), "--world", WORLD, "--robot", robot, "--runs", "3",
-                        "--seed", "5", "--jobs", "2", "--sensors", "laser", "--room-visit", "partial",
-                        "--door-visit", "pass", "--frame", "path", "--people", "2", "--out", real_like],
+                        "--seed", "5", "--jobs", "2", "--real-like", "--people", "2", "--out", real_like],
                        check=True, capture_output=True, timeout=600)
         self.assertTrue(os.path.isfile(os.path.join(real_like, "door_d330", "door_d330_run01_laser.pgm")))
         self.assertFalse(os.path.exists(os.path.join(real_like, "door_d330", "door_d330_run01_sonar.pgm")))

@@ -196,6 +196,15 @@ std::vector<std::string> datasetSensors(const RobotDescription& robot)
   return sensors;
 }
 
+void applyRealLike(DatasetOptions* options)
+{
+  options->sensors = { "laser" };
+  options->exploration.room_visit = VisitStyle::kPartial;
+  options->exploration.door_visit = VisitStyle::kPass;
+  options->exploration.frame_from_path = true;
+  options->people = 3;
+}
+
 void DatasetOptions::validate(const RobotDescription& robot) const
 {
   const std::vector<std::string> available = datasetSensors(robot);

@@ -223,10 +223,11 @@ TEST(RealLikeDataset, RecordsTheLaserMapOnly)
   const std::vector<std::string> all{ "sonar", "infrared", "bumper", "vision", "laser" };
   EXPECT_EQ(datasetSensors(robot), all);
   DatasetOptions options;
-  options.sensors = { "laser" };
-  options.exploration.room_visit = VisitStyle::kPartial;
-  options.exploration.door_visit = VisitStyle::kPass;
-  options.exploration.frame_from_path = true;
+  applyRealLike(&options);
+  EXPECT_EQ(options.sensors, std::vector<std::string>{ "laser" });
+  EXPECT_EQ(options.exploration.room_visit, VisitStyle::kPartial);
+  EXPECT_EQ(options.exploration.door_visit, VisitStyle::kPass);
+  EXPECT_TRUE(options.exploration.frame_from_path);
   options.people = 2;
   for (const char* id : { "room_eb330", "door_d330" })
   {

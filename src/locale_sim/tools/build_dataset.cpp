@@ -8,6 +8,7 @@
 
 #include <unistd.h>
 
+#include "locale_core/command_line.h"
 #include "locale_sim/dataset.h"
 #include "locale_world/world_io.h"
 
@@ -36,14 +37,20 @@ void usage()
                "usage: build_dataset --world WORLD.yaml --robot ROBOT.yaml --out DIR [--runs N] [--seed S] [--jobs J]\n"
                "                     [--locales id,id,...] [--skip-unexplorable] [--sensors name,name,...]\n"
                "                     [--room-visit explore|partial] [--door-visit explore|pass|corridor]\n"
-               "                     [--frame planned|path] [--people N]\n"
+               "                     [--frame planned|path] [--people N] [--range-limit M] [--no-return-clear M]\n"
+               "                     [--real-like]\n"
+               "  --real-like    the real-like preset: --sensors laser --room-visit partial --door-visit pass\n"
+               "                 --frame path --people 3 (options after it change it); the robot needs a laser\n"
                "  --sensors      the maps each run records (default: all the robot has: sonar, infrared, bumper,\n"
                "                 vision, and laser if its description has one)\n"
                "  --room-visit   explore: loops through the room (the thesis's); partial: in a few metres and out\n"
                "  --door-visit   explore: in and out again; pass: through it, inward on even runs, outward on odd;\n"
                "                 corridor: along the corridor past it, both ways\n"
                "  --frame        planned: the locale frame perturbed; path: from the robot's path at the doorway\n"
-               "  --people N     N people walking near the locale in every run\n");
+               "  --people N     N people walking near the locale in every run\n"
+               "  --range-limit  m, the laser map: an echo at or beyond it only clears, up to it (default: none)\n"
+               "  --no-return-clear  m, the laser map: how far a beam with no return clears (default: up to the\n"
+               "                 range limit or the laser's max_range; 0: not at all), as log_to_maps takes them\n");
 }
 }  // namespace
 
@@ -88,8 +95,23 @@ int main(int argc, char** argv)
       options.skip_unexplorable = true;
     else if (arg == "--locales")
       options.locales = commaList(value());
+    else if (arg == "--real-like")
+      locale_sim::applyRealLike(&options);
     else if (arg == "--sensors")
       options.sensors = commaList(value());
+    else if (arg == "--range-limit" || arg == "--no-return-clear")
+    {
+      try
+      {
+        (arg == "--range-limit" ? options.laser_limits.range_limit : options.laser_limits.no_return_clear) =
+            locale_core::optionNumber(arg, value());
+      }
+      catch (const std::invalid_argument& e)
+      {
+        std::fprintf(stderr, "build_dataset: %s\n", e.what());
+        return 2;
+      }
+    }
     else if (arg == "--people")
       options.people = static_cast<int>(number(value()));
     else if (arg == "--room-visit" || arg == "--door-visit")

@@ -4,6 +4,7 @@
 #include <rosgraph_msgs/Clock.h>
 #include <sensor_msgs/CameraInfo.h>
 #include <sensor_msgs/Image.h>
+#include <sensor_msgs/LaserScan.h>
 #include <sensor_msgs/Range.h>
 #include <tf2/LinearMath/Quaternion.h>
 #include <std_msgs/Bool.h>
@@ -86,6 +87,10 @@ SimulatorParameters SimulatorParameters::read(const ros::NodeHandle& nh)
   if (p.explore_run < 0)
     throw std::invalid_argument("parameter " + nh.resolveName("explore_run") + " must be >= 0");
   nh.param<std::string>("map_frame", p.map_frame, p.map_frame);
+  nh.param("people", p.people, p.people);
+  if (p.people < 0)
+    throw std::invalid_argument("parameter " + nh.resolveName("people") + " must be >= 0");
+  p.people_radius = positive(nh, "people_radius", p.people_radius);
   return p;
 }
 
@@ -118,6 +123,9 @@ SimulatorNode::SimulatorNode(const ros::NodeHandle& nh, const ros::NodeHandle& p
     map_in_odom_ = start.inverse().compose(plan.map_frame);  // the odometry starts at the run's start
     explorer_ = std::make_unique<locale_sim::WaypointFollower>(plan, dataset.exploration.max_duration);
   }
+  options.people = params_.people;
+  options.people_centre = start.position();
+  options.people_radius = params_.people_radius;
   sim_ = std::make_unique<locale_sim::Simulator>(*world_, robot_, start, options);
   odom_origin_inverse_ = start.inverse();
 
@@ -137,6 +145,8 @@ SimulatorNode::SimulatorNode(const ros::NodeHandle& nh, const ros::NodeHandle& p
     image_pubs_.push_back(nh_.advertise<sensor_msgs::Image>("camera/" + c.name + "/image_raw", 10));
     info_pubs_.push_back(nh_.advertise<sensor_msgs::CameraInfo>("camera/" + c.name + "/camera_info", 10));
   }
+  if (robot_.laser.present())
+    scan_pub_ = nh_.advertise<sensor_msgs::LaserScan>("scan", 20);
   cmd_sub_ = nh_.subscribe("cmd_vel", 10, &SimulatorNode::onCmdVel, this);
   reset_srv_ = private_nh_.advertiseService("reset", &SimulatorNode::onReset, this);
   sensors_srv_ = private_nh_.advertiseService("configure_sensors", &SimulatorNode::onConfigureSensors, this);
@@ -178,6 +188,8 @@ void SimulatorNode::publishStaticFrames()
     optical.transform.rotation.w = q.w();
     frames.push_back(optical);
   }
+  if (robot_.laser.present())
+    frames.push_back(transform(base, "laser", now, robot_.laser.mount, robot_.laser.height));
   if (params_.publish_world_to_odom)
     frames.push_back(transform(params_.world_frame, params_.odom_frame, now, odom_origin_inverse_.inverse()));
   if (explorer_)  // the run's map frame where the robot's odometry puts it
@@ -441,6 +453,23 @@ void SimulatorNode::onCamera(double time, const locale_sim::CameraImage& image)
   info.R = { 1, 0, 0, 0, 1, 0, 0, 0, 1 };
   info.P = { f, 0, image.width / 2.0, 0, 0, f, image.height / 2.0, 0, 0, 0, 1, 0 };
   info_pubs_[image.index].publish(info);
+}
+
+void SimulatorNode::onLaser(double time, const locale_sim::LaserScan& scan)
+{
+  publishOdomTf(time, sim_->odometryPose());
+  sensor_msgs::LaserScan msg;
+  msg.header.stamp = stamp(time);
+  msg.header.frame_id = "laser";
+  msg.angle_min = static_cast<float>(scan.angle_min);
+  msg.angle_increment = static_cast<float>(scan.angle_increment);
+  msg.angle_max = static_cast<float>(scan.angle_min + scan.angle_increment * (scan.ranges.size() - 1));
+  msg.time_increment = 0.0f;  // the whole sweep at one instant
+  msg.scan_time = static_cast<float>(robot_.laser.period);
+  msg.range_min = static_cast<float>(scan.min_range);
+  msg.range_max = static_cast<float>(scan.max_range);
+  msg.ranges = scan.ranges;  // a beam with no return: the description's no_return value
+  scan_pub_.publish(msg);
 }
 
 void SimulatorNode::onCmdVel(const geometry_msgs::Twist::ConstPtr& msg)

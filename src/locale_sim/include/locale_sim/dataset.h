@@ -54,6 +54,13 @@ struct DatasetOptions
   void validate(const RobotDescription& robot) const;
 };
 
+/**
+ * @brief The real-like preset, as a robot of the real logs sees a building: only the laser map, rooms
+ * visited in part, doorways passed straight through both ways, map frames from the robot's path, three
+ * people walking by. The robot must have a laser (config/rome_front_laser.yaml).
+ */
+void applyRealLike(DatasetOptions* options);
+
 /// The thesis robot's maps, in the order of the saved frames: sonar, infrared, bumper, vision.
 const std::vector<std::string>& datasetSensors();
 /// The maps a robot can record, in the order of the saved frames: the thesis's four, then "laser" when

@@ -47,6 +47,8 @@ struct SimulatorParameters
   std::string explore_locale;
   int explore_run = 0;
   std::string map_frame = "locale_map";
+  int people = 0;                 ///< people walking within people_radius of the start (Simulator's people)
+  double people_radius = 15.0;    ///< m
 
   /// @throws std::invalid_argument naming the parameter.
   static SimulatorParameters read(const ros::NodeHandle& private_nh);
@@ -67,6 +69,7 @@ public:
   void onInfrared(double time, const std::vector<locale_sim::InfraredReading>& readings) override;
   void onBumpers(double time, const std::vector<locale_sim::BumperReading>& readings) override;
   void onCamera(double time, const locale_sim::CameraImage& image) override;
+  void onLaser(double time, const locale_sim::LaserScan& scan) override;
 
 private:
   ros::Time stamp(double sim_time) const { return ros::Time(kClockStart + sim_time); }
@@ -100,7 +103,7 @@ private:
   bool announced_done_ = false;
   bool waitForSubscribers(double timeout);
 
-  ros::Publisher clock_pub_, odom_pub_, truth_pub_, markers_pub_, done_pub_;
+  ros::Publisher clock_pub_, odom_pub_, truth_pub_, markers_pub_, done_pub_, scan_pub_;
   std::vector<ros::Publisher> sonar_pubs_, infrared_pubs_, bumper_pubs_, image_pubs_, info_pubs_;
   ros::Subscriber cmd_sub_;
   ros::ServiceServer reset_srv_, sensors_srv_, door_srv_, explore_srv_, pose_srv_;
