@@ -170,17 +170,24 @@ std::vector<Vec2> drivable(const World& world, const Lattice& lattice, const Vec
   return route;
 }
 
+/// The corners of the box around a set of points, grown to hold `lo` and `hi` as given.
+void growBox(const std::vector<Vec2>& points, Vec2* lo, Vec2* hi)
+{
+  for (const Vec2& p : points)
+  {
+    *lo = { std::min(lo->x, p.x), std::min(lo->y, p.y) };
+    *hi = { std::max(hi->x, p.x), std::max(hi->y, p.y) };
+  }
+}
+
 std::vector<Vec2> roomLoop(const World& world, const Locale& locale, const Vec2& start, std::mt19937_64& rng,
                            double clearance)
 {
   // Free points of the room on a 0.5 m lattice.
   Vec2 lo{ 1e9, 1e9 }, hi{ -1e9, -1e9 }, centre;
+  growBox(locale.region, &lo, &hi);
   for (const Vec2& p : locale.region)
-  {
-    lo = { std::min(lo.x, p.x), std::min(lo.y, p.y) };
-    hi = { std::max(hi.x, p.x), std::max(hi.y, p.y) };
     centre = centre + p * (1.0 / locale.region.size());
-  }
   std::vector<Vec2> free;
   for (double x = lo.x + 0.25; x < hi.x; x += 0.5)
     for (double y = lo.y + 0.25; y < hi.y; y += 0.5)
@@ -256,11 +263,7 @@ bool insideFurniture(const World& world, const Vec2& p)
 std::vector<Vec2> roomPointsAt(const World& world, const Locale& locale, double near, double far, double clearance)
 {
   Vec2 lo{ 1e9, 1e9 }, hi{ -1e9, -1e9 };
-  for (const Vec2& p : locale.region)
-  {
-    lo = { std::min(lo.x, p.x), std::min(lo.y, p.y) };
-    hi = { std::max(hi.x, p.x), std::max(hi.y, p.y) };
-  }
+  growBox(locale.region, &lo, &hi);
   const Pose2D to_frame = locale.frame.inverse();
   std::vector<Vec2> points;
   for (double x = lo.x + 0.25; x < hi.x; x += 0.5)
@@ -385,11 +388,7 @@ ExplorationPlan planExploration(const World& world, const Locale& locale, int ru
       exit = at(-out_side * 0.8, -corridor);
     candidates.insert(candidates.end(), { at(0.0, 0.7), entry, exit });
     Vec2 lo = frame.position() - Vec2{ 3.0, 3.0 }, hi = frame.position() + Vec2{ 3.0, 3.0 };
-    for (const Vec2& p : locale.region)
-    {
-      lo = { std::min(lo.x, p.x), std::min(lo.y, p.y) };
-      hi = { std::max(hi.x, p.x), std::max(hi.y, p.y) };
-    }
+    growBox(locale.region, &lo, &hi);
     const Vec2 door = frame.position();
     const Lattice lattice(world, lo, hi, c,
                           [&](const Vec2& p) { return locale.contains(p) || (p - door).norm() <= 3.0; });
