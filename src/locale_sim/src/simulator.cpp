@@ -182,7 +182,7 @@ LaserScan Simulator::fireLaser()
   const LaserDescription& l = robot_.laser;
   LaserScan scan;
   scan.angle_min = l.bearing(0);
-  scan.angle_increment = l.beams < 2 ? 0.0 : l.fov / (l.beams - 1);
+  scan.angle_increment = l.increment();
   scan.min_range = l.min_range;
   scan.max_range = l.max_range;
   scan.ranges.resize(static_cast<size_t>(std::max(0, l.beams)));

@@ -78,6 +78,25 @@ TEST(Laser, RangesToWallsAndNoReturnThroughAWindow)
   EXPECT_TRUE(std::isinf(scan.ranges[90])) << "beyond max_range: the no_return value, here +Inf (REP-117)";
 }
 
+TEST(Laser, FieldsOfView)
+{
+  RobotDescription robot = exactLaser();
+  robot.laser.fov = 1.5 * M_PI;  // 270 degrees, a Hokuyo
+  robot.laser.beams = 1081;
+  EXPECT_NEAR(robot.laser.bearing(0), -0.75 * M_PI, 1e-12);
+  EXPECT_NEAR(robot.laser.bearing(1080), 0.75 * M_PI, 1e-12);
+  robot.laser.fov = 2.0 * M_PI;  // a full circle: no beam twice
+  robot.laser.beams = 360;
+  EXPECT_NEAR(robot.laser.increment(), M_PI / 180, 1e-12);
+  EXPECT_NEAR(robot.laser.bearing(359), M_PI - M_PI / 180, 1e-12);
+  const World world = fixtures::emptyRoom();
+  Simulator sim(world, robot, Pose2D{ 7.0, 3.0, 0.0 }, SimulatorOptions());
+  const LaserScan scan = sim.fireLaser();
+  ASSERT_EQ(scan.ranges.size(), 360u);
+  EXPECT_NEAR(scan.ranges[0], 7.25, 1e-5) << "beam 0 looks straight back, at the west wall";
+  EXPECT_NEAR(scan.ranges[180], 10.0 - 7.25, 1e-5) << "beam 180 straight ahead";
+}
+
 TEST(Laser, ScansAtItsRateOnlyWhenTheRobotHasOne)
 {
   const World world = fixtures::emptyRoom();

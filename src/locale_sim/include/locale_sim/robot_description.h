@@ -122,8 +122,14 @@ struct LaserDescription
   bool sees_through_windows = true;  ///< glass stretches of a surface (Surface::windows) let it pass
 
   bool present() const { return beams > 0; }
+  /// rad between neighbouring beams: the first and last beam at the field's edges, but a full circle's
+  /// last beam one step short of its first.
+  double increment() const
+  {
+    return beams < 2 ? 0.0 : fov / (fov >= 2.0 * M_PI - 1e-9 ? beams : beams - 1);
+  }
   /// rad to the left of the mount's axis of beam i.
-  double bearing(int i) const { return beams < 2 ? 0.0 : -fov / 2 + fov * i / (beams - 1); }
+  double bearing(int i) const { return -fov / 2 + increment() * i; }
 };
 
 struct RobotDescription
