@@ -81,17 +81,19 @@ report: build
 # The default world as a robot of the real logs sees it: a front laser only (rome_front_laser.yaml: 180
 # degrees, 30 m, no return at max_range, through windows), rooms visited in part (in a few metres and out),
 # doorways passed straight through (inward on even runs, outward on odd: frames 180 degrees apart),
-# map frames from the robot's own path, REAL_LIKE_PEOPLE people walking by. The dataset in
+# map frames from the robot's own path, REAL_LIKE_PEOPLE people walking by; REAL_LIKE_ARGS: more
+# build_dataset options, REAL_LIKE_LAB: lab options. The dataset in
 # out/real_like_dataset, the lab's report in out/real_like/ (report.md, results.json, figures).
 REAL_LIKE_ROBOT      ?= $(CURDIR)/src/locale_sim/config/rome_front_laser.yaml
 REAL_LIKE_DOOR_VISIT ?= pass
 REAL_LIKE_PEOPLE     ?= 3
 REAL_LIKE_LAB        ?=
+REAL_LIKE_ARGS       ?=
 real-like: build
 	@mkdir -p $(OUT) && rm -rf $(OUT)/real_like_dataset.partial
 	@$(WS)/devel/lib/locale_sim/build_dataset --world $(WORLD) --robot $(REAL_LIKE_ROBOT) --runs $(RUNS) --seed $(SEED) \
 	  --jobs $(JOBS) --real-like --door-visit $(REAL_LIKE_DOOR_VISIT) --people $(REAL_LIKE_PEOPLE) \
-	  --out $(OUT)/real_like_dataset.partial
+	  $(REAL_LIKE_ARGS) --out $(OUT)/real_like_dataset.partial
 	@rm -rf $(OUT)/real_like_dataset.old && { [ ! -d $(OUT)/real_like_dataset ] || \
 	  mv $(OUT)/real_like_dataset $(OUT)/real_like_dataset.old; } && \
 	  mv $(OUT)/real_like_dataset.partial $(OUT)/real_like_dataset && rm -rf $(OUT)/real_like_dataset.old

@@ -38,9 +38,11 @@ void usage()
                "                     [--locales id,id,...] [--skip-unexplorable] [--sensors name,name,...]\n"
                "                     [--room-visit explore|partial] [--door-visit explore|pass|corridor]\n"
                "                     [--frame planned|path] [--people N] [--range-limit M] [--no-return-clear M]\n"
-               "                     [--real-like]\n"
+               "                     [--real-like] [--room-grid-corridor M]\n"
                "  --real-like    the real-like preset: --sensors laser --room-visit partial --door-visit pass\n"
                "                 --frame path --people 3 (options after it change it); the robot needs a laser\n"
+               "  --room-grid-corridor  m of the corridor a room's grid holds before its doorway (default 2;\n"
+               "                 the grid reaches 20 m - M into the room)\n"
                "  --sensors      the maps each run records (default: all the robot has: sonar, infrared, bumper,\n"
                "                 vision, and laser if its description has one)\n"
                "  --room-visit   explore: loops through the room (the thesis's); partial: in a few metres and out\n"
@@ -99,6 +101,21 @@ int main(int argc, char** argv)
       locale_sim::applyRealLike(&options);
     else if (arg == "--sensors")
       options.sensors = commaList(value());
+    else if (arg == "--room-grid-corridor")
+    {
+      try
+      {
+        const double margin = locale_core::optionNumber(arg, value());
+        if (!(margin >= 0.0 && margin <= 18.0))
+          throw std::invalid_argument(arg + " must be within 0..18 m");
+        options.room_grid.origin_y = -margin;
+      }
+      catch (const std::invalid_argument& e)
+      {
+        std::fprintf(stderr, "build_dataset: %s\n", e.what());
+        return 2;
+      }
+    }
     else if (arg == "--range-limit" || arg == "--no-return-clear")
     {
       try
