@@ -170,6 +170,13 @@ std::vector<Vec2> drivable(const World& world, const Lattice& lattice, const Vec
   return route;
 }
 
+/// A lattice over the disc of radius r about a centre (a doorway's region and its surroundings).
+Lattice discLattice(const World& world, const Vec2& centre, double r, double clearance)
+{
+  return Lattice(world, centre - Vec2{ r, r }, centre + Vec2{ r, r }, clearance,
+                 [&](const Vec2& p) { return (p - centre).norm() <= r; });
+}
+
 /// The corners of the box around a set of points, grown to hold `lo` and `hi` as given.
 void growBox(const std::vector<Vec2>& points, Vec2* lo, Vec2* hi)
 {
@@ -405,7 +412,7 @@ ExplorationPlan planExploration(const World& world, const Locale& locale, int ru
     // A free point about door_depth into the room (the room of the doorway: Locale::room).
     const double depth = options.door_depth + uniform(rng, -0.4, 0.4);
     Vec2 inside = at(0.0, 0.9);
-    const auto& room = std::find_if(world.locales().begin(), world.locales().end(), [&](const Locale& l) {
+    const auto room = std::find_if(world.locales().begin(), world.locales().end(), [&](const Locale& l) {
       return l.type == LocaleType::kRoom && l.room == locale.room;
     });
     if (room != world.locales().end())
@@ -422,20 +429,16 @@ ExplorationPlan planExploration(const World& world, const Locale& locale, int ru
       if (reach.empty())
         reach = near_door(1.2, depth + 0.5);
       // Nearest the doorway's axis first: a pass goes through, not sideways.
-      std::sort(reach.begin(), reach.end(), [&](const Vec2& a, const Vec2& b) {
-        return std::abs(frame.inverse().compose(Pose2D{ a.x, a.y, 0.0 }).x) <
-               std::abs(frame.inverse().compose(Pose2D{ b.x, b.y, 0.0 }).x);
-      });
+      const Pose2D to_frame = frame.inverse();
+      const auto off_axis = [&](const Vec2& p) { return std::abs(to_frame.compose(Pose2D{ p.x, p.y, 0.0 }).x); };
+      std::sort(reach.begin(), reach.end(), [&](const Vec2& a, const Vec2& b) { return off_axis(a) < off_axis(b); });
       if (!reach.empty())
         inside = reach[std::uniform_int_distribution<size_t>(0, std::min<size_t>(reach.size(), 3) - 1)(rng)];
     }
     const Vec2 from = even_run ? outside : inside, to = even_run ? inside : outside;
     const Vec2 near = even_run ? at(0.0, -0.7) : at(0.0, 0.7), far = even_run ? at(0.0, 0.7) : at(0.0, -0.7);
     plan.start = { from.x, from.y, headingTo(from, near) };
-    const Vec2 centre = frame.position();
-    const double r = locale.radius + 0.5;
-    const Lattice lattice(world, centre - Vec2{ r, r }, centre + Vec2{ r, r }, c,
-                          [&](const Vec2& p) { return (p - centre).norm() <= r; });
+    const Lattice lattice = discLattice(world, frame.position(), locale.radius + 0.5, c);
     plan.waypoints = drivable(world, lattice, from, { near, far, to }, c);
   }
   else if (locale.type == LocaleType::kDoor && options.door_visit == VisitStyle::kCorridor)
@@ -453,10 +456,7 @@ ExplorationPlan planExploration(const World& world, const Locale& locale, int ru
       to_reach -= 0.25;
     const Vec2 from = at(-way * from_reach, -lane), to = at(way * to_reach, -lane);
     plan.start = { from.x, from.y, headingTo(from, at(0.0, -lane)) };
-    const Vec2 centre = frame.position();
-    const double r = locale.radius + 1.0;
-    const Lattice lattice(world, centre - Vec2{ r, r }, centre + Vec2{ r, r }, c,
-                          [&](const Vec2& p) { return (p - centre).norm() <= r; });
+    const Lattice lattice = discLattice(world, frame.position(), locale.radius + 1.0, c);
     plan.waypoints = drivable(world, lattice, from, { at(0.0, -lane), to }, c);
   }
   else if (locale.type == LocaleType::kRoom)
@@ -493,10 +493,7 @@ ExplorationPlan planExploration(const World& world, const Locale& locale, int ru
     const std::vector<Vec2> candidates{ at(side * 0.3, -1.1), at(0.0, -0.7), at(0.0, 0.7), inside,
                                         at(uniform(rng, -0.4, 0.4), std::min(depth, 1.4)), at(0.0, 0.7),
                                         at(0.0, -0.7), at(out_side * uniform(rng, 0.8, 2.2), -uniform(rng, 0.9, 1.4)) };
-    const Vec2 centre = frame.position();
-    const double r = locale.radius + 0.5;
-    const Lattice lattice(world, centre - Vec2{ r, r }, centre + Vec2{ r, r }, c,
-                          [&](const Vec2& p) { return (p - centre).norm() <= r; });
+    const Lattice lattice = discLattice(world, frame.position(), locale.radius + 0.5, c);
     plan.waypoints = drivable(world, lattice, start, candidates, c);
   }
   if (plan.waypoints.size() < 2)

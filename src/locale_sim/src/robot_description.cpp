@@ -87,8 +87,7 @@ void RobotDescription::validate() const
       throw std::invalid_argument("robot description: laser.noise must be >= 0");
     probability(laser.dropout, "laser.dropout");
     positive(laser.period, "laser.period");
-    if (!(laser.height > 0.0))
-      throw std::invalid_argument("robot description: laser.height must be > 0");
+    positive(laser.height, "laser.height");
     if (std::isnan(laser.no_return) || (std::isfinite(laser.no_return) && laser.no_return < 0.0))
       throw std::invalid_argument("robot description: laser.no_return must be inf, max_range or a range >= 0");
   }

@@ -88,14 +88,21 @@ bool walkable(const World& world, const Vec2& p)
 }
 }  // namespace
 
+Vec2 Simulator::randomPeoplePoint()
+{
+  // Uniform over the disc: the radius as the root of a uniform draw, then the bearing.
+  std::uniform_real_distribution<double> unit(0.0, 1.0);
+  const double r = options_.people_radius * std::sqrt(unit(people_rng_));
+  const double a = 2.0 * M_PI * unit(people_rng_);
+  return options_.people_centre + Vec2{ r * std::cos(a), r * std::sin(a) };
+}
+
 bool Simulator::pickGoal(Person* person)
 {
   std::uniform_real_distribution<double> unit(0.0, 1.0);
   for (int attempt = 0; attempt < 50; ++attempt)
   {
-    const double r = options_.people_radius * std::sqrt(unit(people_rng_));
-    const double a = 2.0 * M_PI * unit(people_rng_);
-    const Vec2 goal = options_.people_centre + Vec2{ r * std::cos(a), r * std::sin(a) };
+    const Vec2 goal = randomPeoplePoint();
     if (!walkable(world_, goal))
       continue;
     const double length = (goal - person->position).norm();
@@ -114,16 +121,13 @@ bool Simulator::pickGoal(Person* person)
 
 void Simulator::placePeople()
 {
-  std::uniform_real_distribution<double> unit(0.0, 1.0);
   people_.clear();
   for (int k = 0; k < options_.people; ++k)
   {
     Person person;
     for (int attempt = 0; attempt < 200; ++attempt)
     {
-      const double r = options_.people_radius * std::sqrt(unit(people_rng_));
-      const double a = 2.0 * M_PI * unit(people_rng_);
-      person.position = options_.people_centre + Vec2{ r * std::cos(a), r * std::sin(a) };
+      person.position = randomPeoplePoint();
       if (walkable(world_, person.position) && (person.position - truth_.position()).norm() > 1.5)
         break;
     }
@@ -187,7 +191,6 @@ LaserScan Simulator::fireLaser()
   scan.max_range = l.max_range;
   scan.ranges.resize(static_cast<size_t>(std::max(0, l.beams)));
   const Pose2D sensor = truth_.compose(l.mount);
-  std::uniform_real_distribution<double> unit(0.0, 1.0);
   for (int i = 0; i < l.beams; ++i)
   {
     const double angle = sensor.theta + l.bearing(i);
@@ -198,7 +201,7 @@ LaserScan Simulator::fireLaser()
     range = std::min(range, personDistance(sensor.position(), angle, l.max_range));
     if (std::isfinite(range))
       range = std::max(l.min_range, range + gaussian(laser_rng_, l.noise));
-    if (!std::isfinite(range) || range >= l.max_range || (l.dropout > 0.0 && unit(laser_rng_) < l.dropout))
+    if (!std::isfinite(range) || range >= l.max_range || chance(laser_rng_, l.dropout))
       range = l.no_return;
     scan.ranges[static_cast<size_t>(i)] = static_cast<float>(range);
   }

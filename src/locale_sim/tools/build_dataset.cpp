@@ -60,106 +60,94 @@ int main(int argc, char** argv)
 {
   std::string world_path, robot_path, out_dir;
   locale_sim::DatasetOptions options;
-  for (int i = 1; i < argc; ++i)
+  // A bad option's value is refused by name (its parser's invalid_argument), exit code 2.
+  try
   {
-    const std::string arg = argv[i];
-    auto value = [&]() -> std::string {
-      if (i + 1 >= argc)
-      {
-        std::fprintf(stderr, "build_dataset: %s needs a value\n", arg.c_str());
-        std::exit(2);
-      }
-      return argv[++i];
-    };
-    auto number = [&](const std::string& text) {
-      char* end = nullptr;
-      const long v = std::strtol(text.c_str(), &end, 10);
-      if (end == text.c_str() || *end != '\0' || v < 0)
-      {
-        std::fprintf(stderr, "build_dataset: %s wants a non-negative integer, got '%s'\n", arg.c_str(), text.c_str());
-        std::exit(2);
-      }
-      return v;
-    };
-    if (arg == "--world")
-      world_path = value();
-    else if (arg == "--robot")
-      robot_path = value();
-    else if (arg == "--out")
-      out_dir = value();
-    else if (arg == "--runs")
-      options.runs = static_cast<int>(number(value()));
-    else if (arg == "--seed")
-      options.seed = static_cast<uint64_t>(number(value()));
-    else if (arg == "--jobs")
-      options.jobs = static_cast<int>(number(value()));
-    else if (arg == "--skip-unexplorable")
-      options.skip_unexplorable = true;
-    else if (arg == "--locales")
-      options.locales = commaList(value());
-    else if (arg == "--real-like")
-      locale_sim::applyRealLike(&options);
-    else if (arg == "--sensors")
-      options.sensors = commaList(value());
-    else if (arg == "--room-grid-corridor")
+    for (int i = 1; i < argc; ++i)
     {
-      try
+      const std::string arg = argv[i];
+      auto value = [&]() -> std::string {
+        if (i + 1 >= argc)
+        {
+          std::fprintf(stderr, "build_dataset: %s needs a value\n", arg.c_str());
+          std::exit(2);
+        }
+        return argv[++i];
+      };
+      auto number = [&](const std::string& text) {
+        char* end = nullptr;
+        const long v = std::strtol(text.c_str(), &end, 10);
+        if (end == text.c_str() || *end != '\0' || v < 0)
+        {
+          std::fprintf(stderr, "build_dataset: %s wants a non-negative integer, got '%s'\n", arg.c_str(), text.c_str());
+          std::exit(2);
+        }
+        return v;
+      };
+      if (arg == "--world")
+        world_path = value();
+      else if (arg == "--robot")
+        robot_path = value();
+      else if (arg == "--out")
+        out_dir = value();
+      else if (arg == "--runs")
+        options.runs = static_cast<int>(number(value()));
+      else if (arg == "--seed")
+        options.seed = static_cast<uint64_t>(number(value()));
+      else if (arg == "--jobs")
+        options.jobs = static_cast<int>(number(value()));
+      else if (arg == "--skip-unexplorable")
+        options.skip_unexplorable = true;
+      else if (arg == "--locales")
+        options.locales = commaList(value());
+      else if (arg == "--real-like")
+        locale_sim::applyRealLike(&options);
+      else if (arg == "--sensors")
+        options.sensors = commaList(value());
+      else if (arg == "--room-grid-corridor")
       {
         const double margin = locale_core::optionNumber(arg, value());
         if (!(margin >= 0.0 && margin <= 18.0))
           throw std::invalid_argument(arg + " must be within 0..18 m");
         options.room_grid.origin_y = -margin;
       }
-      catch (const std::invalid_argument& e)
+      else if (arg == "--range-limit")
+        options.laser_limits.range_limit = locale_core::optionNumber(arg, value());
+      else if (arg == "--no-return-clear")
+        options.laser_limits.no_return_clear = locale_core::optionNumber(arg, value());
+      else if (arg == "--people")
+        options.people = static_cast<int>(number(value()));
+      else if (arg == "--room-visit" || arg == "--door-visit")
       {
-        std::fprintf(stderr, "build_dataset: %s\n", e.what());
+        const std::string name = value();
+        try
+        {
+          (arg == "--room-visit" ? options.exploration.room_visit : options.exploration.door_visit) =
+              locale_sim::visitStyleFromName(name);
+        }
+        catch (const std::invalid_argument& e)
+        {
+          throw std::invalid_argument(arg + ": " + e.what());
+        }
+      }
+      else if (arg == "--frame")
+      {
+        const std::string name = value();
+        if (name != "planned" && name != "path")
+          throw std::invalid_argument("--frame wants planned or path, got '" + name + "'");
+        options.exploration.frame_from_path = name == "path";
+      }
+      else
+      {
+        usage();
         return 2;
       }
     }
-    else if (arg == "--range-limit" || arg == "--no-return-clear")
-    {
-      try
-      {
-        (arg == "--range-limit" ? options.laser_limits.range_limit : options.laser_limits.no_return_clear) =
-            locale_core::optionNumber(arg, value());
-      }
-      catch (const std::invalid_argument& e)
-      {
-        std::fprintf(stderr, "build_dataset: %s\n", e.what());
-        return 2;
-      }
-    }
-    else if (arg == "--people")
-      options.people = static_cast<int>(number(value()));
-    else if (arg == "--room-visit" || arg == "--door-visit")
-    {
-      const std::string name = value();
-      try
-      {
-        (arg == "--room-visit" ? options.exploration.room_visit : options.exploration.door_visit) =
-            locale_sim::visitStyleFromName(name);
-      }
-      catch (const std::invalid_argument& e)
-      {
-        std::fprintf(stderr, "build_dataset: %s: %s\n", arg.c_str(), e.what());
-        return 2;
-      }
-    }
-    else if (arg == "--frame")
-    {
-      const std::string name = value();
-      if (name != "planned" && name != "path")
-      {
-        std::fprintf(stderr, "build_dataset: --frame wants planned or path, got '%s'\n", name.c_str());
-        return 2;
-      }
-      options.exploration.frame_from_path = name == "path";
-    }
-    else
-    {
-      usage();
-      return 2;
-    }
+  }
+  catch (const std::invalid_argument& e)
+  {
+    std::fprintf(stderr, "build_dataset: %s\n", e.what());
+    return 2;
   }
   if (world_path.empty() || robot_path.empty() || out_dir.empty())
   {

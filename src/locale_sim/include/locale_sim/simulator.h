@@ -166,6 +166,8 @@ public:
 private:
   void placePeople();
   void movePeople(double dt);
+  /// A point drawn uniformly from the people's disc (not checked for being free).
+  Vec2 randomPeoplePoint();
   bool pickGoal(Person* person);
   /// The nearest person along a ray within max_range, or +Inf.
   double personDistance(const Vec2& origin, double angle, double max_range) const;
