@@ -45,18 +45,30 @@ T need(const YAML::Node& node, const char* key, const Context& ctx, const std::s
   return get<T>(node, key, T(), ctx, where);
 }
 
-Vec2 point(const YAML::Node& node, const Context& ctx, const std::string& where)
+/// A sequence of `count` numbers; refused with `shape` if it is not one of that length, with `not_numbers`
+/// if an element is not a number.
+std::vector<double> numbers(const YAML::Node& node, size_t count, const Context& ctx, const std::string& where,
+                            const char* shape, const char* not_numbers)
 {
-  if (!node.IsSequence() || node.size() != 2)
-    ctx.fail(where, "a point must be [x, y]");
+  if (!node.IsSequence() || node.size() != count)
+    ctx.fail(where, shape);
+  std::vector<double> values;
   try
   {
-    return { node[0].as<double>(), node[1].as<double>() };
+    for (size_t k = 0; k < count; ++k)
+      values.push_back(node[k].as<double>());
   }
   catch (const YAML::Exception&)
   {
-    ctx.fail(where, "a point must hold two numbers");
+    ctx.fail(where, not_numbers);
   }
+  return values;
+}
+
+Vec2 point(const YAML::Node& node, const Context& ctx, const std::string& where)
+{
+  const std::vector<double> v = numbers(node, 2, ctx, where, "a point must be [x, y]", "a point must hold two numbers");
+  return { v[0], v[1] };
 }
 
 std::vector<Vec2> points(const YAML::Node& node, const char* key, const Context& ctx, const std::string& where)
@@ -126,16 +138,16 @@ World parseWorld(const std::string& text, const std::string& source)
     if (const YAML::Node bands = n["bands"])
       for (const auto& b : bands)
       {
-        if (!b.IsSequence() || b.size() != 3)
-          ctx.fail(where, "a band must be [from, to, intensity]");
-        s.bands.push_back(IntensityBand{ b[0].as<double>(), b[1].as<double>(), b[2].as<double>() });
+        const std::vector<double> v = numbers(b, 3, ctx, where, "a band must be [from, to, intensity]",
+                                              "a band must hold three numbers");
+        s.bands.push_back(IntensityBand{ v[0], v[1], v[2] });
       }
     if (const YAML::Node windows = n["windows"])
       for (const auto& w : windows)
       {
-        if (!w.IsSequence() || w.size() != 2)
-          ctx.fail(where, "a window must be [from, to], metres along the surface");
-        const double from = w[0].as<double>(), to = w[1].as<double>();
+        const std::vector<double> v = numbers(w, 2, ctx, where, "a window must be [from, to], metres along the surface",
+                                              "a window must hold two numbers");
+        const double from = v[0], to = v[1];
         if (!(std::isfinite(from) && std::isfinite(to) && from >= 0.0 && to > from))
           ctx.fail(where, "a window must have 0 <= from < to");
         s.windows.emplace_back(from, to);

@@ -143,6 +143,12 @@ TEST(WorldYaml, ErrorsNameTheFileAndTheItem)
   EXPECT_NE(message("format_version: 1\nsurfaces: [{id: w, points: [[0, 0], [1, 0]], windows: [[0.5, 0.2]]}]\n")
                 .find("window"),
             std::string::npos);
+  EXPECT_NE(message("format_version: 1\nsurfaces: [{id: w, points: [[0, 0], [1, 0]], windows: [[a, 0.5]]}]\n")
+                .find("surface 'w': a window must hold two numbers"),
+            std::string::npos);
+  EXPECT_NE(message("format_version: 1\nsurfaces: [{id: w, points: [[0, 0], [1, 0]], bands: [[0, 1, dark]]}]\n")
+                .find("surface 'w': a band must hold three numbers"),
+            std::string::npos);
   EXPECT_THROW(loadWorld("/nonexistent/world.yaml"), std::runtime_error);
 }
 
