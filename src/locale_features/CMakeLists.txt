@@ -18,7 +18,8 @@ if(NOT CMAKE_BUILD_TYPE)
 endif()
 add_compile_options(-Wall -Wextra)
 
-add_library(locale_features src/moments.cpp src/features.cpp src/shape.cpp src/map_matching.cpp)
+add_library(locale_features src/moments.cpp src/features.cpp src/shape.cpp src/map_matching.cpp
+  src/locale_model.cpp)
 target_include_directories(locale_features PUBLIC include ${catkin_INCLUDE_DIRS} ${OpenCV_INCLUDE_DIRS})
 target_link_libraries(locale_features PUBLIC ${catkin_LIBRARIES} ${OpenCV_LIBS} Threads::Threads PRIVATE PkgConfig::FFTW3)
 
@@ -39,7 +40,7 @@ install(DIRECTORY include/${PROJECT_NAME}/ DESTINATION ${CATKIN_PACKAGE_INCLUDE_
 
 if(CATKIN_ENABLE_TESTING)
   catkin_add_gtest(locale_features_tests test/test_moments.cpp test/test_features.cpp test/test_shape.cpp
-    test/test_map_matching.cpp)
+    test/test_map_matching.cpp test/test_locale_model.cpp)
   target_link_libraries(locale_features_tests locale_features ${OpenCV_LIBS} ${GTEST_MAIN_LIBRARIES})
   target_compile_definitions(locale_features_tests PRIVATE LOCALE_FEATURES_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/test/data")
 endif()

@@ -4,9 +4,12 @@
 // centre scan) is matched against the maps of all windows far enough back; the best match is right when
 // it shows the same place (locale_import::RevisitTruth: one window's path passes within 1.5 m of the
 // other's centre, or a loop edge joins their scans). Ours: the alignment searched over the full circle (a
-// place passed the other way round), scored over a run of consecutive windows; the peer: the lab's
-// aligned_1nn search (+-20 degrees) of one window, on the same maps. The poses only place each window's
-// scans in its own map and give the ground truth: no matcher sees where a window is.
+// place passed the other way round) and 8 m each way, judged over a run of consecutive pairs whose fits
+// must agree (locale_import::consistentRunScore) and whose fit puts the two windows at one place by the
+// truth's own rule (fitClaimsSamePlace: the fit, not the poses); the peer: the lab's aligned_1nn search (+-20 degrees,
+// 2 m) of one window, on the same maps. The poses place each window's scans in its own map, give the
+// motion between a pass's consecutive windows (odometry's few metres) and the ground truth: no matcher
+// sees where a window is.
 // Prints recall at 99 % and 100 % precision and the time per query.
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
@@ -40,7 +43,8 @@ using locale_core::optionNumber;
 
 const char* kUsage =
     "usage: revisit_bench LOG [--plot PR.png] [--maps DIR] [--answers CSV] [--window M] [--step M] [--gap M]\n"
-    "                     [--radius M] [--sequence N] [--overlap-only 0|1] [--min-overlap F]\n"
+    "                     [--radius M] [--sequence N] [--tolerance-m M] [--tolerance-deg D]\n"
+    "                     [--max-shift CELLS] [--claim-place 0|1] [--overlap-only 0|1] [--min-overlap F]\n"
     "                     [--overlap-weight W] [--range-limit M] [--no-return-clear M]\n"
     "  LOG          a CARMEN log with corrected scan poses and EDGE2 loop edges (absent: one line, exit 0)\n"
     "  --plot       the precision-recall curves of both matchers as a PNG\n"
@@ -49,7 +53,10 @@ const char* kUsage =
     "  --window     m of path a window spans (default 8); --step: m between windows (default 2)\n"
     "  --gap        m of path a candidate lies before the query at least (default 10)\n"
     "  --radius     m from a window's centre within which another's path shows its place (default 1.5)\n"
-    "  --sequence   ours: windows in a row a match is scored over (default 3; 1: the window alone)\n"
+    "  --claim-place  ours: a revisit only where its fit places the windows so (default 1)\n"
+    "  --sequence   ours: pairs of windows in a row a match is judged over (default 3; 1: the pair alone)\n"
+    "  --tolerance-m, --tolerance-deg  ours: how far the run's fits may disagree (default 0.5 m, 5 degrees)\n"
+    "  --max-shift  ours: the alignment's shift searched each way, 0.2 m cells (default 40: 8 m)\n"
     "  --overlap-only, --min-overlap, --overlap-weight  ours: the similarity over what both maps sensed\n"
     "               (MatchOptions' sensed_overlap_only, default 0, min_overlap 0.3, overlap_weight 0.5)\n"
     "  --range-limit, --no-return-clear  the laser map's limits (log_to_maps' options; default 10 and 0)\n";
@@ -60,11 +67,23 @@ struct Matcher
   locale_features::MatchOptions options;
 };
 
-/// Every query's similarity to each of its candidates by `matcher` (row: query window, column: candidate;
-/// -1 where the pair is not matched), both threads of the machine; the time per query.
+/// The pose of b's frame in a's frame that matchMaps' fit of b onto a stands for: b turned about the grid's
+/// centre, then shifted by whole cells.
+locale_import::Pose2D fitPose(const locale_features::MatchResult& fit, const locale_core::GridGeometry& grid)
+{
+  const double theta = fit.rotation_deg * M_PI / 180.0, c = std::cos(theta), s = std::sin(theta);
+  const double gx = grid.origin_x + 0.5 * grid.width * grid.resolution,
+               gy = grid.origin_y + 0.5 * grid.height * grid.resolution;
+  return { gx - (c * gx - s * gy) + fit.shift_x * grid.resolution,
+           gy - (s * gx + c * gy) + fit.shift_y * grid.resolution, theta };
+}
+
+/// Every query's similarity to each of its candidates by `matcher` and the fit it is at (row: query window,
+/// column: candidate; similarity -1 where the pair is not matched), both threads of the machine; the time
+/// per query.
 struct Similarities
 {
-  std::vector<std::vector<double>> of;
+  std::vector<std::vector<locale_import::WindowMatch>> matches;
   double ms_per_query = 0.0;
 };
 
@@ -77,7 +96,7 @@ Similarities matchAll(const Matcher& matcher, const std::vector<locale_core::Him
     references[i] = locale_features::prepareMaps({ { "laser", maps[i] } }, matcher.options, false);
   });
   Similarities out;
-  out.of.assign(windows.size(), std::vector<double>(windows.size(), -1.0));
+  out.matches.assign(windows.size(), std::vector<locale_import::WindowMatch>(windows.size()));
   std::vector<double> seconds(windows.size(), 0.0);
   std::atomic<int> queries{ 0 };
   locale_core::parallelFor(static_cast<int>(windows.size()), [&](int k, bool) {
@@ -88,7 +107,10 @@ Similarities matchAll(const Matcher& matcher, const std::vector<locale_core::Him
     const auto t0 = std::chrono::steady_clock::now();
     const locale_features::PreparedMaps query = locale_features::prepareMaps({ { "laser", maps[q] } }, matcher.options);
     for (std::size_t c : candidates)
-      out.of[q][c] = locale_features::matchMaps(references[c], query, matcher.options).similarity[0];
+    {
+      const locale_features::MatchResult fit = locale_features::matchMaps(references[c], query, matcher.options);
+      out.matches[q][c] = { fit.similarity[0], fitPose(fit, maps[q].geometry()) };
+    }
     seconds[q] = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     ++queries;
   });
@@ -99,21 +121,16 @@ Similarities matchAll(const Matcher& matcher, const std::vector<locale_core::Him
   return out;
 }
 
-/**
- * Each query's best candidate. With `sequence` > 1 a pair's score is the mean similarity of the query's
- * last `sequence` windows (itself and those before it) to as many consecutive windows ending at the
- * candidate, run forwards or, for a place passed the other way round, backwards: one corridor segment looks
- * like many, a few of them in a row seldom do.
- */
+/// Each query's best candidate by locale_import::consistentRunScore (a run of 1: the pair alone). With
+/// `paths` (localPaths), a candidate whose fit does not claim the same place (fitClaimsSamePlace within
+/// `radius`) scores 0.
 std::vector<locale_import::RevisitAnswer> answerAll(const Similarities& s,
                                                     const std::vector<locale_import::DriveWindow>& windows,
                                                     const locale_import::RevisitTruth& truth, double gap,
-                                                    int sequence)
+                                                    const locale_import::RunOptions& run,
+                                                    const std::vector<std::vector<locale_import::Vec2>>* paths,
+                                                    double radius)
 {
-  const auto similarity = [&](long q, long c) {
-    const long n = static_cast<long>(windows.size());
-    return q < 0 || c < 0 || q >= n || c >= n ? -1.0 : s.of[static_cast<std::size_t>(q)][static_cast<std::size_t>(c)];
-  };
   std::vector<locale_import::RevisitAnswer> out;
   for (std::size_t q = 0; q < windows.size(); ++q)
   {
@@ -122,29 +139,16 @@ std::vector<locale_import::RevisitAnswer> answerAll(const Similarities& s,
       continue;
     locale_import::RevisitAnswer a;
     a.query = q;
-    a.score = -1.0;
+    a.score = -2.0;
     for (std::size_t c : candidates)
     {
-      double best = -1.0;
-      for (int direction : { 1, -1 })
+      double score = locale_import::consistentRunScore(s.matches, windows, q, c, run);
+      if (paths && score > 0.0 &&
+          !locale_import::fitClaimsSamePlace(s.matches[q][c].fit, (*paths)[q], (*paths)[c], radius))
+        score = 0.0;
+      if (score > a.score)
       {
-        double sum = 0.0;
-        int used = 0;
-        for (; used < sequence; ++used)
-        {
-          const double x = similarity(static_cast<long>(q) - used, static_cast<long>(c) - direction * used);
-          if (x < 0.0)
-            break;
-          sum += x;
-        }
-        if (used == sequence)
-          best = std::max(best, sum / used);
-      }
-      if (best < 0.0)  // too early in the drive for a whole run: the pair alone
-        best = similarity(static_cast<long>(q), static_cast<long>(c));
-      if (best > a.score)
-      {
-        a.score = best;
+        a.score = score;
         a.best = c;
       }
       a.has_revisit = a.has_revisit || truth.samePlace(q, c);
@@ -221,8 +225,11 @@ int main(int argc, char** argv)
   const std::string log_path = argv[1];
   std::string plot_path, maps_dir, answers_path;
   double window = 8.0, step = 2.0, gap = 10.0, radius = 1.5;
-  int sequence = 3;
+  locale_import::RunOptions run;
+  run.length = 3;
+  bool claim_place = true;
   locale_features::MatchOptions ours_options;
+  ours_options.max_shift_cells = 40;
   ours_options.sensed_overlap_only = false;
   locale_import::ReplayOptions replay;
   replay.limits.range_limit = 10.0;
@@ -247,13 +254,21 @@ int main(int argc, char** argv)
       else if (option == "--radius")
         radius = optionNumber(option, value);
       else if (option == "--sequence")
-        sequence = static_cast<int>(optionNumber(option, value));
+        run.length = static_cast<int>(optionNumber(option, value));
+      else if (option == "--tolerance-m")
+        run.tolerance_m = optionNumber(option, value);
+      else if (option == "--tolerance-deg")
+        run.tolerance_deg = optionNumber(option, value);
       else if (option == "--overlap-only")
         ours_options.sensed_overlap_only = optionNumber(option, value) != 0.0;
       else if (option == "--min-overlap")
         ours_options.min_overlap = optionNumber(option, value);
       else if (option == "--overlap-weight")
         ours_options.overlap_weight = optionNumber(option, value);
+      else if (option == "--claim-place")
+        claim_place = optionNumber(option, value) != 0.0;
+      else if (option == "--max-shift")
+        ours_options.max_shift_cells = static_cast<int>(optionNumber(option, value));
       else if (option == "--range-limit")
         replay.limits.range_limit = optionNumber(option, value);
       else if (option == "--no-return-clear")
@@ -262,8 +277,7 @@ int main(int argc, char** argv)
         throw std::invalid_argument("unknown option " + option);
     }
     replay.limits.validate();
-    if (sequence < 1)
-      throw std::invalid_argument("--sequence: at least 1 window");
+    run.validate();
   }
   catch (const std::invalid_argument& e)
   {
@@ -310,7 +324,7 @@ int main(int argc, char** argv)
       locale_core::saveLocaleMaps(maps_dir, "window_" + std::to_string(k), { { "laser", maps[k] } });
   const locale_import::RevisitTruth truth(windows, poses, loop_edges, radius);
 
-  Matcher ours{ "full circle, runs of " + std::to_string(sequence) + " windows", ours_options },
+  Matcher ours{ "full circle, agreeing runs of " + std::to_string(run.length), ours_options },
       peer{ "aligned_1nn (+-20 deg)", {} };
   for (Matcher* m : { &ours, &peer })
   {
@@ -321,8 +335,11 @@ int main(int argc, char** argv)
   ours.options.max_rotation_deg = 180.0;
   ours.options.rotation_step_deg = 3.0;
   const Similarities by_ours = matchAll(ours, maps, windows, gap), by_peer = matchAll(peer, maps, windows, gap);
-  const auto answers_a = answerAll(by_ours, windows, truth, gap, sequence);
-  const auto answers_b = answerAll(by_peer, windows, truth, gap, 1);
+  locale_import::RunOptions alone_run;
+  alone_run.length = 1;
+  const auto paths = locale_import::localPaths(windows, poses);
+  const auto answers_a = answerAll(by_ours, windows, truth, gap, run, claim_place ? &paths : nullptr, radius);
+  const auto answers_b = answerAll(by_peer, windows, truth, gap, alone_run, nullptr, radius);
   const auto curve_a = locale_import::precisionRecall(answers_a), curve_b = locale_import::precisionRecall(answers_b);
   std::size_t revisiting = 0;
   for (const auto& q : answers_a)
@@ -330,7 +347,7 @@ int main(int argc, char** argv)
   std::fprintf(stderr,
                "revisit_bench: %zu scans, %zu loop edges, %zu windows of %.1f m, %zu queries (%zu revisit a place)\n",
                log.scans.size(), loop_edges.size(), windows.size(), window, answers_a.size(), revisiting);
-  const auto alone = answerAll(by_ours, windows, truth, gap, 1);
+  const auto alone = answerAll(by_ours, windows, truth, gap, alone_run, nullptr, radius);
   for (const auto& [name, answers] : { std::make_pair(ours.name.c_str(), &answers_a),
                                        std::make_pair("full circle, one window", &alone),
                                        std::make_pair(peer.name.c_str(), &answers_b) })

@@ -140,4 +140,76 @@ double recallAtPrecision(const std::vector<PrecisionRecallPoint>& curve, double 
   return best;
 }
 
+void RunOptions::validate() const
+{
+  if (length < 1)
+    throw std::invalid_argument("a run of windows needs a length of at least 1, got " + std::to_string(length));
+  if (!(tolerance_m >= 0.0) || !(tolerance_deg >= 0.0))
+    throw std::invalid_argument("a run's tolerances must be >= 0, got " + std::to_string(tolerance_m) + " m and " +
+                                std::to_string(tolerance_deg) + " degrees");
+}
+
+double consistentRunScore(const std::vector<std::vector<WindowMatch>>& matches,
+                          const std::vector<DriveWindow>& windows, std::size_t q, std::size_t c,
+                          const RunOptions& options)
+{
+  const long n = static_cast<long>(windows.size());
+  const double tolerance_rad = options.tolerance_deg * M_PI / 180.0;
+  double best = -1.0;
+  for (int direction : { 1, -1 })
+  {
+    double sum = 0.0;
+    bool whole = true, agrees = true;
+    const Pose2D& own = matches[q][c].fit;
+    for (long u = 0; u < options.length && whole; ++u)
+    {
+      const long qq = static_cast<long>(q) - u, cc = static_cast<long>(c) - direction * u;
+      if (qq < 0 || cc < 0 || qq >= n || cc >= n || matches[qq][cc].similarity < 0.0)
+      {
+        whole = false;
+        break;
+      }
+      const WindowMatch& m = matches[qq][cc];
+      sum += m.similarity;
+      // The query window q in candidate window c's frame, by way of the pair (qq, cc).
+      const Pose2D carried = windows[c].pose.relative(windows[cc].pose)
+                                 .compose(m.fit)
+                                 .compose(windows[qq].pose.relative(windows[q].pose));
+      const double turn = std::remainder(carried.theta - own.theta, 2.0 * M_PI);
+      agrees = agrees && std::hypot(carried.x - own.x, carried.y - own.y) <= options.tolerance_m &&
+               std::abs(turn) <= tolerance_rad;
+    }
+    if (whole)
+      best = std::max(best, agrees ? sum / static_cast<double>(options.length) : 0.0);
+  }
+  return best;
+}
+
+std::vector<std::vector<Vec2>> localPaths(const std::vector<DriveWindow>& windows, const std::vector<Pose2D>& poses)
+{
+  std::vector<std::vector<Vec2>> out(windows.size());
+  for (std::size_t k = 0; k < windows.size(); ++k)
+    for (std::size_t s = windows[k].first; s <= windows[k].last && s < poses.size(); ++s)
+    {
+      const Pose2D seen = windows[k].pose.relative(poses[s]);
+      out[k].push_back({ seen.x, seen.y });
+    }
+  return out;
+}
+
+bool fitClaimsSamePlace(const Pose2D& fit, const std::vector<Vec2>& query_path,
+                        const std::vector<Vec2>& candidate_path, double radius)
+{
+  for (const Vec2& p : candidate_path)  // the query's centre is the fit's position
+    if (std::hypot(p.x - fit.x, p.y - fit.y) <= radius)
+      return true;
+  for (const Vec2& p : query_path)  // the candidate's centre is its frame's origin
+  {
+    const Pose2D placed = fit.compose(Pose2D{ p.x, p.y, 0.0 });
+    if (std::hypot(placed.x, placed.y) <= radius)
+      return true;
+  }
+  return false;
+}
+
 }  // namespace locale_import

@@ -110,3 +110,82 @@ TEST(Revisits, PrecisionAndRecallOverEveryThreshold)
   EXPECT_DOUBLE_EQ(recallAtPrecision(curve, 0.75), 0.75);
   EXPECT_DOUBLE_EQ(recallAtPrecision({}, 0.99), 0.0);
 }
+
+namespace
+{
+// Windows 2 m apart along x (a pass eastward), and the fit of every pair from a known placement of the
+// query pass onto the candidate pass: the query pass is the candidate pass 0.3 m to the side.
+std::vector<std::vector<WindowMatch>> matchesOf(const std::vector<DriveWindow>& w, const Pose2D& placement,
+                                                double similarity)
+{
+  std::vector<std::vector<WindowMatch>> m(w.size(), std::vector<WindowMatch>(w.size()));
+  for (std::size_t a = 0; a < w.size(); ++a)
+    for (std::size_t b = 0; b < w.size(); ++b)
+      m[a][b] = { similarity, w[b].pose.relative(placement.compose(w[a].pose)) };
+  return m;
+}
+}  // namespace
+
+TEST(Revisits, ARunCountsWhenItsPairsAgreeOnOnePlacement)
+{
+  std::vector<DriveWindow> w(4);
+  for (std::size_t k = 0; k < w.size(); ++k)
+    w[k].pose = Pose2D{ 2.0 * static_cast<double>(k), 0.0, 0.0 };
+  RunOptions run;
+  run.length = 2;
+  auto m = matchesOf(w, Pose2D{ 0.0, 0.3, 0.0 }, 0.8);
+  EXPECT_NEAR(consistentRunScore(m, w, 3, 2, run), 0.8, 1e-12);
+  EXPECT_DOUBLE_EQ(consistentRunScore(m, w, 0, 2, run), -1.0) << "no window before the drive's first";
+
+  // The earlier pair snaps to an offset of its own (a corridor that fits anywhere along it): no run.
+  m[2][1].fit = m[2][1].fit.compose(Pose2D{ 1.0, 0.0, 0.0 });
+  m[2][3].fit = m[2][3].fit.compose(Pose2D{ 1.0, 0.0, 0.0 });
+  EXPECT_DOUBLE_EQ(consistentRunScore(m, w, 3, 2, run), 0.0);
+  RunOptions loose = run;
+  loose.tolerance_m = 1.5;
+  EXPECT_NEAR(consistentRunScore(m, w, 3, 2, loose), 0.8, 1e-12);
+  run.length = 1;
+  EXPECT_DOUBLE_EQ(consistentRunScore(m, w, 3, 2, run), 0.8) << "a run of one is the pair alone";
+}
+
+TEST(Revisits, APassTheOtherWayRoundRunsBackwards)
+{
+  // The query pass drives westward over the candidate pass's places: query window k is at candidate
+  // window 3 - k, turned round.
+  std::vector<DriveWindow> w(8);
+  for (std::size_t k = 0; k < 4; ++k)
+  {
+    w[k].pose = Pose2D{ 2.0 * static_cast<double>(k), 0.0, 0.0 };
+    w[4 + k].pose = Pose2D{ 6.0 - 2.0 * static_cast<double>(k), 0.0, M_PI };
+  }
+  std::vector<std::vector<WindowMatch>> m(8, std::vector<WindowMatch>(8));
+  for (std::size_t a = 4; a < 8; ++a)
+    for (std::size_t b = 0; b < 4; ++b)
+      m[a][b] = { 0.7, w[b].pose.relative(w[a].pose) };
+  RunOptions run;
+  run.length = 3;
+  EXPECT_NEAR(consistentRunScore(m, w, 6, 1, run), 0.7, 1e-12);  // (6,1), (5,2), (4,3)
+  EXPECT_THROW((RunOptions{ 0, 0.5, 5.0 }).validate(), std::invalid_argument);
+  EXPECT_THROW((RunOptions{ 2, -1.0, 5.0 }).validate(), std::invalid_argument);
+}
+
+TEST(Revisits, AFitClaimsTheSamePlaceOnlyWhereItPutsACentreNearThePath)
+{
+  // Both windows' paths run 4 m along their own x axis through their centres.
+  std::vector<Pose2D> poses;
+  for (int k = 0; k <= 8; ++k)
+    poses.push_back(Pose2D{ 0.5 * k, 0.0, 0.0 });
+  std::vector<DriveWindow> w(1);
+  w[0].first = 0, w[0].last = 8, w[0].centre = 4;
+  w[0].pose = poses[4];
+  const auto paths = localPaths(w, poses);
+  ASSERT_EQ(paths[0].size(), 9u);
+  EXPECT_NEAR(paths[0].front().x, -2.0, 1e-12);
+  const auto& path = paths[0];
+  EXPECT_TRUE(fitClaimsSamePlace(Pose2D{ 1.0, 1.0, 0.0 }, path, path, 1.5));   // beside the path
+  EXPECT_TRUE(fitClaimsSamePlace(Pose2D{ 0.0, 1.2, M_PI }, path, path, 1.5));  // the other way round
+  EXPECT_FALSE(fitClaimsSamePlace(Pose2D{ 8.0, 0.0, 0.0 }, path, path, 1.5)) << "one corridor, 8 m on";
+  // Across: the query's path crosses the candidate's 3 m from both centres, so neither centre is near.
+  EXPECT_FALSE(fitClaimsSamePlace(Pose2D{ 3.0, 3.0, M_PI / 2 }, path, path, 1.5));
+  EXPECT_TRUE(fitClaimsSamePlace(Pose2D{ 1.0, 3.0, M_PI / 2 }, path, path, 1.5));  // over the candidate's path
+}

@@ -159,8 +159,9 @@ class LabCommand(unittest.TestCase):
         self.assertEqual(run.returncode, 2)
         self.assertIn("one world file per dataset", run.stderr)
 
-    def test_sensed_overlap_and_full_circle_matching_are_options(self):
-        for option, key in (("--sensed-overlap", "sensed_overlap"), ("--full-circle", "full_circle")):
+    def test_sensed_overlap_full_circle_and_locale_models_are_options(self):
+        for option, key in (("--sensed-overlap", "sensed_overlap"), ("--full-circle", "full_circle"),
+                            ("--locale-models", "locale_models")):
             out = os.path.join(self.tmp, "out" + option.replace("-", "_"))
             run = lab("--dataset", self.dataset, "--out", out, "--bootstrap", "5", option)
             self.assertEqual(run.returncode, 0, run.stderr)
@@ -169,6 +170,9 @@ class LabCommand(unittest.TestCase):
             self.assertTrue(results[key], option)
             for t in ("room", "door"):
                 self.assertLessEqual(results[t]["pipelines"]["aligned_1nn"]["loo_error"], 0.5, (option, t))
+                self.assertEqual("locale_model_1nn" in results[t]["pipelines"], option == "--locale-models")
+        for t in ("room", "door"):  # one model a locale, fused from its whole-room explorations
+            self.assertLessEqual(results[t]["pipelines"]["locale_model_1nn"]["loo_error"], 0.5, t)
 
     def test_a_missing_index_and_a_bad_option_are_refused(self):
         run = lab("--dataset", os.path.join(self.tmp, "nowhere"), "--out", os.path.join(self.tmp, "o"))

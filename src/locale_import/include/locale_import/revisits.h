@@ -16,6 +16,7 @@
 namespace locale_import
 {
 using locale_core::Pose2D;
+using locale_core::Vec2;
 
 /// The loop-closure edges of a pose graph written after a log (`EDGE2 a b dx dy dtheta ...` lines after a
 /// `#LOOP EDGES` comment): pairs of scan indices, each pair once with the smaller index first.
@@ -79,5 +80,52 @@ std::vector<PrecisionRecallPoint> precisionRecall(const std::vector<RevisitAnswe
 
 /// The highest recall at a precision of at least `precision` (0 when none reaches it).
 double recallAtPrecision(const std::vector<PrecisionRecallPoint>& curve, double precision);
+
+/// A matcher's answer for one pair of windows: how alike their maps are and where the fit puts the
+/// query window's frame (its centre scan's) in the candidate window's frame.
+struct WindowMatch
+{
+  double similarity = -1.0;  ///< < 0: the pair was not matched
+  Pose2D fit;
+};
+
+/// A run of consecutive pairs that must agree on one fit of one pass onto the other.
+struct RunOptions
+{
+  int length = 2;               ///< pairs in the run, the pair itself included
+  double tolerance_m = 0.5;     ///< how far each pair's fit, carried to the pair itself, may lie from its fit
+  double tolerance_deg = 5.0;   ///< and how far turned
+  /// @throws std::invalid_argument for a length under 1 or a tolerance that is not >= 0.
+  void validate() const;
+};
+
+/**
+ * @brief How surely query window q revisits candidate c, judged over a run of pairs: (q - u, c - u) for u
+ * in [0, length) (the place passed the same way) or (q - u, c + u) (the other way round). Each pair's fit
+ * is carried to the pair (q, c) by the motion between the windows of each pass (`windows`' poses, used only
+ * relative to each other: what odometry gives over a few metres), and the run counts only if every
+ * carried fit lies within the tolerances of (q, c)'s own: one rigid placement of one pass onto the other,
+ * not a corridor that looks like any corridor at whatever offset suits each window. The score is the
+ * run's mean similarity, the better of the two directions; 0 when neither direction's run agrees; -1 when
+ * no whole run of matched pairs exists (the drive's start, or pairs not matched).
+ * `matches[a][b]`: window a (query) matched with window b.
+ */
+double consistentRunScore(const std::vector<std::vector<WindowMatch>>& matches,
+                          const std::vector<DriveWindow>& windows, std::size_t q, std::size_t c,
+                          const RunOptions& options);
+
+/// Each window's path in its own frame: its scans' positions seen from its centre scan (`poses` as for
+/// windowsAlong), what the window's own odometry gives.
+std::vector<std::vector<Vec2>> localPaths(const std::vector<DriveWindow>& windows, const std::vector<Pose2D>& poses);
+
+/**
+ * @brief Whether a fit (the query window's frame in the candidate window's) claims the same place by
+ * RevisitTruth's rule: placed by the fit, the query's centre lies within `radius` m of the candidate's
+ * path, or the candidate's centre within `radius` m of the query's path. Two passes whose maps overlap
+ * but which the fit itself puts further apart (a corridor seen from either end) are not a revisit.
+ * Paths as localPaths gives them.
+ */
+bool fitClaimsSamePlace(const Pose2D& fit, const std::vector<Vec2>& query_path,
+                        const std::vector<Vec2>& candidate_path, double radius);
 
 }  // namespace locale_import

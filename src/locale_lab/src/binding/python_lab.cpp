@@ -10,6 +10,7 @@
 #include <stdexcept>
 
 #include "locale_classify/evaluation.h"
+#include "locale_features/locale_model.h"
 #include "locale_features/map_matching.h"
 #include "python_grids.h"
 
@@ -240,6 +241,29 @@ void defineLab(py::module_& m)
       py::arg("sensed_overlap_only") = false, py::arg("progress") = nullptr,
       "Distances sum(weight * (1 - similarity)) between aligned map sets ({sensor: grid}); the first sensor "
       "aligns (sensed_overlap_only: its similarity over what both maps sensed, MatchOptions').");
+  m.def(
+      "model_trainer",
+      [](const std::vector<std::map<std::string, py::array_t<uint8_t, py::array::c_style | py::array::forcecast>>>&
+             map_sets,
+         const std::vector<int>& y, int classes, const std::vector<std::string>& sensors, double max_rotation_deg,
+         bool sensed_overlap_only) {
+        std::vector<locale_features::MapSet> sets;
+        for (const auto& set : map_sets)
+          sets.push_back(toGrids(set));
+        const auto options = matchOptions(sensors, max_rotation_deg, 2.0, 20, 1.5, sensed_overlap_only);
+        const auto classifier =
+            std::make_shared<const locale_features::LocaleModelClassifier>(std::move(sets), y, classes, options);
+        return PyTrainer{ [classifier](const std::vector<int>& training) -> Predictor {
+          const auto models = std::make_shared<const std::vector<locale_features::PreparedMaps>>(
+              classifier->models(training));
+          return [classifier, models](int pattern) { return classifier->nearest(*models, pattern); };
+        } };
+      },
+      py::arg("map_sets"), py::arg("y"), py::arg("classes"),
+      py::arg("sensors") = std::vector<std::string>{ "sonar", "vision" }, py::arg("max_rotation_deg") = 20.0,
+      py::arg("sensed_overlap_only") = false,
+      "The nearest locale model: each class's training map sets fused (locale_features::fuseMapSets), a "
+      "pattern given the class whose model its maps match best (the same search as match_distance_matrix).");
   m.def(
       "match_maps",
       [](const std::map<std::string, py::array_t<uint8_t, py::array::c_style | py::array::forcecast>>& a,

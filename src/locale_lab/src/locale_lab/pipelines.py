@@ -119,6 +119,19 @@ def match_distances(table, progress=None, sensed_overlap_only=False, full_circle
                                                sensed_overlap_only=sensed_overlap_only, progress=progress))
 
 
+def model_pipeline(table, samples, seed, sensed_overlap_only=False, full_circle=False):
+    """The nearest locale model: each locale's training map sets fused in its frame, a map set given the
+    locale whose model it matches best (the aligned matching of match_distances, the same options)."""
+    trainer = lf.model_trainer([s.maps for s in table.sets], table.y, table.classes,
+                               sensors=table.present(MATCH_SENSORS),
+                               max_rotation_deg=180.0 if full_circle else 20.0,
+                               sensed_overlap_only=sensed_overlap_only)
+    result = estimates(trainer, table.y, table.classes, samples, seed)
+    result.update(classifier="nearest fused locale model (aligned matching)",
+                  features=["aligned sonar map", "vision map at the sonar alignment"])
+    return result, trainer
+
+
 def distance_pipeline(D, table, samples, seed, classifier, features):
     trainer = lf.distance_trainer(D, table.y, table.classes, 1)
     result = estimates(trainer, table.y, table.classes, samples, seed)
