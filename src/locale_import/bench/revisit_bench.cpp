@@ -22,6 +22,8 @@
 #include <fstream>
 #include <functional>
 #include <iostream>
+#include <limits>
+#include <optional>
 #include <map>
 #include <sstream>
 #include <string>
@@ -44,7 +46,8 @@ using locale_core::optionNumber;
 const char* kUsage =
     "usage: revisit_bench LOG [--plot PR.png] [--maps DIR] [--answers CSV] [--window M] [--step M] [--gap M]\n"
     "                     [--radius M] [--sequence N] [--tolerance-m M] [--tolerance-deg D]\n"
-    "                     [--max-shift CELLS] [--claim-place 0|1] [--overlap-only 0|1] [--min-overlap F]\n"
+    "                     [--max-shift CELLS] [--claim-place 0|1] [--standardise 0|1]\n"
+    "                     [--overlap-only 0|1] [--min-overlap F]\n"
     "                     [--overlap-weight W] [--range-limit M] [--no-return-clear M]\n"
     "  LOG          a CARMEN log with corrected scan poses and EDGE2 loop edges (absent: one line, exit 0)\n"
     "  --plot       the precision-recall curves of both matchers as a PNG\n"
@@ -54,6 +57,7 @@ const char* kUsage =
     "  --gap        m of path a candidate lies before the query at least (default 10)\n"
     "  --radius     m from a window's centre within which another's path shows its place (default 1.5)\n"
     "  --claim-place  ours: a revisit only where its fit places the windows so (default 1)\n"
+    "  --standardise  ours: each query's similarities standardised among its candidates (default 1)\n"
     "  --sequence   ours: pairs of windows in a row a match is judged over (default 3; 1: the pair alone)\n"
     "  --tolerance-m, --tolerance-deg  ours: how far the run's fits may disagree (default 0.5 m, 5 degrees)\n"
     "  --max-shift  ours: the alignment's shift searched each way, 0.2 m cells (default 40: 8 m)\n"
@@ -79,8 +83,7 @@ locale_import::Pose2D fitPose(const locale_features::MatchResult& fit, const loc
 }
 
 /// Every query's similarity to each of its candidates by `matcher` and the fit it is at (row: query window,
-/// column: candidate; similarity -1 where the pair is not matched), both threads of the machine; the time
-/// per query.
+/// column: candidate), both threads of the machine; the time per query.
 struct Similarities
 {
   std::vector<std::vector<locale_import::WindowMatch>> matches;
@@ -109,7 +112,7 @@ Similarities matchAll(const Matcher& matcher, const std::vector<locale_core::Him
     for (std::size_t c : candidates)
     {
       const locale_features::MatchResult fit = locale_features::matchMaps(references[c], query, matcher.options);
-      out.matches[q][c] = { fit.similarity[0], fitPose(fit, maps[q].geometry()) };
+      out.matches[q][c] = { true, fit.similarity[0], fitPose(fit, maps[q].geometry()) };
     }
     seconds[q] = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     ++queries;
@@ -123,8 +126,8 @@ Similarities matchAll(const Matcher& matcher, const std::vector<locale_core::Him
 
 /// Each query's best candidate by locale_import::consistentRunScore (a run of 1: the pair alone). With
 /// `paths` (localPaths), a candidate whose fit does not claim the same place (fitClaimsSamePlace within
-/// `radius`) scores 0.
-std::vector<locale_import::RevisitAnswer> answerAll(const Similarities& s,
+/// `radius`) is passed over. A query no candidate scores for answers with the lowest score, never right.
+std::vector<locale_import::RevisitAnswer> answerAll(const std::vector<std::vector<locale_import::WindowMatch>>& matches,
                                                     const std::vector<locale_import::DriveWindow>& windows,
                                                     const locale_import::RevisitTruth& truth, double gap,
                                                     const locale_import::RunOptions& run,
@@ -139,21 +142,22 @@ std::vector<locale_import::RevisitAnswer> answerAll(const Similarities& s,
       continue;
     locale_import::RevisitAnswer a;
     a.query = q;
-    a.score = -2.0;
+    a.score = -std::numeric_limits<double>::infinity();
+    bool answered = false;
     for (std::size_t c : candidates)
     {
-      double score = locale_import::consistentRunScore(s.matches, windows, q, c, run);
-      if (paths && score > 0.0 &&
-          !locale_import::fitClaimsSamePlace(s.matches[q][c].fit, (*paths)[q], (*paths)[c], radius))
-        score = 0.0;
-      if (score > a.score)
-      {
-        a.score = score;
-        a.best = c;
-      }
       a.has_revisit = a.has_revisit || truth.samePlace(q, c);
+      const std::optional<double> score = locale_import::consistentRunScore(matches, windows, q, c, run);
+      if (!score || (paths && !locale_import::fitClaimsSamePlace(matches[q][c].fit, (*paths)[q], (*paths)[c], radius)))
+        continue;
+      if (!answered || *score > a.score)
+      {
+        a.score = *score;
+        a.best = c;
+        answered = true;
+      }
     }
-    a.right = truth.samePlace(q, a.best);
+    a.right = answered && truth.samePlace(q, a.best);
     out.push_back(a);
   }
   return out;
@@ -227,7 +231,7 @@ int main(int argc, char** argv)
   double window = 8.0, step = 2.0, gap = 10.0, radius = 1.5;
   locale_import::RunOptions run;
   run.length = 3;
-  bool claim_place = true;
+  bool claim_place = true, standardise = true;
   locale_features::MatchOptions ours_options;
   ours_options.max_shift_cells = 40;
   ours_options.sensed_overlap_only = false;
@@ -265,6 +269,8 @@ int main(int argc, char** argv)
         ours_options.min_overlap = optionNumber(option, value);
       else if (option == "--overlap-weight")
         ours_options.overlap_weight = optionNumber(option, value);
+      else if (option == "--standardise")
+        standardise = optionNumber(option, value) != 0.0;
       else if (option == "--claim-place")
         claim_place = optionNumber(option, value) != 0.0;
       else if (option == "--max-shift")
@@ -324,7 +330,8 @@ int main(int argc, char** argv)
       locale_core::saveLocaleMaps(maps_dir, "window_" + std::to_string(k), { { "laser", maps[k] } });
   const locale_import::RevisitTruth truth(windows, poses, loop_edges, radius);
 
-  Matcher ours{ "full circle, agreeing runs of " + std::to_string(run.length), ours_options },
+  Matcher ours{ "full circle, agreeing runs of " + std::to_string(run.length) + (standardise ? ", standardised" : ""),
+                ours_options },
       peer{ "aligned_1nn (+-20 deg)", {} };
   for (Matcher* m : { &ours, &peer })
   {
@@ -338,8 +345,11 @@ int main(int argc, char** argv)
   locale_import::RunOptions alone_run;
   alone_run.length = 1;
   const auto paths = locale_import::localPaths(windows, poses);
-  const auto answers_a = answerAll(by_ours, windows, truth, gap, run, claim_place ? &paths : nullptr, radius);
-  const auto answers_b = answerAll(by_peer, windows, truth, gap, alone_run, nullptr, radius);
+  auto ours_matches = by_ours.matches;
+  if (standardise)
+    locale_import::standardisePerQuery(ours_matches);
+  const auto answers_a = answerAll(ours_matches, windows, truth, gap, run, claim_place ? &paths : nullptr, radius);
+  const auto answers_b = answerAll(by_peer.matches, windows, truth, gap, alone_run, nullptr, radius);
   const auto curve_a = locale_import::precisionRecall(answers_a), curve_b = locale_import::precisionRecall(answers_b);
   std::size_t revisiting = 0;
   for (const auto& q : answers_a)
@@ -347,7 +357,7 @@ int main(int argc, char** argv)
   std::fprintf(stderr,
                "revisit_bench: %zu scans, %zu loop edges, %zu windows of %.1f m, %zu queries (%zu revisit a place)\n",
                log.scans.size(), loop_edges.size(), windows.size(), window, answers_a.size(), revisiting);
-  const auto alone = answerAll(by_ours, windows, truth, gap, alone_run, nullptr, radius);
+  const auto alone = answerAll(by_ours.matches, windows, truth, gap, alone_run, nullptr, radius);
   for (const auto& [name, answers] : { std::make_pair(ours.name.c_str(), &answers_a),
                                        std::make_pair("full circle, one window", &alone),
                                        std::make_pair(peer.name.c_str(), &answers_b) })

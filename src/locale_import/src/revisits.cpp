@@ -149,24 +149,49 @@ void RunOptions::validate() const
                                 std::to_string(tolerance_deg) + " degrees");
 }
 
-double consistentRunScore(const std::vector<std::vector<WindowMatch>>& matches,
-                          const std::vector<DriveWindow>& windows, std::size_t q, std::size_t c,
-                          const RunOptions& options)
+void standardisePerQuery(std::vector<std::vector<WindowMatch>>& matches)
+{
+  for (auto& row : matches)
+  {
+    double sum = 0.0, squares = 0.0;
+    std::size_t n = 0;
+    for (const WindowMatch& m : row)
+      if (m.matched)
+      {
+        sum += m.similarity;
+        squares += m.similarity * m.similarity;
+        ++n;
+      }
+    if (n == 0)
+      continue;
+    const double mean = sum / static_cast<double>(n);
+    const double sd = std::sqrt(std::max(0.0, squares / static_cast<double>(n) - mean * mean));
+    for (WindowMatch& m : row)
+      if (m.matched)
+        m.similarity = sd > 0.0 ? (m.similarity - mean) / sd : 0.0;
+  }
+}
+
+std::optional<double> consistentRunScore(const std::vector<std::vector<WindowMatch>>& matches,
+                                         const std::vector<DriveWindow>& windows, std::size_t q, std::size_t c,
+                                         const RunOptions& options)
 {
   const long n = static_cast<long>(windows.size());
   const double tolerance_rad = options.tolerance_deg * M_PI / 180.0;
-  double best = -1.0;
+  std::optional<double> best;
+  if (!matches[q][c].matched)
+    return best;
+  const Pose2D& own = matches[q][c].fit;
   for (int direction : { 1, -1 })
   {
     double sum = 0.0;
-    bool whole = true, agrees = true;
-    const Pose2D& own = matches[q][c].fit;
-    for (long u = 0; u < options.length && whole; ++u)
+    bool agrees = true;
+    for (long u = 0; u < options.length && agrees; ++u)
     {
       const long qq = static_cast<long>(q) - u, cc = static_cast<long>(c) - direction * u;
-      if (qq < 0 || cc < 0 || qq >= n || cc >= n || matches[qq][cc].similarity < 0.0)
+      if (qq < 0 || cc < 0 || qq >= n || cc >= n || !matches[qq][cc].matched)
       {
-        whole = false;
+        agrees = false;
         break;
       }
       const WindowMatch& m = matches[qq][cc];
@@ -176,11 +201,14 @@ double consistentRunScore(const std::vector<std::vector<WindowMatch>>& matches,
                                  .compose(m.fit)
                                  .compose(windows[qq].pose.relative(windows[q].pose));
       const double turn = std::remainder(carried.theta - own.theta, 2.0 * M_PI);
-      agrees = agrees && std::hypot(carried.x - own.x, carried.y - own.y) <= options.tolerance_m &&
+      agrees = std::hypot(carried.x - own.x, carried.y - own.y) <= options.tolerance_m &&
                std::abs(turn) <= tolerance_rad;
     }
-    if (whole)
-      best = std::max(best, agrees ? sum / static_cast<double>(options.length) : 0.0);
+    if (agrees)
+    {
+      const double score = sum / static_cast<double>(options.length);
+      best = best ? std::max(*best, score) : score;
+    }
   }
   return best;
 }

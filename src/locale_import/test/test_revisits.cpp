@@ -121,7 +121,7 @@ std::vector<std::vector<WindowMatch>> matchesOf(const std::vector<DriveWindow>& 
   std::vector<std::vector<WindowMatch>> m(w.size(), std::vector<WindowMatch>(w.size()));
   for (std::size_t a = 0; a < w.size(); ++a)
     for (std::size_t b = 0; b < w.size(); ++b)
-      m[a][b] = { similarity, w[b].pose.relative(placement.compose(w[a].pose)) };
+      m[a][b] = { true, similarity, w[b].pose.relative(placement.compose(w[a].pose)) };
   return m;
 }
 }  // namespace
@@ -134,18 +134,20 @@ TEST(Revisits, ARunCountsWhenItsPairsAgreeOnOnePlacement)
   RunOptions run;
   run.length = 2;
   auto m = matchesOf(w, Pose2D{ 0.0, 0.3, 0.0 }, 0.8);
-  EXPECT_NEAR(consistentRunScore(m, w, 3, 2, run), 0.8, 1e-12);
-  EXPECT_DOUBLE_EQ(consistentRunScore(m, w, 0, 2, run), -1.0) << "no window before the drive's first";
+  EXPECT_NEAR(consistentRunScore(m, w, 3, 2, run).value(), 0.8, 1e-12);
+  EXPECT_FALSE(consistentRunScore(m, w, 0, 2, run)) << "no window before the drive's first";
 
   // The earlier pair snaps to an offset of its own (a corridor that fits anywhere along it): no run.
   m[2][1].fit = m[2][1].fit.compose(Pose2D{ 1.0, 0.0, 0.0 });
   m[2][3].fit = m[2][3].fit.compose(Pose2D{ 1.0, 0.0, 0.0 });
-  EXPECT_DOUBLE_EQ(consistentRunScore(m, w, 3, 2, run), 0.0);
+  EXPECT_FALSE(consistentRunScore(m, w, 3, 2, run));
   RunOptions loose = run;
   loose.tolerance_m = 1.5;
-  EXPECT_NEAR(consistentRunScore(m, w, 3, 2, loose), 0.8, 1e-12);
+  EXPECT_NEAR(consistentRunScore(m, w, 3, 2, loose).value(), 0.8, 1e-12);
   run.length = 1;
-  EXPECT_DOUBLE_EQ(consistentRunScore(m, w, 3, 2, run), 0.8) << "a run of one is the pair alone";
+  EXPECT_DOUBLE_EQ(consistentRunScore(m, w, 3, 2, run).value(), 0.8) << "a run of one is the pair alone";
+  m[3][2].matched = false;
+  EXPECT_FALSE(consistentRunScore(m, w, 3, 2, run)) << "a pair not matched has no score";
 }
 
 TEST(Revisits, APassTheOtherWayRoundRunsBackwards)
@@ -161,10 +163,10 @@ TEST(Revisits, APassTheOtherWayRoundRunsBackwards)
   std::vector<std::vector<WindowMatch>> m(8, std::vector<WindowMatch>(8));
   for (std::size_t a = 4; a < 8; ++a)
     for (std::size_t b = 0; b < 4; ++b)
-      m[a][b] = { 0.7, w[b].pose.relative(w[a].pose) };
+      m[a][b] = { true, 0.7, w[b].pose.relative(w[a].pose) };
   RunOptions run;
   run.length = 3;
-  EXPECT_NEAR(consistentRunScore(m, w, 6, 1, run), 0.7, 1e-12);  // (6,1), (5,2), (4,3)
+  EXPECT_NEAR(consistentRunScore(m, w, 6, 1, run).value(), 0.7, 1e-12);  // (6,1), (5,2), (4,3)
   EXPECT_THROW((RunOptions{ 0, 0.5, 5.0 }).validate(), std::invalid_argument);
   EXPECT_THROW((RunOptions{ 2, -1.0, 5.0 }).validate(), std::invalid_argument);
 }
@@ -188,4 +190,20 @@ TEST(Revisits, AFitClaimsTheSamePlaceOnlyWhereItPutsACentreNearThePath)
   // Across: the query's path crosses the candidate's 3 m from both centres, so neither centre is near.
   EXPECT_FALSE(fitClaimsSamePlace(Pose2D{ 3.0, 3.0, M_PI / 2 }, path, path, 1.5));
   EXPECT_TRUE(fitClaimsSamePlace(Pose2D{ 1.0, 3.0, M_PI / 2 }, path, path, 1.5));  // over the candidate's path
+}
+
+TEST(Revisits, SimilaritiesAreStandardisedAmongEachQuerysCandidates)
+{
+  std::vector<std::vector<WindowMatch>> m(2, std::vector<WindowMatch>(4));
+  const double row[] = { 0.6, 0.7, 0.8 };
+  for (std::size_t c = 0; c < 3; ++c)
+    m[0][c] = { true, row[c], Pose2D{} };
+  m[1][0] = { true, 0.9, Pose2D{} };  // one candidate alone: nothing to stand out from
+  standardisePerQuery(m);
+  const double sd = std::sqrt(0.02 / 3.0);
+  EXPECT_NEAR(m[0][0].similarity, -0.1 / sd, 1e-9);
+  EXPECT_NEAR(m[0][1].similarity, 0.0, 1e-9);
+  EXPECT_NEAR(m[0][2].similarity, 0.1 / sd, 1e-9);
+  EXPECT_FALSE(m[0][3].matched);
+  EXPECT_DOUBLE_EQ(m[1][0].similarity, 0.0);
 }

@@ -8,6 +8,7 @@
  */
 #include <cstddef>
 #include <istream>
+#include <optional>
 #include <utility>
 #include <vector>
 
@@ -85,9 +86,18 @@ double recallAtPrecision(const std::vector<PrecisionRecallPoint>& curve, double 
 /// query window's frame (its centre scan's) in the candidate window's frame.
 struct WindowMatch
 {
-  double similarity = -1.0;  ///< < 0: the pair was not matched
+  bool matched = false;  ///< false: the pair was not matched (no similarity, no fit)
+  double similarity = 0.0;
   Pose2D fit;
 };
+
+/**
+ * @brief Each query's similarities standardised among its own candidates: (s - mean) / sd over the
+ * matched pairs of its row (`matches[query][candidate]`; sd 0: 0). How far a pair stands out from all
+ * that query matches: a window of a plain corridor is alike to every corridor, and its best match stands
+ * out little. Uses nothing the query does not have when it is matched.
+ */
+void standardisePerQuery(std::vector<std::vector<WindowMatch>>& matches);
 
 /// A run of consecutive pairs that must agree on one fit of one pass onto the other.
 struct RunOptions
@@ -106,13 +116,13 @@ struct RunOptions
  * relative to each other: what odometry gives over a few metres), and the run counts only if every
  * carried fit lies within the tolerances of (q, c)'s own: one rigid placement of one pass onto the other,
  * not a corridor that looks like any corridor at whatever offset suits each window. The score is the
- * run's mean similarity, the better of the two directions; 0 when neither direction's run agrees; -1 when
- * no whole run of matched pairs exists (the drive's start, or pairs not matched).
+ * run's mean similarity, the better of the two directions; none when no whole run of matched pairs
+ * agrees (the drive's start, pairs not matched, fits that disagree).
  * `matches[a][b]`: window a (query) matched with window b.
  */
-double consistentRunScore(const std::vector<std::vector<WindowMatch>>& matches,
-                          const std::vector<DriveWindow>& windows, std::size_t q, std::size_t c,
-                          const RunOptions& options);
+std::optional<double> consistentRunScore(const std::vector<std::vector<WindowMatch>>& matches,
+                                         const std::vector<DriveWindow>& windows, std::size_t q, std::size_t c,
+                                         const RunOptions& options);
 
 /// Each window's path in its own frame: its scans' positions seen from its centre scan (`poses` as for
 /// windowsAlong), what the window's own odometry gives.
