@@ -200,7 +200,7 @@ std::optional<double> consistentRunScore(const std::vector<std::vector<WindowMat
       const Pose2D carried = windows[c].pose.relative(windows[cc].pose)
                                  .compose(m.fit)
                                  .compose(windows[qq].pose.relative(windows[q].pose));
-      const double turn = std::remainder(carried.theta - own.theta, 2.0 * M_PI);
+      const double turn = locale_core::normalizeAngle(carried.theta - own.theta);
       agrees = std::hypot(carried.x - own.x, carried.y - own.y) <= options.tolerance_m &&
                std::abs(turn) <= tolerance_rad;
     }

@@ -16,6 +16,11 @@ import locale_lab_py as lf
 THESIS_SENSORS = {"room": ["sonar", "vision"], "door": ["sonar", "vision", "infrared"]}
 THESIS_FEATURES = 5  # "we limit the feature space to the five best features"
 MATCH_SENSORS = ["sonar", "vision"]  # the sonar map aligns, the vision map is compared at that alignment
+
+
+def max_rotation_deg(full_circle):
+    """The aligned matching's rotation search: all the way round, or the binding's +-20 degrees."""
+    return 180.0 if full_circle else 20.0
 HOLDOUT_FRACTION = 0.3
 CLASSIFIER_NAMES = {"knn:3": "3-NN", "knn:1": "1-NN", "mmd:diagonal": "MMD (diagonal covariance)",
                     "bayes:shrinkage:0.2": "Gaussian Bayes, shrinkage covariance (a = 0.2)"}
@@ -115,7 +120,7 @@ def match_distances(table, progress=None, sensed_overlap_only=False, full_circle
     `sensed_overlap_only`: the aligning map compared over what both maps sensed only; `full_circle`: the
     rotation searched all the way round (+-180 degrees, not +-20), for frames whose direction is unknown."""
     return np.asarray(lf.match_distance_matrix([s.maps for s in table.sets], sensors=table.present(MATCH_SENSORS),
-                                               max_rotation_deg=180.0 if full_circle else 20.0,
+                                               max_rotation_deg=max_rotation_deg(full_circle),
                                                sensed_overlap_only=sensed_overlap_only, progress=progress))
 
 
@@ -124,7 +129,7 @@ def model_pipeline(table, samples, seed, sensed_overlap_only=False, full_circle=
     locale whose model it matches best (the aligned matching of match_distances, the same options)."""
     trainer = lf.model_trainer([s.maps for s in table.sets], table.y, table.classes,
                                sensors=table.present(MATCH_SENSORS),
-                               max_rotation_deg=180.0 if full_circle else 20.0,
+                               max_rotation_deg=max_rotation_deg(full_circle),
                                sensed_overlap_only=sensed_overlap_only)
     result = estimates(trainer, table.y, table.classes, samples, seed)
     result.update(classifier="nearest fused locale model (aligned matching)",
