@@ -341,7 +341,17 @@ int main(int argc, char** argv)
   }
   ours.options.max_rotation_deg = 180.0;
   ours.options.rotation_step_deg = 3.0;
-  const Similarities by_ours = matchAll(ours, maps, windows, gap), by_peer = matchAll(peer, maps, windows, gap);
+  Similarities by_ours, by_peer;
+  try  // the matcher checks its options (--max-shift, --min-overlap, ...) when it prepares the maps
+  {
+    by_ours = matchAll(ours, maps, windows, gap);
+    by_peer = matchAll(peer, maps, windows, gap);
+  }
+  catch (const std::invalid_argument& e)
+  {
+    std::fprintf(stderr, "revisit_bench: %s\n", e.what());
+    return 2;
+  }
   locale_import::RunOptions alone_run;
   alone_run.length = 1;
   const auto paths = locale_import::localPaths(windows, poses);
