@@ -1,6 +1,7 @@
 #include "locale_features/shape.h"
 
 #include <cmath>
+#include <limits>
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
 #include <stdexcept>
@@ -27,6 +28,94 @@ Preprocessed preprocess(const locale_core::HimmGrid& grid, const PreprocessOptio
   cv::dilate(p.free_space, p.dilated, kernel, cv::Point(-1, -1), o.iterations);
   cv::erode(p.dilated, p.smoothed, kernel, cv::Point(-1, -1), o.iterations);
   return p;
+}
+
+cv::Mat roomRegion(const locale_core::HimmGrid& grid, const ConfineOptions& o)
+{
+  for (double d : { o.seal_m, o.wall_reach_m, o.seed_x_m, o.seed_y_m, o.seed_reach_m })
+    if (!std::isfinite(d))
+      throw std::invalid_argument("confining a room: its distances and seed must be finite");
+  if (!(o.seal_m >= 0.0) || !(o.wall_reach_m >= 0.0))
+    throw std::invalid_argument("confining a room: seal_m and wall_reach_m must be >= 0, got " +
+                                std::to_string(o.seal_m) + " and " + std::to_string(o.wall_reach_m));
+  const locale_core::GridGeometry& g = grid.geometry();
+  const cv::Mat cells(grid.height(), grid.width(), CV_8UC1, const_cast<uint8_t*>(grid.cells().data()));
+  const cv::Mat everything(cells.size(), CV_8UC1, cv::Scalar(255));
+  const auto element = [&](int shape, double metres) {
+    const int r = static_cast<int>(std::lround(metres / g.resolution));
+    return cv::getStructuringElement(shape, cv::Size(2 * r + 1, 2 * r + 1));
+  };
+  // Square, so that growing back what the walls enclose restores a room's corners.
+  const cv::Mat seal = element(cv::MORPH_RECT, o.seal_m);
+  cv::Mat sealed;
+  cv::dilate(cells >= o.occupied_threshold, sealed, seal);
+  cv::Mat labels;
+  const int n = cv::connectedComponents(~sealed, labels, 4, CV_32S);
+  std::vector<bool> outside(static_cast<size_t>(n), false);
+  outside[0] = true;  // the sealed walls themselves
+  for (int y = 0; y < labels.rows; ++y)
+    for (int x = 0; x < labels.cols; ++x)
+      if (y == 0 || x == 0 || y == labels.rows - 1 || x == labels.cols - 1)
+        outside[static_cast<size_t>(labels.at<int>(y, x))] = true;
+  cv::Mat enclosed = cv::Mat::zeros(cells.size(), CV_8UC1);
+  for (int y = 0; y < labels.rows; ++y)
+    for (int x = 0; x < labels.cols; ++x)
+      if (!outside[static_cast<size_t>(labels.at<int>(y, x))])
+        enclosed.at<uint8_t>(y, x) = 255;
+  if (cv::countNonZero(enclosed) == 0)
+    return everything;
+  // Grown back to the walls; pieces a desk split apart join again. The piece nearest the seed is the room.
+  cv::Mat grown;
+  cv::dilate(enclosed, grown, seal);
+  const int pieces = cv::connectedComponents(grown, labels, 4, CV_32S);
+  const double seed_col = (o.seed_x_m - g.origin_x) / g.resolution - 0.5;
+  const double seed_row = (o.seed_y_m - g.origin_y) / g.resolution - 0.5;
+  std::vector<double> distance(static_cast<size_t>(pieces), std::numeric_limits<double>::infinity());
+  std::vector<int> area(static_cast<size_t>(pieces), 0);
+  for (int y = 0; y < labels.rows; ++y)
+    for (int x = 0; x < labels.cols; ++x)
+    {
+      const auto label = static_cast<size_t>(labels.at<int>(y, x));
+      distance[label] = std::min(distance[label], std::hypot(x - seed_col, y - seed_row) * g.resolution);
+      ++area[label];
+    }
+  // The largest piece within seed_reach_m of the seed (a strip between two walls near the doorway is
+  // smaller than the room), else the nearest.
+  int nearest = 0;
+  for (int k = 1; k < pieces; ++k)
+  {
+    const bool near = distance[k] <= o.seed_reach_m, nearest_near = nearest > 0 && distance[nearest] <= o.seed_reach_m;
+    if (nearest == 0 || (near && (!nearest_near || area[k] > area[nearest])) ||
+        (!near && !nearest_near && distance[k] < distance[nearest]))
+      nearest = k;
+  }
+  cv::Mat region;
+  cv::dilate(labels == nearest, region, element(cv::MORPH_ELLIPSE, o.wall_reach_m));
+  return region;
+}
+
+std::map<std::string, locale_core::HimmGrid> confineToRoom(const std::map<std::string, locale_core::HimmGrid>& maps,
+                                                           const std::string& by, const ConfineOptions& options)
+{
+  const auto it = maps.find(by);
+  if (it == maps.end())
+    throw std::invalid_argument("confining a room: the map set has no '" + by + "' map");
+  const cv::Mat region = roomRegion(it->second, options);
+  std::map<std::string, locale_core::HimmGrid> out;
+  for (const auto& [sensor, grid] : maps)
+  {
+    if (grid.geometry() != it->second.geometry())
+      throw std::invalid_argument("confining a room: its '" + sensor + "' map and its '" + by +
+                                  "' map have different geometries");
+    std::vector<uint8_t> cells = grid.cells();
+    for (size_t i = 0; i < cells.size(); ++i)
+      if (region.data[i] == 0)
+        cells[i] = 0;
+    locale_core::HimmGrid confined(grid.geometry());
+    confined.assign(std::move(cells));
+    out.emplace(sensor, std::move(confined));
+  }
+  return out;
 }
 
 void writeFigure41(const Preprocessed& p, const std::string& path, int scale)

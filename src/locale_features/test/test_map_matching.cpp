@@ -56,7 +56,6 @@ TEST(MapMatching, FrequencyDomainSearchAgreesWithMatchTemplate)
 {
   MatchOptions options;
   options.sensors = { "sonar" };
-  options.max_shift_cells = 20;  // the lab's search
   cv::RNG rng(7);
   auto noisy = [&](std::map<std::string, locale_core::HimmGrid> maps) {
     for (int k = 0; k < 300; ++k)  // stray echoes all over the map
@@ -93,7 +92,6 @@ TEST(MapMatching, NearlyEmptyWindowsOfARealRoomMapDoNotWin)
   // Two room map sets of the NLB floor plan (test/data). In single precision the transforms' rounding
   // gave the window at shift (-20, 20), which holds next to nothing of room 2's map, a similarity of 1.
   MatchOptions options;
-  options.max_shift_cells = 20;
   auto load = [](const std::string& name) {
     return locale_core::loadLocaleMapSet(std::string(LOCALE_FEATURES_TEST_DATA) + "/" + name);
   };
@@ -141,6 +139,7 @@ TEST(MapMatching, ARoomSeenInPartMatchesOverWhatBothSensed)
       part["sonar"].set({ x, y }, 0);
   MatchOptions plain;
   plain.sensors = { "sonar" };
+  plain.max_shift_cells = 10;  // 2 m: the room's halves, 4 m apart, cannot be shifted onto each other
   MatchOptions overlap = plain;
   overlap.sensed_overlap_only = true;
   overlap.overlap_weight = 0.0;

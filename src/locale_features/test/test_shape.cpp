@@ -94,3 +94,54 @@ TEST(FourierDescriptors, OfTheFreeSpaceBoundary)
   for (double v : none)
     EXPECT_EQ(v, 0.0);
 }
+
+// A room's map confined to the room: what was seen through its doorway (a long corridor, larger than the
+// room) falls away; the room's free space and its walls stay.
+TEST(ConfineToRoom, CutsAwayWhatWasSeenThroughTheDoorway)
+{
+  locale_core::GridGeometry geometry;  // the locale frame's origin at the doorway, y into the room
+  geometry.origin_x = -10.0;
+  geometry.origin_y = -2.0;
+  HimmGrid sonar(geometry);
+  const auto cell = [&](double x, double y) {
+    return CellIndex{ static_cast<int>((x - geometry.origin_x) / 0.2), static_cast<int>((y - geometry.origin_y) / 0.2) };
+  };
+  // The room: 5 m x 4 m, its wall at y = 0 with a 1 m doorway at x = -0.5 .. 0.5.
+  for (int y = cell(0, 0).y; y <= cell(0, 4).y; ++y)
+    for (int x = cell(-2.5, 0).x; x <= cell(2.5, 0).x; ++x)
+    {
+      const bool wall = x == cell(-2.5, 0).x || x == cell(2.5, 0).x || y == cell(0, 4).y ||
+                        (y == cell(0, 0).y && (x < cell(-0.5, 0).x || x > cell(0.5, 0).x));
+      sonar.set(CellIndex{ x, y }, wall ? 12 : 1);
+    }
+  // A 1.6 m window in its back wall, and what the laser saw through it: a fan of free cells beyond.
+  for (int x = cell(-1.0, 0).x; x <= cell(0.6, 0).x; ++x)
+    sonar.set(CellIndex{ x, cell(0, 4).y }, 1);
+  for (int y = cell(0, 4.2).y; y < cell(0, 9).y; ++y)
+    for (int x = cell(-3, 0).x; x <= cell(3, 0).x; ++x)
+      sonar.set(CellIndex{ x, y }, 1);
+  // The corridor below it, 1.6 m wide and 20 m long, free, with its far wall.
+  for (int y = cell(0, -1.8).y; y < cell(0, 0).y; ++y)
+    for (int x = 0; x < 100; ++x)
+      sonar.set(CellIndex{ x, y }, y == cell(0, -1.8).y ? 12 : 1);
+  HimmGrid vision(geometry);
+  vision.set(cell(1.0, 3.9), 6);   // a poster on the room's back wall
+  vision.set(cell(-8.0, -1.7), 6);  // one on the corridor's far wall
+  const auto confined = confineToRoom({ { "sonar", sonar }, { "vision", vision } }, "sonar");
+  const HimmGrid& room = confined.at("sonar");
+  EXPECT_EQ(room.at(cell(0, 2)), 1) << "the room's floor";
+  EXPECT_EQ(room.at(cell(2.5, 2)), 12) << "its side wall";
+  EXPECT_EQ(room.at(cell(2.0, 4)), 12) << "its back wall";
+  EXPECT_EQ(room.at(cell(0, 7)), 0) << "what was seen through its window";
+  EXPECT_EQ(room.at(cell(-1.5, 0)), 12) << "the wall of its doorway";
+  EXPECT_EQ(room.at(cell(-8, -1)), 0) << "the corridor, seen through the doorway";
+  EXPECT_EQ(room.at(cell(-8, -1.8)), 0) << "the corridor's far wall";
+  EXPECT_EQ(confined.at("vision").at(cell(1.0, 3.9)), 6) << "the room's poster stays";
+  EXPECT_EQ(confined.at("vision").at(cell(-8.0, -1.7)), 0) << "the corridor's goes";
+  // Without free space there is nothing to confine by; a missing map or a bad option is refused.
+  EXPECT_EQ(confineToRoom({ { "sonar", HimmGrid(geometry) } }, "sonar").at("sonar").cells(), HimmGrid(geometry).cells());
+  EXPECT_THROW(confineToRoom({ { "vision", vision } }, "sonar"), std::invalid_argument);
+  ConfineOptions bad;
+  bad.seal_m = -1.0;
+  EXPECT_THROW(roomRegion(sonar, bad), std::invalid_argument);
+}

@@ -7,7 +7,7 @@
 // place passed the other way round) and 8 m each way, judged over a run of consecutive pairs whose fits
 // must agree (locale_import::consistentRunScore) and whose fit puts the two windows at one place by the
 // truth's own rule (fitClaimsSamePlace: the fit, not the poses); the peer: the lab's aligned_1nn search (+-20 degrees,
-// 2 m) of one window, on the same maps. The poses place each window's scans in its own map, give the
+// 4 m) of one window, on the same maps. The poses place each window's scans in its own map, give the
 // motion between a pass's consecutive windows (odometry's few metres) and the ground truth: no matcher
 // sees where a window is.
 // Prints recall at 99 % and 100 % precision and the time per query.

@@ -47,6 +47,10 @@ class Binding(unittest.TestCase):
         self.assertEqual(sorted(maps), ["bumper", "infrared", "sonar"])
         self.assertEqual(maps["sonar"].shape, (100, 100))
         self.assertEqual(int(maps["sonar"][50, 55]), 3)
+        confined = lf.load_locale_maps(FIXTURES, "fixture_room", confine_to_room=True)
+        self.assertEqual(sorted(confined), sorted(maps))
+        for sensor, grid in confined.items():  # cells kept as they were, or cut to never sensed
+            self.assertTrue(np.all((grid == maps[sensor]) | (grid == 0)), sensor)
 
     def test_bad_input_is_refused_with_a_reason(self):
         with self.assertRaises(ValueError):

@@ -159,9 +159,9 @@ class LabCommand(unittest.TestCase):
         self.assertEqual(run.returncode, 2)
         self.assertIn("one world file per dataset", run.stderr)
 
-    def test_sensed_overlap_full_circle_and_locale_models_are_options(self):
+    def test_sensed_overlap_full_circle_confined_rooms_and_locale_models_are_options(self):
         for option, key in (("--sensed-overlap", "sensed_overlap"), ("--full-circle", "full_circle"),
-                            ("--locale-models", "locale_models")):
+                            ("--confine-rooms", "confine_rooms"), ("--locale-models", "locale_models")):
             out = os.path.join(self.tmp, "out" + option.replace("-", "_"))
             run = lab("--dataset", self.dataset, "--out", out, "--bootstrap", "5", option)
             self.assertEqual(run.returncode, 0, run.stderr)

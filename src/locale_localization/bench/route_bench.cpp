@@ -23,7 +23,10 @@ namespace
 int usage()
 {
   std::cerr << "usage: route_bench --database DB.yaml [--routes 50] [--train-runs 7] [--seed 1]\n"
-               "  DB.yaml: a trained database (make locales); map sets of runs >= train-runs are held out\n";
+               "                   [--max-rotation-deg 20] [--max-shift 20] [--door-overlap 0] [--room-overlap 0]\n"
+               "  DB.yaml: a trained database (make locales); map sets of runs >= train-runs are held out\n"
+               "  the matching as the localizer's parameters of the same names: rotation and shift searched\n"
+               "  each way, doors and rooms compared over what both maps sensed (1) or over the whole grid (0)\n";
   return 2;
 }
 
@@ -33,6 +36,14 @@ int runOf(const std::string& pattern)
   return at == std::string::npos ? -1 : std::atoi(pattern.c_str() + at + 4);
 }
 
+double nearestShare(const std::map<locale_topology::LocaleType, std::pair<int, int>>& counts,
+                    locale_topology::LocaleType type)
+{
+  const auto it = counts.find(type);
+  return it == counts.end() || it->second.second == 0 ? 0.0
+                                                      : static_cast<double>(it->second.first) / it->second.second;
+}
+
 }  // namespace
 
 int main(int argc, char** argv)
@@ -40,6 +51,9 @@ int main(int argc, char** argv)
   std::string database;
   int routes = 50, train_runs = 7;
   unsigned seed = 1;
+  locale_localization::RecogniserOptions options;
+  double max_rotation_deg = options.door_match.max_rotation_deg;
+  int max_shift = options.door_match.max_shift_cells;
   for (int i = 1; i + 1 < argc; i += 2)
   {
     const std::string a = argv[i];
@@ -51,11 +65,24 @@ int main(int argc, char** argv)
       train_runs = std::atoi(argv[i + 1]);
     else if (a == "--seed")
       seed = static_cast<unsigned>(std::atoi(argv[i + 1]));
+    else if (a == "--max-rotation-deg")
+      max_rotation_deg = std::atof(argv[i + 1]);
+    else if (a == "--max-shift")
+      max_shift = std::atoi(argv[i + 1]);
+    else if (a == "--door-overlap")
+      options.door_match.sensed_overlap_only = std::atoi(argv[i + 1]) != 0;
+    else if (a == "--room-overlap")
+      options.room_match.sensed_overlap_only = std::atoi(argv[i + 1]) != 0;
     else
       return usage();
   }
   if (database.empty() || routes < 1 || train_runs < 1)
     return usage();
+  for (locale_features::MatchOptions* match : { &options.door_match, &options.room_match })
+  {
+    match->max_rotation_deg = max_rotation_deg;
+    match->max_shift_cells = max_shift;
+  }
   try
   {
     const locale_topology::LocaleDatabase full = locale_topology::loadDatabase(database);
@@ -72,7 +99,7 @@ int main(int argc, char** argv)
       trained.retrainLocale(full.locales()[c].id, keep, 0.0);
     }
     const std::string base = std::filesystem::path(database).parent_path().string();
-    const locale_localization::LocaleRecogniser recogniser(trained, base);
+    const locale_localization::LocaleRecogniser recogniser(trained, base, options);
     locale_topology::BeliefFilter filter(trained);
     const auto& positions = filter.positions();
 
@@ -82,6 +109,7 @@ int main(int argc, char** argv)
     std::mt19937 rng(seed);
     std::normal_distribution<double> noise(0.0, 1.0);
     int with_right = 0, without_right = 0, recognitions = 0, unknown = 0;
+    std::map<locale_topology::LocaleType, std::pair<int, int>> nearest_right;  // per type: right, recognitions
     double seconds = 0.0;
     for (int route = 0; route < routes; ++route)
     {
@@ -117,6 +145,9 @@ int main(int argc, char** argv)
         ++recognitions;
         unknown += r.unknown;
         without_right += !r.unknown && r.nearest == truth;
+        auto& typed = nearest_right[trained.locales()[truth].type];
+        typed.first += !r.unknown && r.nearest == truth;
+        ++typed.second;
         with_right += filter.mostLikely() == truth;
       }
     }
@@ -127,6 +158,11 @@ int main(int argc, char** argv)
               << ", \"peer_name\": \"the same recognitions without the topological priors (nearest pattern alone)\""
               << ", \"accuracy_with_priors\": " << static_cast<double>(with_right) / recognitions
               << ", \"accuracy_without_priors\": " << static_cast<double>(without_right) / recognitions
+              << ", \"doors_right_without_priors\": " << nearestShare(nearest_right, locale_topology::LocaleType::kDoor)
+              << ", \"rooms_right_without_priors\": " << nearestShare(nearest_right, locale_topology::LocaleType::kRoom)
+              << ", \"max_rotation_deg\": " << max_rotation_deg << ", \"max_shift_cells\": " << max_shift
+              << ", \"door_sensed_overlap\": " << (options.door_match.sensed_overlap_only ? "true" : "false")
+              << ", \"room_sensed_overlap\": " << (options.room_match.sensed_overlap_only ? "true" : "false")
               << ", \"routes\": " << routes << ", \"recognitions\": " << recognitions << ", \"unknown\": " << unknown
               << ", \"train_runs\": " << train_runs << ", \"ms_per_recognition\": " << 1000.0 * seconds / recognitions
               << "}" << std::endl;

@@ -37,10 +37,27 @@ LocaleLocalizer::LocaleLocalizer(ros::NodeHandle& nh, ros::NodeHandle& pnh) : tf
   pnh.param("sigma_m", motion.sigma_m, motion.sigma_m);
   pnh.param("adjacency_share", motion.adjacency_share, motion.adjacency_share);
   pnh.param("uniform_floor", motion.uniform_floor, motion.uniform_floor);
-  options.match.sensors = sensors_;
   if (sensors_.empty())
     throw std::invalid_argument("parameter ~sensors must name at least one map (the first aligns)");
-  options.match.align_sensor = sensors_.front();
+  double max_rotation_deg = options.door_match.max_rotation_deg;
+  int max_shift_cells = options.door_match.max_shift_cells;
+  pnh.param("max_rotation_deg", max_rotation_deg, max_rotation_deg);
+  pnh.param("max_shift_cells", max_shift_cells, max_shift_cells);
+  if (!(max_rotation_deg >= 0.0 && max_rotation_deg <= 180.0))
+    throw std::invalid_argument("parameter ~max_rotation_deg must be within 0..180 degrees, got " +
+                                std::to_string(max_rotation_deg));
+  if (max_shift_cells < 2 || max_shift_cells > 40)
+    throw std::invalid_argument("parameter ~max_shift_cells must be within 2..40 cells, got " +
+                                std::to_string(max_shift_cells));
+  pnh.param("door_sensed_overlap", options.door_match.sensed_overlap_only, options.door_match.sensed_overlap_only);
+  pnh.param("room_sensed_overlap", options.room_match.sensed_overlap_only, options.room_match.sensed_overlap_only);
+  for (locale_features::MatchOptions* match : { &options.door_match, &options.room_match })
+  {
+    match->sensors = sensors_;
+    match->align_sensor = sensors_.front();
+    match->max_rotation_deg = max_rotation_deg;
+    match->max_shift_cells = max_shift_cells;
+  }
 
   options_ = options;
   motion_ = motion;

@@ -19,6 +19,10 @@ LocaleRecogniser::LocaleRecogniser(const locale_topology::LocaleDatabase& db, co
       !(options.rejection_quantile >= 0.0 && options.rejection_quantile <= 1.0))
     throw std::invalid_argument("recogniser: temperature > 0, other_type_likelihood within (0, 1] and "
                                 "rejection_quantile within [0, 1] are required");
+  if (options.door_match.sensors != options.room_match.sensors ||
+      options.door_match.align_sensor != options.room_match.align_sensor)
+    throw std::invalid_argument("recogniser: door and room matching must compare the same sensors and align by "
+                                "the same one");
   for (size_t c = 0; c < db.locales().size(); ++c)
     for (const std::string& p : db.locales()[c].patterns)
     {
@@ -26,8 +30,8 @@ LocaleRecogniser::LocaleRecogniser(const locale_topology::LocaleDatabase& db, co
       {
         const std::string path = !p.empty() && p[0] == '/' ? p : base_directory + "/" + p;
         const auto maps = locale_core::loadLocaleMapSet(path);
-        patterns_.push_back(locale_features::prepareMaps(maps, options.match));
-        pattern_geometry_.emplace(static_cast<int>(c), maps.at(options.match.align_sensor).geometry());
+        patterns_.push_back(locale_features::prepareMaps(maps, matchOf(static_cast<int>(c))));
+        pattern_geometry_.emplace(static_cast<int>(c), maps.at(options.door_match.align_sensor).geometry());
       }
       catch (const std::exception& e)
       {
@@ -42,7 +46,7 @@ LocaleRecogniser::LocaleRecogniser(const locale_topology::LocaleDatabase& db, co
   for (Eigen::Index i = 0; i < n; ++i)
     for (Eigen::Index j = i + 1; j < n; ++j)
       if (pattern_locale_[i] == pattern_locale_[j])
-        same(i, j) = same(j, i) = locale_features::matchDistance(patterns_[i], patterns_[j], options.match);
+        same(i, j) = same(j, i) = locale_features::matchDistance(patterns_[i], patterns_[j], matchOf(pattern_locale_[i]));
   std::vector<int> all(static_cast<size_t>(n));
   std::iota(all.begin(), all.end(), 0);
   try
@@ -53,6 +57,12 @@ LocaleRecogniser::LocaleRecogniser(const locale_topology::LocaleDatabase& db, co
   {
     default_threshold_ = 0.0;  // no locale has two patterns: nothing to learn a threshold from, no rejection
   }
+}
+
+const locale_features::MatchOptions& LocaleRecogniser::matchOf(int locale) const
+{
+  return db_.locales()[locale].type == locale_topology::LocaleType::kRoom ? options_.room_match
+                                                                          : options_.door_match;
 }
 
 bool LocaleRecogniser::patternOrigin(int c, double* x, double* y) const
@@ -79,14 +89,18 @@ Recognition LocaleRecogniser::recognise(const std::map<std::string, locale_core:
     out.unknown = true;
     return out;
   }
-  const locale_features::PreparedMaps query = locale_features::prepareMaps(maps, options_.match);
+  // The query prepared once for each type that competes, with that type's matching.
+  std::map<locale_topology::LocaleType, locale_features::PreparedMaps> query;
   for (size_t i = 0; i < patterns_.size(); ++i)
   {
     const int c = pattern_locale_[i];
-    const auto& type = db_.locales()[c].type;
+    const auto type = db_.locales()[c].type;
     if (!type_hint.empty() && locale_topology::toString(type) != type_hint)
       continue;  // only the hinted type competes for the nearest pattern
-    out.distance[c] = std::min(out.distance[c], locale_features::matchDistance(query, patterns_[i], options_.match));
+    auto q = query.find(type);
+    if (q == query.end())
+      q = query.emplace(type, locale_features::prepareMaps(maps, matchOf(c))).first;
+    out.distance[c] = std::min(out.distance[c], locale_features::matchDistance(q->second, patterns_[i], matchOf(c)));
   }
   const auto nearest = std::min_element(out.distance.begin(), out.distance.end());
   if (!std::isfinite(*nearest))

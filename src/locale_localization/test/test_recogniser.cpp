@@ -104,6 +104,36 @@ TEST(LocaleRecogniser, RecognisesAKnownLocaleAndRejectsAnUnknownOne)
   EXPECT_THROW(recogniser.recognise(box(33, 31, 40, 25, 8), "hall"), std::invalid_argument);
 }
 
+// Each type by its own matching: rooms over what both maps sensed (a room seen in part), doors over the
+// whole grid.
+TEST(LocaleRecogniser, MatchesRoomsSeenInPartOverWhatBothSensed)
+{
+  const Fixture f;
+  auto half = box(31, 34, 30, 30, 5);  // a fourth visit of room_a that saw only its left half
+  for (auto& [sensor, grid] : half)
+    for (int y = 0; y < grid.height(); ++y)
+      for (int x = 46; x < grid.width(); ++x)
+        grid.set({ x, y }, 0);
+  RecogniserOptions whole, rooms_over_overlap;
+  whole.room_match.sensed_overlap_only = false;
+  whole.door_match.sensed_overlap_only = false;
+  rooms_over_overlap = whole;
+  rooms_over_overlap.room_match.sensed_overlap_only = true;
+  const LocaleRecogniser over_whole(f.db, f.dir, whole);
+  const LocaleRecogniser by_overlap(f.db, f.dir, rooms_over_overlap);
+  const int room = f.db.indexOf("room_a");
+  const Recognition seen_in_part = by_overlap.recognise(half, "room");
+  EXPECT_LT(seen_in_part.distance[room], over_whole.recognise(half, "room").distance[room] - 0.1);
+  EXPECT_EQ(seen_in_part.nearest, room);
+  // Doors are unchanged by the rooms' option.
+  EXPECT_DOUBLE_EQ(by_overlap.recognise(box(33, 31, 40, 25, 8), "door").distance[f.db.indexOf("door_a")],
+                   over_whole.recognise(box(33, 31, 40, 25, 8), "door").distance[f.db.indexOf("door_a")]);
+
+  RecogniserOptions mismatched;
+  mismatched.room_match.sensors = { "sonar" };
+  EXPECT_THROW(LocaleRecogniser(f.db, f.dir, mismatched), std::invalid_argument);
+}
+
 TEST(LocaleRecogniser, AMissingPatternIsNamed)
 {
   Fixture f;

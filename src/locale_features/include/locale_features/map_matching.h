@@ -19,6 +19,7 @@
 
 namespace locale_features
 {
+/// The defaults are the lab's aligned matching (its aligned_1nn), which the localizer uses too.
 struct MatchOptions
 {
   std::string align_sensor = "sonar";                  ///< the map whose correlation picks the alignment
@@ -28,7 +29,7 @@ struct MatchOptions
   std::vector<int> thresholds{};
   double max_rotation_deg = 20.0;  ///< searched both ways
   double rotation_step_deg = 2.0;
-  int max_shift_cells = 10;        ///< searched both ways in x and y (0.2 m cells: 2 m)
+  int max_shift_cells = 20;        ///< searched both ways in x and y (0.2 m cells: 4 m)
   double blur_sigma_cells = 1.5;   ///< Gaussian blur before correlating: tolerance of small misplacement
   /// The alignment map's similarity over what both maps sensed only (cells of any certainty > 0): walls
   /// one map shows where the other never looked (a room seen in part, a doorway passed the other way) do

@@ -6,7 +6,9 @@
 #pragma once
 
 #include <array>
+#include <map>
 #include <opencv2/core.hpp>
+#include <string>
 #include <vector>
 
 #include "locale_core/himm_grid.h"
@@ -33,6 +35,36 @@ struct Preprocessed
 };
 
 Preprocessed preprocess(const locale_core::HimmGrid& grid, const PreprocessOptions& options = PreprocessOptions());
+
+/// A room's map confined to the room: what its walls enclose (the thesis's Figure 4.1 free space, closed
+/// at the doorway and the windows), without what was seen through them.
+struct ConfineOptions
+{
+  int occupied_threshold = 8;  ///< CV at or above: a wall or furniture
+  /// Gaps in the walls up to twice this (a doorway, a window) are closed when finding what they enclose.
+  double seal_m = 1.0;
+  double wall_reach_m = 0.4;  ///< the region keeps what was sensed within this of the enclosed space: its walls
+  /// Of several enclosed spaces, the largest within `seed_reach_m` of this point of the locale frame (x,
+  /// y into the room from the doorway's midpoint at the origin), or else the nearest.
+  double seed_x_m = 0.0, seed_y_m = 1.0, seed_reach_m = 2.0;
+};
+
+/**
+ * @brief The room region of a room's grid (255 = kept): the walls (cells at or above the occupied
+ * threshold) grown by `seal_m`, the space they enclose (not reachable from the grid's edge) grown back
+ * by as much and its largest part near the seed point, widened by `wall_reach_m`. All 255 (nothing cut) when
+ * the walls enclose nothing: a room seen too little to close.
+ * @throws std::invalid_argument for a negative or non-finite distance or seed.
+ */
+cv::Mat roomRegion(const locale_core::HimmGrid& grid, const ConfineOptions& options = ConfineOptions());
+
+/**
+ * @brief Every map of the set with the cells outside the room region of the `by` map set to 0 (never sensed).
+ * @throws std::invalid_argument when the set has no `by` map or its maps differ in geometry.
+ */
+std::map<std::string, locale_core::HimmGrid> confineToRoom(const std::map<std::string, locale_core::HimmGrid>& maps,
+                                                           const std::string& by,
+                                                           const ConfineOptions& options = ConfineOptions());
 
 /// Writes the six panels side by side, north up, as one PNG (atomically). @throws std::runtime_error
 void writeFigure41(const Preprocessed& panels, const std::string& path, int scale = 3);

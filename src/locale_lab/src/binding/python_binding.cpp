@@ -91,13 +91,20 @@ PYBIND11_MODULE(locale_lab_py, m)
 
   m.def(
       "load_locale_maps",
-      [](const std::string& directory, const std::string& name) {
-        py::dict out;
+      [](const std::string& directory, const std::string& name, bool confine_to_room) {
+        std::map<std::string, locale_core::HimmGrid> maps;
         for (const auto& g : locale_core::loadLocaleMaps(directory, name))
-          out[py::str(g.sensor)] = toArray(g.grid);
+          maps.emplace(g.sensor, g.grid);
+        if (confine_to_room)  // by the range sensor's map: the sonar's, or a laser-only set's laser map
+          maps = locale_features::confineToRoom(maps, maps.count("sonar") || !maps.count("laser") ? "sonar" : "laser");
+        py::dict out;
+        for (const auto& [sensor, grid] : maps)
+          out[py::str(sensor)] = toArray(grid);
         return out;
       },
-      py::arg("directory"), py::arg("name"), "A saved locale map set as {sensor: grid}.");
+      py::arg("directory"), py::arg("name"), py::arg("confine_to_room") = false,
+      "A saved locale map set as {sensor: grid}; confine_to_room: every map cut to the room region of its "
+      "range sensor's map (locale_features::confineToRoom, the free space cut at the doorway).");
 
   m.def(
       "read_dataset_index",

@@ -54,10 +54,9 @@ py::list toList(const std::vector<SelectionStep>& steps)
   return out;
 }
 
-// The lab's alignment search (aligned_1nn): +-20 degrees in 2 degree steps, shifts of +-20 cells, a blur
-// of 1.5 cells; every binding that aligns maps uses it unless told otherwise.
-constexpr double kLabMaxRotationDeg = 20.0, kLabRotationStepDeg = 2.0, kLabBlurSigmaCells = 1.5;
-constexpr int kLabMaxShiftCells = 20;
+// The lab's alignment search (aligned_1nn) is MatchOptions' default; every binding that aligns maps uses
+// it unless told otherwise.
+const locale_features::MatchOptions kLabMatch;
 
 locale_features::MatchOptions matchOptions(const std::vector<std::string>& sensors, double max_rotation_deg,
                                            double rotation_step_deg, int max_shift_cells, double blur_sigma_cells,
@@ -241,9 +240,9 @@ void defineLab(py::module_& m)
         return out;
       },
       py::arg("map_sets"), py::arg("sensors") = std::vector<std::string>{ "sonar", "vision" },
-      py::arg("weights") = std::vector<double>{}, py::arg("max_rotation_deg") = kLabMaxRotationDeg,
-      py::arg("rotation_step_deg") = kLabRotationStepDeg, py::arg("max_shift_cells") = kLabMaxShiftCells,
-      py::arg("blur_sigma_cells") = kLabBlurSigmaCells,
+      py::arg("weights") = std::vector<double>{}, py::arg("max_rotation_deg") = kLabMatch.max_rotation_deg,
+      py::arg("rotation_step_deg") = kLabMatch.rotation_step_deg, py::arg("max_shift_cells") = kLabMatch.max_shift_cells,
+      py::arg("blur_sigma_cells") = kLabMatch.blur_sigma_cells,
       py::arg("sensed_overlap_only") = false, py::arg("progress") = nullptr,
       "Distances sum(weight * (1 - similarity)) between aligned map sets ({sensor: grid}); the first sensor "
       "aligns (sensed_overlap_only: its similarity over what both maps sensed, MatchOptions').");
@@ -256,8 +255,8 @@ void defineLab(py::module_& m)
         std::vector<locale_features::MapSet> sets;
         for (const auto& set : map_sets)
           sets.push_back(toGrids(set));
-        const auto options = matchOptions(sensors, max_rotation_deg, kLabRotationStepDeg, kLabMaxShiftCells,
-                                          kLabBlurSigmaCells, sensed_overlap_only);
+        const auto options = matchOptions(sensors, max_rotation_deg, kLabMatch.rotation_step_deg, kLabMatch.max_shift_cells,
+                                          kLabMatch.blur_sigma_cells, sensed_overlap_only);
         const auto classifier =
             std::make_shared<const locale_features::LocaleModelClassifier>(std::move(sets), y, classes, options);
         return PyTrainer{ [classifier](const std::vector<int>& training) -> Predictor {
@@ -268,7 +267,7 @@ void defineLab(py::module_& m)
       },
       py::arg("map_sets"), py::arg("y"), py::arg("classes"),
       py::arg("sensors") = std::vector<std::string>{ "sonar", "vision" },
-      py::arg("max_rotation_deg") = kLabMaxRotationDeg, py::arg("sensed_overlap_only") = false,
+      py::arg("max_rotation_deg") = kLabMatch.max_rotation_deg, py::arg("sensed_overlap_only") = false,
       "The nearest locale model: each class's training map sets fused (locale_features::fuseMapSets), a "
       "pattern given the class whose model its maps match best (the same search as match_distance_matrix).");
   m.def(
@@ -277,7 +276,7 @@ void defineLab(py::module_& m)
          const std::map<std::string, py::array_t<uint8_t, py::array::c_style | py::array::forcecast>>& b,
          const std::vector<std::string>& sensors) {
         const auto options =
-            matchOptions(sensors, kLabMaxRotationDeg, kLabRotationStepDeg, kLabMaxShiftCells, kLabBlurSigmaCells);
+            matchOptions(sensors, kLabMatch.max_rotation_deg, kLabMatch.rotation_step_deg, kLabMatch.max_shift_cells, kLabMatch.blur_sigma_cells);
         const auto r = locale_features::matchMaps(locale_features::prepareMaps(toGrids(a), options),
                                                   locale_features::prepareMaps(toGrids(b), options), options);
         return py::dict(py::arg("similarity") = r.similarity, py::arg("rotation_deg") = r.rotation_deg,

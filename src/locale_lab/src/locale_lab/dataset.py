@@ -31,9 +31,10 @@ class MapSet:
         self.maps = maps
 
 
-def load_dataset(directory, warn=lambda message: print(message, file=sys.stderr)):
+def load_dataset(directory, warn=lambda message: print(message, file=sys.stderr), confine_rooms=False):
     """All readable map sets of a dataset. A map set whose files are missing or corrupt is reported by
-    name and skipped; a missing or malformed index raises DatasetError naming it."""
+    name and skipped; a missing or malformed index raises DatasetError naming it. `confine_rooms`: each
+    room's maps cut to the room (its free space cut at the doorway; what was seen through it dropped)."""
     index = os.path.join(directory, "index.csv")
     if not os.path.isfile(index):
         raise DatasetError("no dataset index at %s (a build_dataset directory has one)" % index)
@@ -47,7 +48,8 @@ def load_dataset(directory, warn=lambda message: print(message, file=sys.stderr)
     for row in rows:
         folder, name = os.path.split(row["map_name"])
         try:
-            maps = lf.load_locale_maps(os.path.join(directory, folder), name)
+            maps = lf.load_locale_maps(os.path.join(directory, folder), name,
+                                       confine_to_room=confine_rooms and row["locale_type"] == "room")
         except RuntimeError as error:
             warn("%s: map set '%s' unreadable (%s): skipped" % (index, row["map_name"], error))
             skipped += 1
@@ -64,7 +66,7 @@ def load_dataset(directory, warn=lambda message: print(message, file=sys.stderr)
     return sets, skipped
 
 
-def load_datasets(directories, worlds=(), warn=lambda message: print(message, file=sys.stderr)):
+def load_datasets(directories, worlds=(), warn=lambda message: print(message, file=sys.stderr), confine_rooms=False):
     """The map sets of one or more datasets, with {door locale id: room locale id} of their worlds
     (`worlds`: none, or one per dataset, in the same order). Several datasets are several buildings in one
     experiment: each locale's id and name then start with its dataset's folder name (`<folder>/`), so two
@@ -77,7 +79,7 @@ def load_datasets(directories, worlds=(), warn=lambda message: print(message, fi
         labels = ["%d_%s" % (k, label) for k, label in enumerate(labels)]
     sets, skipped, room_of_door = [], 0, {}
     for k, directory in enumerate(directories):
-        these, unreadable = load_dataset(directory, warn)
+        these, unreadable = load_dataset(directory, warn, confine_rooms)
         pairs = door_room_pairs(worlds[k]) if worlds else {}
         if len(directories) > 1:
             prefix = labels[k] + "/"

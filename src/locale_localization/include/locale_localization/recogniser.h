@@ -18,7 +18,10 @@ namespace locale_localization
 {
 struct RecogniserOptions
 {
-  locale_features::MatchOptions match;  ///< sonar aligns, vision compared (the lab's aligned_1nn)
+  /// The matching of a query against door patterns and against room patterns: by default the lab's
+  /// aligned_1nn (sonar aligns, vision compared at that alignment) for both; each type may have its own
+  /// (over what both maps sensed only, a full-circle search), but both must compare the same sensors.
+  locale_features::MatchOptions door_match, room_match;
   /// Likelihood exp(-(d - d_nearest) / temperature) of a locale whose nearest pattern is at match distance d.
   double temperature = 0.05;
   /// Likelihood of a locale of the other type than the hint (a door map is rarely a room).
@@ -56,6 +59,7 @@ public:
   bool patternOrigin(int c, double* x, double* y) const;
   /// The threshold of a locale without a learned rejection distance (0 with fewer than two patterns of a locale).
   double defaultThreshold() const { return default_threshold_; }
+  const RecogniserOptions& options() const { return options_; }
 
 private:
   locale_topology::LocaleDatabase db_;
@@ -64,6 +68,8 @@ private:
   std::vector<int> pattern_locale_;
   std::map<int, locale_core::GridGeometry> pattern_geometry_;  ///< per locale with patterns: its first one's
   double default_threshold_ = 0.0;
+
+  const locale_features::MatchOptions& matchOf(int locale) const;
 };
 
 }  // namespace locale_localization
