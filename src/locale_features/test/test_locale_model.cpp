@@ -64,18 +64,83 @@ TEST(LocaleModel, APartialVisitIsNearestTheModelOfItsLocale)
   MatchOptions options;
   options.sensors = { "sonar" };
   const LocaleModelClassifier classifier(sets, y, 2, options);
-  const std::vector<PreparedMaps> models = classifier.models({ 0, 1, 2, 3, 0 });
+  const auto models = classifier.models({ 0, 1, 2, 3, 0 });
   ASSERT_EQ(models.size(), 2u);
   EXPECT_EQ(classifier.nearest(models, 4), 0);
   EXPECT_EQ(classifier.nearest(models, 2), 1);
   const std::vector<double> d = classifier.distances(models, 4);
   EXPECT_LT(d[0], d[1]);
 
-  const std::vector<PreparedMaps> only_one = classifier.models({ 2 });
+  const auto only_one = classifier.models({ 2 });
   EXPECT_TRUE(std::isinf(classifier.distances(only_one, 4)[0])) << "a class without training patterns has no model";
   EXPECT_EQ(classifier.nearest(only_one, 4), 1);
   EXPECT_EQ(classifier.nearest(classifier.models({}), 4), -1);
   EXPECT_THROW(classifier.models({ 7 }), std::out_of_range);
   EXPECT_THROW(LocaleModelClassifier(sets, { 0, 1 }, 2, options), std::invalid_argument);
   EXPECT_THROW(LocaleModelClassifier(sets, { 0, 0, 1, 1, 2 }, 2, options), std::invalid_argument);
+}
+
+// A visit's maps turned round and shifted (a pass the other way, a frame off) are put back onto another
+// visit's by the fit of a full-circle search, so the model fuses one room, not two drawn across each other.
+TEST(LocaleModel, AVisitIsAlignedOntoAnotherBeforeFusion)
+{
+  // A room with a cupboard along its west end, so that a half turn does not fit it.
+  MapSet a = roomPart(40, 24, 0.0, 1.0);
+  for (int y = 42; y <= 57; ++y)
+    for (int x = 33; x <= 36; ++x)
+      a["sonar"].set({ x, y }, 12);
+  MapSet b;
+  {
+    locale_core::HimmGrid turned;
+    for (int y = 0; y < 100; ++y)
+      for (int x = 0; x < 100; ++x)
+      {
+        const int u = 99 - x + 4, v = 99 - y - 3;  // turned 180 degrees about the centre, moved 4 and -3 cells
+        if (u >= 0 && u < 100 && v >= 0 && v < 100 && a.at("sonar").at(x, y) > 0)
+          turned.set({ u, v }, 12);
+      }
+    b["sonar"] = turned;
+  }
+  MatchOptions circle;
+  circle.sensors = { "sonar" };
+  circle.max_rotation_deg = 180.0;
+  circle.rotation_step_deg = 3.0;
+  const MatchResult fit = matchMaps(prepareMaps(a, circle, false), prepareMaps(b, circle), circle);
+  EXPECT_NEAR(std::abs(fit.rotation_deg), 180.0, 3.0);
+  const MapSet back = alignOnto(b, fit);
+  int walls = 0, matched = 0, before = 0;
+  for (int y = 0; y < 100; ++y)
+    for (int x = 0; x < 100; ++x)
+      if (a.at("sonar").at(x, y) > 0)
+      {
+        ++walls;
+        bool near = false, near_before = false;
+        for (int dy = -1; dy <= 1; ++dy)
+          for (int dx = -1; dx <= 1; ++dx)
+          {
+            near = near || (back.at("sonar").contains({ x + dx, y + dy }) && back.at("sonar").at(x + dx, y + dy) > 0);
+            near_before = near_before || (b.at("sonar").contains({ x + dx, y + dy }) && b.at("sonar").at(x + dx, y + dy) > 0);
+          }
+        matched += near;
+        before += near_before;
+      }
+  EXPECT_GT(matched, 0.9 * walls) << "the walls lie on each other again";
+  EXPECT_LT(before, 0.5 * walls) << "they did not before";
+
+  // The classifier fuses a visit onto another it fits within the query search's turn: with the full
+  // circle searched, the turned visit joins the other's model and a third visit is near that one model.
+  // With the +-20 degrees of the lab, it is a model of its own (a doorway passed the other way).
+  const std::vector<MapSet> sets = { a, b, roomPart(30, 30, 0.0, 1.0), roomPart(30, 30, 0.0, 1.0), a };
+  MatchOptions options;
+  options.sensors = { "sonar" };
+  const auto by_direction = LocaleModelClassifier(sets, { 0, 0, 1, 1, 0 }, 2, options).models({ 0, 1, 2, 3 });
+  EXPECT_EQ(by_direction[0].size(), 2u) << "a model per direction";
+  EXPECT_EQ(by_direction[1].size(), 1u);
+  options.max_rotation_deg = 180.0;
+  options.rotation_step_deg = 3.0;
+  const LocaleModelClassifier classifier(sets, { 0, 0, 1, 1, 0 }, 2, options);
+  const auto models = classifier.models({ 0, 1, 2, 3 });
+  ASSERT_EQ(models[0].size(), 1u) << "one model, the turned visit aligned onto the other";
+  EXPECT_EQ(classifier.nearest(models, 4), 0);
+  EXPECT_LT(classifier.distances(models, 4)[0], 0.2);
 }

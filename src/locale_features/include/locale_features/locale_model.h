@@ -31,10 +31,21 @@ locale_core::HimmGrid fuseVisits(const std::vector<const locale_core::HimmGrid*>
 MapSet fuseMapSets(const std::vector<const MapSet*>& sets);
 
 /**
- * @brief The nearest-model rule over patterns (map sets) of known classes: the model of each class is
- * fuseMapSets of its training patterns, and a pattern goes to the class whose model is at the least
- * matchDistance (the model aligned to, the pattern turned and shifted onto it). Each pattern's maps are
- * prepared once, with their rotations; models are prepared per training set.
+ * @brief Map set `b` turned and shifted onto `a` by the fit of matchMaps(a, b) (its rotation about the grid
+ * centre, then its shift in cells), resampled to the nearest cell; what falls outside the grid is lost
+ * and what comes in from outside is never sensed.
+ */
+MapSet alignOnto(const MapSet& b, const MatchResult& fit);
+
+/**
+ * @brief The nearest-model rule over patterns (map sets) of known classes. A class's training patterns are
+ * fused into one model per direction: each is aligned onto the first pattern of a model it fits as well
+ * within the query search's turn (MatchOptions::max_rotation_deg) as over the full circle (within 0.02 of
+ * similarity), or starts a model of its own, so a doorway passed both ways is two models, each seen from
+ * its side. A pattern
+ * goes to the class with the model at the least matchDistance (the model aligned to, the pattern turned and
+ * shifted onto it). Each pattern's maps are prepared once, with their rotations; the alignments of each
+ * class's patterns onto one another are found once; models are prepared per training set.
  */
 class LocaleModelClassifier
 {
@@ -42,15 +53,16 @@ public:
   /// @throws std::invalid_argument for sizes that do not agree, a label outside 0..classes-1, or bad options.
   LocaleModelClassifier(std::vector<MapSet> sets, std::vector<int> y, int classes, MatchOptions options);
 
-  /// The classes' models from the patterns `training` (a pattern named twice counts once); a class with
-  /// no training pattern has no model (an empty PreparedMaps: never nearest).
-  std::vector<PreparedMaps> models(const std::vector<int>& training) const;
+  /// Per class, its models from the patterns `training` (a pattern named twice counts once); a class with
+  /// no training pattern has none (never nearest).
+  using Models = std::vector<std::vector<PreparedMaps>>;
+  Models models(const std::vector<int>& training) const;
 
   /// The class of the model nearest to pattern `pattern`'s maps; -1 if no class has a model.
-  int nearest(const std::vector<PreparedMaps>& models, int pattern) const;
+  int nearest(const Models& models, int pattern) const;
 
-  /// matchDistance of pattern `pattern` to each model (a class without one: infinity).
-  std::vector<double> distances(const std::vector<PreparedMaps>& models, int pattern) const;
+  /// Per class, the least matchDistance of pattern `pattern` to its models (a class without one: infinity).
+  std::vector<double> distances(const Models& models, int pattern) const;
 
 private:
   std::vector<MapSet> sets_;
@@ -58,6 +70,14 @@ private:
   int classes_;
   MatchOptions options_;
   std::vector<PreparedMaps> queries_;  // per pattern, with rotations
+  /// Pattern i aligned onto pattern j of the same class: within the query search's turn, and the alignment
+  /// sensor's similarity of the best fit over the full circle.
+  struct PairFit
+  {
+    MatchResult in_range;
+    double full_circle_similarity = 0.0;
+  };
+  std::vector<std::map<std::size_t, PairFit>> fit_;  ///< fit_[i][j]; empty across classes
 };
 
 }  // namespace locale_features

@@ -260,8 +260,8 @@ void defineLab(py::module_& m)
         const auto classifier =
             std::make_shared<const locale_features::LocaleModelClassifier>(std::move(sets), y, classes, options);
         return PyTrainer{ [classifier](const std::vector<int>& training) -> Predictor {
-          const auto models = std::make_shared<const std::vector<locale_features::PreparedMaps>>(
-              classifier->models(training));
+          const auto models =
+              std::make_shared<const locale_features::LocaleModelClassifier::Models>(classifier->models(training));
           return [classifier, models](int pattern) { return classifier->nearest(*models, pattern); };
         } };
       },
