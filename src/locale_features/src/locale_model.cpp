@@ -84,6 +84,8 @@ LocaleModelClassifier::LocaleModelClassifier(std::vector<MapSet> sets, std::vect
     if (label < 0 || label >= classes_)
       throw std::invalid_argument("locale models: label " + std::to_string(label) + " outside 0.." +
                                   std::to_string(classes_ - 1));
+  align_ = static_cast<std::size_t>(std::find(options_.sensors.begin(), options_.sensors.end(), options_.align_sensor) -
+                                    options_.sensors.begin());
   queries_.reserve(sets_.size());
   for (const MapSet& set : sets_)
     queries_.push_back(prepareMaps(set, options_));
@@ -92,8 +94,6 @@ LocaleModelClassifier::LocaleModelClassifier(std::vector<MapSet> sets, std::vect
   MatchOptions circle = options_;
   circle.max_rotation_deg = 180.0;
   circle.rotation_step_deg = 3.0;
-  const std::size_t align = static_cast<std::size_t>(
-      std::find(options_.sensors.begin(), options_.sensors.end(), options_.align_sensor) - options_.sensors.begin());
   fit_.resize(sets_.size());
   for (int k = 0; k < classes_; ++k)
   {
@@ -101,20 +101,17 @@ LocaleModelClassifier::LocaleModelClassifier(std::vector<MapSet> sets, std::vect
     for (std::size_t i = 0; i < sets_.size(); ++i)
       if (y_[i] == k)
         members.push_back(i);
-    std::vector<PreparedMaps> turned, fixed_circle, fixed;
+    // A set prepared with its rotations serves as the `a` of matchMaps too.
+    std::vector<PreparedMaps> turned;
     for (std::size_t i : members)
-    {
       turned.push_back(prepareMaps(sets_[i], circle));
-      fixed_circle.push_back(prepareMaps(sets_[i], circle, false));
-      fixed.push_back(prepareMaps(sets_[i], options_, false));
-    }
     for (std::size_t a = 0; a < members.size(); ++a)
       for (std::size_t b = 0; b < members.size(); ++b)
         if (a != b)
         {
           PairFit& f = fit_[members[b]][members[a]];
-          f.in_range = matchMaps(fixed[a], queries_[members[b]], options_);
-          f.full_circle_similarity = matchMaps(fixed_circle[a], turned[b], circle).similarity.at(align);
+          f.in_range = matchMaps(queries_[members[a]], queries_[members[b]], options_);
+          f.full_circle_similarity = matchMaps(turned[a], turned[b], circle).similarity.at(align_);
         }
   }
 }
@@ -133,8 +130,6 @@ LocaleModelClassifier::Models LocaleModelClassifier::models(const std::vector<in
     taken[static_cast<std::size_t>(p)] = true;
     of_class[static_cast<std::size_t>(y_[static_cast<std::size_t>(p)])].push_back(static_cast<std::size_t>(p));
   }
-  const std::size_t align = static_cast<std::size_t>(
-      std::find(options_.sensors.begin(), options_.sensors.end(), options_.align_sensor) - options_.sensors.begin());
   Models out(static_cast<std::size_t>(classes_));
   for (std::size_t k = 0; k < of_class.size(); ++k)
   {
@@ -147,7 +142,7 @@ LocaleModelClassifier::Models LocaleModelClassifier::models(const std::vector<in
       std::size_t m = 0;
       const auto fits = [&](std::size_t r) {
         const PairFit& f = fit_[i].at(r);
-        return f.in_range.similarity.at(align) >= f.full_circle_similarity - 0.02;
+        return f.in_range.similarity.at(align_) >= f.full_circle_similarity - 0.02;
       };
       while (m < reference.size() && !fits(reference[m]))
         ++m;

@@ -89,7 +89,8 @@ Recognition LocaleRecogniser::recognise(const std::map<std::string, locale_core:
     out.unknown = true;
     return out;
   }
-  // The query prepared once for each type that competes, with that type's matching.
+  // The query prepared once for each type that competes, with that type's matching; the patterns are
+  // turned onto it, so it needs no rotated copies.
   std::map<locale_topology::LocaleType, locale_features::PreparedMaps> query;
   for (size_t i = 0; i < patterns_.size(); ++i)
   {
@@ -99,7 +100,7 @@ Recognition LocaleRecogniser::recognise(const std::map<std::string, locale_core:
       continue;  // only the hinted type competes for the nearest pattern
     auto q = query.find(type);
     if (q == query.end())
-      q = query.emplace(type, locale_features::prepareMaps(maps, matchOf(c))).first;
+      q = query.emplace(type, locale_features::prepareMaps(maps, matchOf(c), false)).first;
     out.distance[c] = std::min(out.distance[c], locale_features::matchDistance(q->second, patterns_[i], matchOf(c)));
   }
   const auto nearest = std::min_element(out.distance.begin(), out.distance.end());

@@ -69,6 +69,7 @@ private:
   std::vector<int> y_;
   int classes_;
   MatchOptions options_;
+  std::size_t align_;                  // the alignment sensor's place in options_.sensors
   std::vector<PreparedMaps> queries_;  // per pattern, with rotations
   /// Pattern i aligned onto pattern j of the same class: within the query search's turn, and the alignment
   /// sensor's similarity of the best fit over the full circle.

@@ -59,7 +59,6 @@ public:
   bool patternOrigin(int c, double* x, double* y) const;
   /// The threshold of a locale without a learned rejection distance (0 with fewer than two patterns of a locale).
   double defaultThreshold() const { return default_threshold_; }
-  const RecogniserOptions& options() const { return options_; }
 
 private:
   locale_topology::LocaleDatabase db_;
