@@ -4,8 +4,9 @@
 // centre scan) is matched against the maps of all windows far enough back; the best match is right when
 // it shows the same place (locale_import::RevisitTruth: one window's path passes within 1.5 m of the
 // other's centre, or a loop edge joins their scans). Ours: the alignment searched over the full circle (a
-// place passed the other way round) and 8 m each way, judged over a run of consecutive pairs whose fits
-// must agree (locale_import::consistentRunScore) and whose fit puts the two windows at one place by the
+// place passed the other way round) and 8 m each way, judged over the history of the last 10 pairs of
+// consecutive windows, of which at least 2 must agree on one fit of one pass onto the other
+// (locale_import::consistentRunScore), and whose fit puts the two windows at one place by the
 // truth's own rule (fitClaimsSamePlace: the fit, not the poses); the peer: the lab's aligned_1nn search (+-20 degrees,
 // 4 m) of one window, on the same maps. The poses place each window's scans in its own map, give the
 // motion between a pass's consecutive windows (odometry's few metres) and the ground truth: no matcher
@@ -14,6 +15,7 @@
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
 
+#include <algorithm>
 #include <atomic>
 #include <chrono>
 #include <cmath>
@@ -45,7 +47,7 @@ using locale_core::optionNumber;
 
 const char* kUsage =
     "usage: revisit_bench LOG [--plot PR.png] [--maps DIR] [--answers CSV] [--window M] [--step M] [--gap M]\n"
-    "                     [--radius M] [--sequence N] [--tolerance-m M] [--tolerance-deg D]\n"
+    "                     [--radius M] [--sequence N] [--agreeing N] [--tolerance-m M] [--tolerance-deg D]\n"
     "                     [--max-shift CELLS] [--claim-place 0|1] [--standardise 0|1]\n"
     "                     [--overlap-only 0|1] [--min-overlap F]\n"
     "                     [--overlap-weight W] [--range-limit M] [--no-return-clear M]\n"
@@ -58,7 +60,8 @@ const char* kUsage =
     "  --radius     m from a window's centre within which another's path shows its place (default 1.5)\n"
     "  --claim-place  ours: a revisit only where its fit places the windows so (default 1)\n"
     "  --standardise  ours: each query's similarities standardised among its candidates (default 1)\n"
-    "  --sequence   ours: pairs of windows in a row a match is judged over (default 3; 1: the pair alone)\n"
+    "  --sequence   ours: pairs of windows in a row a match is judged over (default 10; 1: the pair alone)\n"
+    "  --agreeing   ours: of those, the pairs whose fits must agree, the pair itself included (default 2)\n"
     "  --tolerance-m, --tolerance-deg  ours: how far the run's fits may disagree (default 0.5 m, 5 degrees)\n"
     "  --max-shift  ours: the alignment's shift searched each way, 0.2 m cells (default 40: 8 m)\n"
     "  --overlap-only, --min-overlap, --overlap-weight  ours: the similarity over what both maps sensed\n"
@@ -230,7 +233,9 @@ int main(int argc, char** argv)
   std::string plot_path, maps_dir, answers_path;
   double window = 8.0, step = 2.0, gap = 10.0, radius = 1.5;
   locale_import::RunOptions run;
-  run.length = 3;
+  run.length = 10;
+  run.min_agreeing = 2;
+  bool agreeing_given = false;
   bool claim_place = true, standardise = true;
   locale_features::MatchOptions ours_options;
   ours_options.max_shift_cells = 40;
@@ -259,6 +264,11 @@ int main(int argc, char** argv)
         radius = optionNumber(option, value);
       else if (option == "--sequence")
         run.length = static_cast<int>(optionNumber(option, value));
+      else if (option == "--agreeing")
+      {
+        run.min_agreeing = static_cast<int>(optionNumber(option, value));
+        agreeing_given = true;
+      }
       else if (option == "--tolerance-m")
         run.tolerance_m = optionNumber(option, value);
       else if (option == "--tolerance-deg")
@@ -283,6 +293,8 @@ int main(int argc, char** argv)
         throw std::invalid_argument("unknown option " + option);
     }
     replay.limits.validate();
+    if (!agreeing_given)
+      run.min_agreeing = std::min(run.min_agreeing, run.length);  // --sequence 1: the pair alone
     run.validate();
   }
   catch (const std::invalid_argument& e)
@@ -330,7 +342,8 @@ int main(int argc, char** argv)
       locale_core::saveLocaleMaps(maps_dir, "window_" + std::to_string(k), { { "laser", maps[k] } });
   const locale_import::RevisitTruth truth(windows, poses, loop_edges, radius);
 
-  Matcher ours{ "full circle, agreeing runs of " + std::to_string(run.length) + (standardise ? ", standardised" : ""),
+  Matcher ours{ "full circle, " + std::to_string(run.min_agreeing) + " of " + std::to_string(run.length) +
+                    " pairs agreeing" + (standardise ? ", standardised" : ""),
                 ours_options },
       peer{ "aligned_1nn (+-20 deg)", {} };
   for (Matcher* m : { &ours, &peer })
@@ -354,6 +367,7 @@ int main(int argc, char** argv)
   }
   locale_import::RunOptions alone_run;
   alone_run.length = 1;
+  alone_run.min_agreeing = 1;
   const auto paths = locale_import::localPaths(windows, poses);
   auto ours_matches = by_ours.matches;
   if (standardise)

@@ -144,6 +144,9 @@ void RunOptions::validate() const
 {
   if (length < 1)
     throw std::invalid_argument("a run of windows needs a length of at least 1, got " + std::to_string(length));
+  if (min_agreeing < 1 || min_agreeing > length)
+    throw std::invalid_argument("a run's pairs that must agree must lie in [1, " + std::to_string(length) +
+                                "] (its length), got " + std::to_string(min_agreeing));
   if (!(tolerance_m >= 0.0) || !(tolerance_deg >= 0.0))
     throw std::invalid_argument("a run's tolerances must be >= 0, got " + std::to_string(tolerance_m) + " m and " +
                                 std::to_string(tolerance_deg) + " degrees");
@@ -185,26 +188,25 @@ std::optional<double> consistentRunScore(const std::vector<std::vector<WindowMat
   for (int direction : { 1, -1 })
   {
     double sum = 0.0;
-    bool agrees = true;
-    for (long u = 0; u < options.length && agrees; ++u)
+    int agreeing = 0;
+    for (long u = 0; u < options.length; ++u)
     {
       const long qq = static_cast<long>(q) - u, cc = static_cast<long>(c) - direction * u;
       if (qq < 0 || cc < 0 || qq >= n || cc >= n || !matches[qq][cc].matched)
-      {
-        agrees = false;
-        break;
-      }
+        continue;
       const WindowMatch& m = matches[qq][cc];
-      sum += m.similarity;
       // The query window q in candidate window c's frame, by way of the pair (qq, cc).
       const Pose2D carried = windows[c].pose.relative(windows[cc].pose)
                                  .compose(m.fit)
                                  .compose(windows[qq].pose.relative(windows[q].pose));
       const double turn = locale_core::normalizeAngle(carried.theta - own.theta);
-      agrees = std::hypot(carried.x - own.x, carried.y - own.y) <= options.tolerance_m &&
-               std::abs(turn) <= tolerance_rad;
+      if (std::hypot(carried.x - own.x, carried.y - own.y) <= options.tolerance_m && std::abs(turn) <= tolerance_rad)
+      {
+        sum += m.similarity;
+        ++agreeing;
+      }
     }
-    if (agrees)
+    if (agreeing >= options.min_agreeing)
     {
       const double score = sum / static_cast<double>(options.length);
       best = best ? std::max(*best, score) : score;

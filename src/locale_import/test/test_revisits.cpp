@@ -145,6 +145,7 @@ TEST(Revisits, ARunCountsWhenItsPairsAgreeOnOnePlacement)
   loose.tolerance_m = 1.5;
   EXPECT_NEAR(consistentRunScore(m, w, 3, 2, loose).value(), 0.8, 1e-12);
   run.length = 1;
+  run.min_agreeing = 1;
   EXPECT_DOUBLE_EQ(consistentRunScore(m, w, 3, 2, run).value(), 0.8) << "a run of one is the pair alone";
   m[3][2].matched = false;
   EXPECT_FALSE(consistentRunScore(m, w, 3, 2, run)) << "a pair not matched has no score";
@@ -169,6 +170,30 @@ TEST(Revisits, APassTheOtherWayRoundRunsBackwards)
   EXPECT_NEAR(consistentRunScore(m, w, 6, 1, run).value(), 0.7, 1e-12);  // (6,1), (5,2), (4,3)
   EXPECT_THROW((RunOptions{ 0, 0.5, 5.0 }).validate(), std::invalid_argument);
   EXPECT_THROW((RunOptions{ 2, -1.0, 5.0 }).validate(), std::invalid_argument);
+  EXPECT_THROW((RunOptions{ 2, 0.5, 5.0, 3 }).validate(), std::invalid_argument) << "more to agree than the run has";
+  EXPECT_THROW((RunOptions{ 2, 0.5, 5.0, 0 }).validate(), std::invalid_argument);
+}
+
+TEST(Revisits, ALongHistoryCountsThePairsThatAgree)
+{
+  std::vector<DriveWindow> w(6);
+  for (std::size_t k = 0; k < w.size(); ++k)
+    w[k].pose = Pose2D{ 2.0 * static_cast<double>(k), 0.0, 0.0 };
+  auto m = matchesOf(w, Pose2D{ 0.0, 0.3, 0.0 }, 0.6);
+  for (std::size_t a = 0; a < w.size(); ++a)  // as in the drive: a query is matched with earlier windows only
+    for (std::size_t b = a; b < w.size(); ++b)
+      m[a][b].matched = false;
+  m[4][3].fit = m[4][3].fit.compose(Pose2D{ 1.0, 0.0, 0.0 });  // one pair of the history snaps elsewhere
+  RunOptions run{ 4, 0.5, 5.0, 3 };
+  // (5,4), (4,3) off, (3,2), (2,1): three agree; the score is their sum over the run's length.
+  EXPECT_NEAR(consistentRunScore(m, w, 5, 4, run).value(), 3 * 0.6 / 4, 1e-12);
+  run.min_agreeing = 4;
+  EXPECT_FALSE(consistentRunScore(m, w, 5, 4, run)) << "every pair asked to agree";
+  run = RunOptions{ 4, 0.5, 5.0, 2 };
+  // (2,1) has only (1,0) and (0,-1) behind it: two of four agree, the pairs beyond the drive's start do not.
+  EXPECT_NEAR(consistentRunScore(m, w, 2, 1, run).value(), 2 * 0.6 / 4, 1e-12);
+  m[5][4].matched = false;
+  EXPECT_FALSE(consistentRunScore(m, w, 5, 4, run)) << "the pair itself must be matched";
 }
 
 TEST(Revisits, AFitClaimsTheSamePlaceOnlyWhereItPutsACentreNearThePath)

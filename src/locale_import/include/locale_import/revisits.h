@@ -102,10 +102,12 @@ void standardisePerQuery(std::vector<std::vector<WindowMatch>>& matches);
 /// A run of consecutive pairs that must agree on one fit of one pass onto the other.
 struct RunOptions
 {
-  int length = 2;               ///< pairs in the run, the pair itself included
+  int length = 2;               ///< pairs in the run, the pair itself included: the history looked back over
   double tolerance_m = 0.5;     ///< how far each pair's fit, carried to the pair itself, may lie from its fit
   double tolerance_deg = 5.0;   ///< and how far turned
-  /// @throws std::invalid_argument for a length under 1 or a tolerance that is not >= 0.
+  int min_agreeing = 2;         ///< pairs of the run that must agree, the pair itself included (length: all)
+  /// @throws std::invalid_argument for a length under 1, a min_agreeing outside [1, length] or a tolerance
+  /// that is not >= 0.
   void validate() const;
 };
 
@@ -113,11 +115,13 @@ struct RunOptions
  * @brief How surely query window q revisits candidate c, judged over a run of pairs: (q - u, c - u) for u
  * in [0, length) (the place passed the same way) or (q - u, c + u) (the other way round). Each pair's fit
  * is carried to the pair (q, c) by the motion between the windows of each pass (`windows`' poses, used only
- * relative to each other: what odometry gives over a few metres), and the run counts only if every
- * carried fit lies within the tolerances of (q, c)'s own: one rigid placement of one pass onto the other,
- * not a corridor that looks like any corridor at whatever offset suits each window. The score is the
- * run's mean similarity, the better of the two directions; none when no whole run of matched pairs
- * agrees (the drive's start, pairs not matched, fits that disagree).
+ * relative to each other: what odometry gives over a few metres), and it agrees if the carried fit lies
+ * within the tolerances of (q, c)'s own: one rigid placement of one pass onto the other, not a corridor
+ * that looks like any corridor at whatever offset suits each window. A pair that was not matched or lies
+ * beyond the drive's ends does not agree; where the passes part (a place passed the other way round shares
+ * a few metres of view) the rest of the run does not either. The score is the sum of the agreeing pairs'
+ * similarities over the run's length, the better of the two directions: evidence gathered along the
+ * history. None when (q, c) was not matched or fewer than min_agreeing pairs agree.
  * `matches[a][b]`: window a (query) matched with window b.
  */
 std::optional<double> consistentRunScore(const std::vector<std::vector<WindowMatch>>& matches,
