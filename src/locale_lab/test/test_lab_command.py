@@ -1,6 +1,6 @@
 """The lab command end to end: a small dataset the simulator builds (3 runs per locale), the report
-and results.json in their documented shape, two buildings in one experiment with a locale seen once, and
-bad input (a corrupt map file, a short index row, a missing index)."""
+and results.json in their documented shape, two buildings in one experiment with a locale seen once, locales
+left out, and bad input (a corrupt map file, a short index row, a missing index)."""
 
 import json
 import os
@@ -173,6 +173,23 @@ class LabCommand(unittest.TestCase):
                 self.assertEqual("locale_model_1nn" in results[t]["pipelines"], option == "--locale-models")
         for t in ("room", "door"):  # one model a locale, fused from its whole-room explorations
             self.assertLessEqual(results[t]["pipelines"]["locale_model_1nn"]["loo_error"], 0.5, t)
+
+    def test_locales_left_out_and_an_unknown_one_refused(self):
+        out = os.path.join(self.tmp, "out_left_out")
+        run = lab("--dataset", self.dataset, "--out", out, "--world", WORLD, "--bootstrap", "5",
+                  "--leave-out", "room_eb350", "door_d350")
+        self.assertEqual(run.returncode, 0, run.stderr)
+        self.assertIn("left out: room_eb350, door_d350", run.stderr)
+        with open(os.path.join(out, "results.json")) as f:
+            results = json.load(f)
+        self.assertEqual(results["left_out"], ["room_eb350", "door_d350"])
+        for t, gone in (("room", "room_eb350"), ("door", "door_d350")):
+            self.assertEqual(results[t]["classes"], 9)
+            self.assertEqual(results[t]["patterns"], 27)
+            self.assertNotIn(gone, results[t]["class_ids"])
+        run = lab("--dataset", self.dataset, "--out", out, "--leave-out", "room_eb999")
+        self.assertEqual(run.returncode, 2)
+        self.assertIn("--leave-out: no locale room_eb999", run.stderr)
 
     def test_a_missing_index_and_a_bad_option_are_refused(self):
         run = lab("--dataset", os.path.join(self.tmp, "nowhere"), "--out", os.path.join(self.tmp, "o"))

@@ -92,6 +92,17 @@ def load_datasets(directories, worlds=(), warn=lambda message: print(message, fi
     return sets, skipped, room_of_door
 
 
+def leave_out(sets, locale_ids):
+    """The map sets of every locale but those named (ids as the experiment names them, with the dataset's
+    folder first when there are several). An id no map set has raises DatasetError naming it."""
+    known = {s.locale_id for s in sets}
+    unknown = [i for i in locale_ids if i not in known]
+    if unknown:
+        raise DatasetError("--leave-out: no locale %s in the dataset (it has %s)" %
+                           (", ".join(unknown), ", ".join(sorted(known))))
+    return [s for s in sets if s.locale_id not in set(locale_ids)]
+
+
 def read_feature_table(path, locale_type):
     """A dataset_features CSV's rows of one locale type: (X, y, feature names, class ids); labels 0..n-1
     in sorted locale-id order."""
