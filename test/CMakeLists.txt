@@ -16,6 +16,12 @@ if(CATKIN_ENABLE_TESTING)
   add_rostest(localizer_recognition.test)
   add_rostest(sim_kidnapped_robot.test)
   add_rostest(delivery_three_rooms.test)
+  # Every package.xml key resolves on Debian 12 and every imported Python module is declared; no master.
+  add_test(NAME rosdep_keys
+           COMMAND ${CATKIN_ENV} /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/scripts/rosdep_keys_check.py -v)
+  # A package of another workspace builds against locale_core and locale_features (test/downstream_example).
+  add_test(NAME downstream_build
+           COMMAND ${CATKIN_ENV} /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/scripts/downstream_build_check.py -v)
   # make floorplans (scripts/run_floorplans.py) end to end on a plan the test draws; no master needed.
   add_test(NAME floorplans_command
            COMMAND ${CATKIN_ENV} /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/scripts/floorplans_command_check.py -v)

@@ -23,8 +23,18 @@
   <test_depend>locale_delivery</test_depend>
   <test_depend>locale_import</test_depend>
   <test_depend>rosbag</test_depend>
-  <test_depend>python3-actionlib</test_depend>
+  <test_depend>actionlib</test_depend>
   <test_depend>tf2_ros</test_depend>
   <test_depend>python3-yaml</test_depend>
   <test_depend>python3-pil</test_depend>
+  <test_depend>geometry_msgs</test_depend>
+  <test_depend>nav_msgs</test_depend>
+  <test_depend>sensor_msgs</test_depend>
+  <test_depend>std_msgs</test_depend>
+  <test_depend>std_srvs</test_depend>
+  <test_depend>tf2_msgs</test_depend>
+  <test_depend>visualization_msgs</test_depend>
+  <test_depend>locale_lab</test_depend>
+  <test_depend>python3-numpy</test_depend>
+  <test_depend>python3-rospkg</test_depend>
 </package>

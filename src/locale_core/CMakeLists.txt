@@ -12,7 +12,7 @@ find_package(mrpt-obs REQUIRED)
 catkin_package(
   INCLUDE_DIRS include
   LIBRARIES locale_core
-  DEPENDS OpenCV
+  CFG_EXTRAS locale_core-extras.cmake  # OpenCV, Eigen, MRPT and yaml-cpp for packages built against it
 )
 
 set(CMAKE_CXX_STANDARD 17)

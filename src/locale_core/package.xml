@@ -13,6 +13,6 @@
   <depend>eigen</depend>
   <depend>libopencv-dev</depend>
   <depend>yaml-cpp</depend>
-  <depend>mrpt2</depend>
+  <depend>mrpt</depend>
   <test_depend>gtest</test_depend>
 </package>

@@ -12,6 +12,7 @@
   <buildtool_depend>catkin</buildtool_depend>
   <depend>locale_core</depend>
   <depend>libopencv-dev</depend>
-  <depend>libfftw3-dev</depend>
+  <depend>libfftw3</depend>
+  <build_depend>pkg-config</build_depend>
   <test_depend>gtest</test_depend>
 </package>

@@ -13,7 +13,7 @@
   <depend>locale_core</depend>
   <depend>locale_world</depend>
   <depend>locale_features</depend>  <!-- revisit_bench's matchers -->
-  <depend>mrpt2</depend>
+  <depend>mrpt</depend>
   <depend>yaml-cpp</depend>
   <test_depend>gtest</test_depend>
 </package>

@@ -19,7 +19,8 @@
   <exec_depend>python3-numpy</exec_depend>
   <exec_depend>python3-yaml</exec_depend>
   <exec_depend>python3-matplotlib</exec_depend>
-  <test_depend>python3-sklearn</test_depend>
+  <exec_depend>python3-sklearn</exec_depend>  <!-- lab_bench.py's peer -->
+  <test_depend>python3-opencv</test_depend>
   <test_depend>locale_sim</test_depend>
   <test_depend>locale_import</test_depend>
   <test_depend>locale_manager</test_depend>

@@ -28,6 +28,7 @@
   <depend>roslib</depend>
   <depend>yaml-cpp</depend>
   <exec_depend>rospy</exec_depend>
+  <exec_depend>std_msgs</exec_depend>
   <exec_depend>rviz</exec_depend>
   <test_depend>rostest</test_depend>
   <test_depend>gtest</test_depend>

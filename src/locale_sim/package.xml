@@ -16,6 +16,7 @@
   <depend>locale_vision</depend>
   <depend>libopencv-dev</depend>
   <depend>yaml-cpp</depend>
+  <depend>mrpt</depend>
   <test_depend>gtest</test_depend>
   <test_depend>locale_features</test_depend>
 </package>

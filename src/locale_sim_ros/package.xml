@@ -26,5 +26,6 @@
   <depend>visualization_msgs</depend>
   <exec_depend>rospy</exec_depend>
   <exec_depend>locale_mapping</exec_depend>
+  <exec_depend>xterm</exec_depend>  <!-- the teleop's terminal in the demo launch files -->
   <test_depend>rostest</test_depend>
 </package>
