@@ -10,6 +10,7 @@ apart: EB 330 / EB 350 (same size and layout, one poster differs) and EB 335 / E
 layout, only one has the AC unit).
 """
 
+import argparse
 import os
 import random
 import sys
@@ -214,4 +215,7 @@ def write(path, b):
 
 
 if __name__ == "__main__":
-    main(sys.argv[1] if len(sys.argv) > 1 else "maps/eb_floor3.world.yaml")
+    p = argparse.ArgumentParser(description=__doc__.strip().split("\n\n")[0])
+    p.add_argument("out", nargs="?", default="maps/eb_floor3.world.yaml",
+                   help="the world file to write (default: maps/eb_floor3.world.yaml)")
+    main(p.parse_args().out)

@@ -22,6 +22,9 @@ if(CATKIN_ENABLE_TESTING)
   # A package of another workspace builds against locale_core and locale_features (test/downstream_example).
   add_test(NAME downstream_build
            COMMAND ${CATKIN_ENV} /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/scripts/downstream_build_check.py -v)
+  # Every command-line tool answers --help with its usage and exit code 0.
+  add_test(NAME tools_help
+           COMMAND ${CATKIN_ENV} /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/scripts/tools_help_check.py -v)
   # make floorplans (scripts/run_floorplans.py) end to end on a plan the test draws; no master needed.
   add_test(NAME floorplans_command
            COMMAND ${CATKIN_ENV} /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/scripts/floorplans_command_check.py -v)

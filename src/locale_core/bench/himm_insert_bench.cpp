@@ -14,6 +14,7 @@
 #include <vector>
 
 #include "locale_core/bench_report.h"
+#include "locale_core/command_line.h"
 #include "locale_core/himm_metric_map.h"
 #include "locale_core/sensor_models.h"
 
@@ -50,9 +51,24 @@ double medianSeconds(Reset reset, Run run)
 
 }  // namespace
 
+namespace
+{
+const char* kUsage =
+    "usage: himm_insert_bench [READINGS]\n"
+    "  the same sonar readings (default 1000000, 10 % without echo) into our HIMM grid, through its\n"
+    "  MRPT metric-map API and into MRPT's COccupancyGridMap2D; one JSON bench line each\n";
+}  // namespace
+
 int main(int argc, char** argv)
 {
+  if (locale_core::answeredHelp(argc, argv, kUsage))
+    return 0;
   const long readings = argc > 1 ? std::atol(argv[1]) : 1000000;
+  if (readings <= 0)
+  {
+    std::fprintf(stderr, "himm_insert_bench: READINGS must be a positive number, got '%s'\n", argv[1]);
+    return 2;
+  }
   const long rings_count = (readings + kRingSize - 1) / kRingSize;
 
   // One set of readings for everybody, 10% without echo. Robots stay within 1.5 m of the centre of

@@ -6,13 +6,30 @@
 #include <chrono>
 #include <cstdio>
 #include <random>
+#include <string>
 
 #include "locale_core/bench_report.h"
+#include "locale_core/command_line.h"
 #include "locale_features/features.h"
 #include "locale_features/map_matching.h"
 
-int main()
+namespace
 {
+const char* kUsage =
+    "usage: features_bench\n"
+    "  the 24 features of a three-map locale, ours against cv::moments + cv::HuMoments, and the\n"
+    "  aligned map matching of two map sets, ours against cv::matchTemplate; one JSON bench line each\n";
+}  // namespace
+
+int main(int argc, char** argv)
+{
+  if (locale_core::answeredHelp(argc, argv, kUsage))
+    return 0;
+  if (argc > 1)
+  {
+    std::fputs(kUsage, stderr);
+    return 2;
+  }
   // Map-like grids: about a third of the cells sensed, free cells light, walls heavy.
   std::mt19937 rng(24);
   std::uniform_int_distribution<int> coin(0, 99), cv(1, 15);

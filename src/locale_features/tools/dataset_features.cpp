@@ -6,13 +6,22 @@
 #include <vector>
 
 #include "locale_core/atomic_file.h"
+#include "locale_core/command_line.h"
 #include "locale_core/csv.h"
 #include "locale_core/dataset_index.h"
 #include "locale_core/locale_map_io.h"
 #include "locale_features/features.h"
 
+namespace
+{
+const char* kUsage = "usage: dataset_features --dataset DIR --out FEATURES.csv [--log-scale] [--drop-phi7-sign] "
+                     "[--sensors sonar,vision,infrared] [--extras]\n";
+}  // namespace
+
 int main(int argc, char** argv)
 {
+  if (locale_core::answeredHelp(argc, argv, kUsage))
+    return 0;
   std::string dataset, out;
   locale_features::FeatureOptions options;
   for (int i = 1; i < argc; ++i)
@@ -41,8 +50,7 @@ int main(int argc, char** argv)
     }
     else
     {
-      std::fprintf(stderr, "usage: dataset_features --dataset DIR --out FEATURES.csv [--log-scale] [--drop-phi7-sign] "
-                           "[--sensors sonar,vision,infrared] [--extras]\n");
+      std::fputs(kUsage, stderr);
       return 2;
     }
   }

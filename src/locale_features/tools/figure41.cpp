@@ -3,11 +3,19 @@
 #include <cstdlib>
 #include <string>
 
+#include "locale_core/command_line.h"
 #include "locale_core/locale_map_io.h"
 #include "locale_features/shape.h"
 
+namespace
+{
+const char* kUsage = "usage: figure41 --dir DIR --name MAP_NAME [--sensor sonar] [--threshold 8] --out FIGURE.png\n";
+}  // namespace
+
 int main(int argc, char** argv)
 {
+  if (locale_core::answeredHelp(argc, argv, kUsage))
+    return 0;
   std::string dir, name, sensor = "sonar", out;
   locale_features::PreprocessOptions options;
   for (int i = 1; i + 1 < argc; i += 2)
@@ -31,7 +39,7 @@ int main(int argc, char** argv)
   }
   if (dir.empty() || name.empty() || out.empty())
   {
-    std::fprintf(stderr, "usage: figure41 --dir DIR --name MAP_NAME [--sensor sonar] [--threshold 8] --out FIGURE.png\n");
+    std::fputs(kUsage, stderr);
     return 2;
   }
   try

@@ -224,6 +224,8 @@ void writeAnswers(const std::string& path, const std::vector<locale_import::Revi
 
 int main(int argc, char** argv)
 {
+  if (locale_core::answeredHelp(argc, argv, kUsage))
+    return 0;
   if (argc < 2 || argc % 2 != 0)
   {
     std::cerr << kUsage;

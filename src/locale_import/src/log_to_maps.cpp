@@ -219,6 +219,8 @@ void writeDataset(const Log& log, const std::string& out_dir, const std::vector<
 
 int main(int argc, char** argv)
 {
+  if (locale_core::answeredHelp(argc, argv, kUsage))
+    return 0;
   if (argc < 4)
   {
     std::cerr << kUsage;

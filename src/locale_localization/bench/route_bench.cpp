@@ -13,6 +13,7 @@
 #include <string>
 #include <vector>
 
+#include "locale_core/command_line.h"
 #include "locale_core/locale_map_io.h"
 #include "locale_localization/recogniser.h"
 #include "locale_topology/belief_filter.h"
@@ -20,13 +21,16 @@
 
 namespace
 {
+const char* kUsage =
+    "usage: route_bench --database DB.yaml [--routes 50] [--train-runs 7] [--seed 1]\n"
+    "                   [--max-rotation-deg 20] [--max-shift 20] [--door-overlap 0] [--room-overlap 0]\n"
+    "  DB.yaml: a trained database (make locales); map sets of runs >= train-runs are held out\n"
+    "  the matching as the localizer's parameters of the same names: rotation and shift searched\n"
+    "  each way, doors and rooms compared over what both maps sensed (1) or over the whole grid (0)\n";
+
 int usage()
 {
-  std::cerr << "usage: route_bench --database DB.yaml [--routes 50] [--train-runs 7] [--seed 1]\n"
-               "                   [--max-rotation-deg 20] [--max-shift 20] [--door-overlap 0] [--room-overlap 0]\n"
-               "  DB.yaml: a trained database (make locales); map sets of runs >= train-runs are held out\n"
-               "  the matching as the localizer's parameters of the same names: rotation and shift searched\n"
-               "  each way, doors and rooms compared over what both maps sensed (1) or over the whole grid (0)\n";
+  std::cerr << kUsage;
   return 2;
 }
 
@@ -48,6 +52,8 @@ double nearestShare(const std::map<locale_topology::LocaleType, std::pair<int, i
 
 int main(int argc, char** argv)
 {
+  if (locale_core::answeredHelp(argc, argv, kUsage))
+    return 0;
   std::string database;
   int routes = 50, train_runs = 7;
   unsigned seed = 1;

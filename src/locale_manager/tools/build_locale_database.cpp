@@ -9,6 +9,7 @@
 #include <string>
 #include <vector>
 
+#include "locale_core/command_line.h"
 #include "locale_core/dataset_index.h"
 #include "locale_world/world_io.h"
 #include "locale_topology/database_file.h"
@@ -17,9 +18,11 @@ namespace fs = std::filesystem;
 
 namespace
 {
+const char* kUsage = "usage: build_locale_database --world WORLD.yaml --out DATABASE.yaml [--dataset DIR]\n";
+
 int usage()
 {
-  std::cerr << "usage: build_locale_database --world WORLD.yaml --out DATABASE.yaml [--dataset DIR]\n";
+  std::cerr << kUsage;
   return 2;
 }
 
@@ -50,6 +53,8 @@ std::map<std::string, Trained> datasetLocales(const fs::path& dataset, const fs:
 
 int main(int argc, char** argv)
 {
+  if (locale_core::answeredHelp(argc, argv, kUsage))
+    return 0;
   std::string world_path, out_path, dataset;
   for (int i = 1; i < argc; ++i)
   {

@@ -25,6 +25,7 @@
 
 #include <locale_msgs/BumperState.h>
 
+#include "locale_core/command_line.h"
 #include "locale_core/grid_builder.h"
 #include "locale_core/locale_map_io.h"
 #include "locale_mapping/camera_stream.h"
@@ -154,6 +155,8 @@ private:
 
 int main(int argc, char** argv)
 {
+  if (locale_core::answeredHelp(argc, argv, kUsage))
+    return 0;
   if (argc < 4 || argc % 2)
   {
     std::cerr << kUsage;

@@ -12,6 +12,7 @@
 #include <random>
 
 #include "locale_core/bench_report.h"
+#include "locale_core/command_line.h"
 #include "locale_sim/exploration.h"
 #include "locale_world/world_io.h"
 
@@ -25,13 +26,16 @@ double seconds(std::chrono::steady_clock::time_point t0)
   return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
 }
 
+const char* kUsage = "usage: sim_bench WORLD.yaml ROBOT.yaml\n";
 }  // namespace
 
 int main(int argc, char** argv)
 {
+  if (locale_core::answeredHelp(argc, argv, kUsage))
+    return 0;
   if (argc < 3)
   {
-    std::fprintf(stderr, "usage: sim_bench WORLD.yaml ROBOT.yaml\n");
+    std::fputs(kUsage, stderr);
     return 2;
   }
   const World world = loadWorld(argv[1]);

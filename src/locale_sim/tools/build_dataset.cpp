@@ -31,33 +31,37 @@ std::vector<std::string> commaList(const std::string& list)
   return items;
 }
 
+const char* kUsage =
+    "usage: build_dataset --world WORLD.yaml --robot ROBOT.yaml --out DIR [--runs N] [--seed S] [--jobs J]\n"
+    "                     [--locales id,id,...] [--skip-unexplorable] [--sensors name,name,...]\n"
+    "                     [--room-visit explore|partial] [--door-visit explore|pass|corridor]\n"
+    "                     [--frame planned|path] [--people N] [--range-limit M] [--no-return-clear M]\n"
+    "                     [--real-like] [--room-grid-corridor M]\n"
+    "  --real-like    the real-like preset: --sensors laser --room-visit partial --door-visit pass\n"
+    "                 --frame path --people 3 (options after it change it); the robot needs a laser\n"
+    "  --room-grid-corridor  m of the corridor a room's grid holds before its doorway (default 2;\n"
+    "                 the grid reaches 20 m - M into the room)\n"
+    "  --sensors      the maps each run records (default: all the robot has: sonar, infrared, bumper,\n"
+    "                 vision, and laser if its description has one)\n"
+    "  --room-visit   explore: loops through the room (the thesis's); partial: in a few metres and out\n"
+    "  --door-visit   explore: in and out again; pass: through it, inward on even runs, outward on odd;\n"
+    "                 corridor: along the corridor past it, both ways\n"
+    "  --frame        planned: the locale frame perturbed; path: from the robot's path at the doorway\n"
+    "  --people N     N people walking near the locale in every run\n"
+    "  --range-limit  m, the laser map: an echo at or beyond it only clears, up to it (default: none)\n"
+    "  --no-return-clear  m, the laser map: how far a beam with no return clears (default: up to the\n"
+    "                 range limit or the laser's max_range; 0: not at all), as log_to_maps takes them\n";
+
 void usage()
 {
-  std::fprintf(stderr,
-               "usage: build_dataset --world WORLD.yaml --robot ROBOT.yaml --out DIR [--runs N] [--seed S] [--jobs J]\n"
-               "                     [--locales id,id,...] [--skip-unexplorable] [--sensors name,name,...]\n"
-               "                     [--room-visit explore|partial] [--door-visit explore|pass|corridor]\n"
-               "                     [--frame planned|path] [--people N] [--range-limit M] [--no-return-clear M]\n"
-               "                     [--real-like] [--room-grid-corridor M]\n"
-               "  --real-like    the real-like preset: --sensors laser --room-visit partial --door-visit pass\n"
-               "                 --frame path --people 3 (options after it change it); the robot needs a laser\n"
-               "  --room-grid-corridor  m of the corridor a room's grid holds before its doorway (default 2;\n"
-               "                 the grid reaches 20 m - M into the room)\n"
-               "  --sensors      the maps each run records (default: all the robot has: sonar, infrared, bumper,\n"
-               "                 vision, and laser if its description has one)\n"
-               "  --room-visit   explore: loops through the room (the thesis's); partial: in a few metres and out\n"
-               "  --door-visit   explore: in and out again; pass: through it, inward on even runs, outward on odd;\n"
-               "                 corridor: along the corridor past it, both ways\n"
-               "  --frame        planned: the locale frame perturbed; path: from the robot's path at the doorway\n"
-               "  --people N     N people walking near the locale in every run\n"
-               "  --range-limit  m, the laser map: an echo at or beyond it only clears, up to it (default: none)\n"
-               "  --no-return-clear  m, the laser map: how far a beam with no return clears (default: up to the\n"
-               "                 range limit or the laser's max_range; 0: not at all), as log_to_maps takes them\n");
+  std::fputs(kUsage, stderr);
 }
 }  // namespace
 
 int main(int argc, char** argv)
 {
+  if (locale_core::answeredHelp(argc, argv, kUsage))
+    return 0;
   std::string world_path, robot_path, out_dir;
   locale_sim::DatasetOptions options;
   // A bad option's value is refused by name (its parser's invalid_argument), exit code 2.

@@ -44,6 +44,8 @@ std::string g17(double v)
 
 int main(int argc, char** argv)
 {
+  if (locale_core::answeredHelp(argc, argv, kUsage))
+    return 0;
   std::map<std::string, std::string> a{ { "--run", "1" },      { "--seed", "1" },           { "--rate", "5" },
                                         { "--beams", "181" },  { "--max-range", "8" },      { "--laser-height", "0.3" },
                                         { "--mount", "0.25" } };

@@ -3,10 +3,19 @@
 #include <cstdlib>
 #include <string>
 
+#include "locale_core/command_line.h"
 #include "locale_world/world_io.h"
+
+namespace
+{
+const char* kUsage = "usage: image_to_world --occupancy PLAN.png [--labels ROOMS.png] [--resolution 0.05] "
+                     "[--wall-height 2.5] --out WORLD.yaml\n";
+}  // namespace
 
 int main(int argc, char** argv)
 {
+  if (locale_core::answeredHelp(argc, argv, kUsage))
+    return 0;
   std::string occupancy, labels, out;
   locale_world::ImageWorldOptions options;
   for (int i = 1; i + 1 < argc; i += 2)
@@ -30,8 +39,7 @@ int main(int argc, char** argv)
   }
   if (occupancy.empty() || out.empty())
   {
-    std::fprintf(stderr, "usage: image_to_world --occupancy PLAN.png [--labels ROOMS.png] [--resolution 0.05] "
-                         "[--wall-height 2.5] --out WORLD.yaml\n");
+    std::fputs(kUsage, stderr);
     return 2;
   }
   try

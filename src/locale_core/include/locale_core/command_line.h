@@ -4,7 +4,9 @@
  */
 #pragma once
 
+#include <cstdio>
 #include <cstdlib>
+#include <cstring>
 #include <stdexcept>
 #include <string>
 
@@ -19,5 +21,18 @@ inline double optionNumber(const std::string& option, const std::string& text)
   if (end == text.c_str() || *end != '\0')
     throw std::invalid_argument(option + ": '" + text + "' is not a number");
   return value;
+}
+
+/// Whether an argument asks for help (`--help` or `-h`); if so `usage` is printed on stdout, and the tool
+/// exits 0 without doing its job.
+inline bool answeredHelp(int argc, char** argv, const char* usage)
+{
+  for (int i = 1; i < argc; ++i)
+    if (std::strcmp(argv[i], "--help") == 0 || std::strcmp(argv[i], "-h") == 0)
+    {
+      std::fputs(usage, stdout);
+      return true;
+    }
+  return false;
 }
 }  // namespace locale_core
