@@ -9,6 +9,8 @@
   <arg name="out_dir" default="$(dirname)/../out"/>
   <arg name="mapper_config" default="$(find locale_mapping)/config/rome_sensors.yaml"/>
   <arg name="rviz" default="false"/>
+  <!-- rviz's fixed frame: the building frame, or odom on a robot with nothing publishing map -> odom. -->
+  <arg name="rviz_fixed_frame" default="$(arg building_frame)"/>
   <!-- The delivery planner (needs odom, sonar/k, ir/k, bumper/<name> as the simulator names them: remap). -->
   <arg name="planner" default="true"/>
   <!-- The frame the grids are fixed in while a locale is mapped (see locale_mapping's README): the
@@ -25,5 +27,5 @@
     <arg name="building_frame" value="$(arg building_frame)"/>
     <arg name="planner" value="$(arg planner)"/>
   </include>
-  <node if="$(arg rviz)" pkg="rviz" type="rviz" name="rviz" args="-d $(dirname)/../rviz/localization.rviz"/>
+  <node if="$(arg rviz)" pkg="rviz" type="rviz" name="rviz" args="-d $(dirname)/../rviz/localization.rviz -f $(arg rviz_fixed_frame)"/>
 </launch>
