@@ -12,7 +12,7 @@ import unittest
 import actionlib
 import rospy
 import rostest
-from locale_msgs.msg import BumperState, DeliverAction, DeliverGoal
+from locale_msgs.msg import BumperState, DeliverAction, DeliverFeedback, DeliverGoal
 from nav_msgs.msg import Odometry
 from locale_delivery.geometry import inside_polygon
 from locale_world import load_world
@@ -84,7 +84,8 @@ class DeliveryThreeRooms(unittest.TestCase):
             self.assertEqual(contacts, [], "bumper contacts (bumper, where): %s" % contacts)
             self.assertIn("room_" + self.rooms[room].id, result.recognised)
         # The feedback went through the phases of a delivery.
-        for state in ("localizing", "driving", "mapping_door", "mapping_room", "leaving"):
+        for state in (DeliverFeedback.LOCALIZING, DeliverFeedback.DRIVING, DeliverFeedback.MAPPING_DOOR,
+                      DeliverFeedback.MAPPING_ROOM, DeliverFeedback.LEAVING):
             self.assertIn(state, feedback_states)
 
     def test_an_unknown_room_is_refused_by_name(self):

@@ -98,7 +98,7 @@ class DeliveryMission:
     def recognise(self, hint):
         self.call(self.p.mapper + "/set_scanning", SetBool, False)
         self.robot.stop(self.p.settle)  # the mapper inserts what it buffered and publishes the grids
-        self.feedback("recognising")
+        self.feedback(DeliverFeedback.RECOGNISING)
         response = self.call(self.p.localizer + "/recognise", RecogniseLocale, hint, "")
         if not response.success:
             raise Aborted("recognition failed: " + response.message)
@@ -119,7 +119,7 @@ class DeliveryMission:
         robot, p = self.robot, self.p
         first = door_frame_from_opening(opening, tracker.axis)
         t = travel_sign(first, tracker.axis)
-        self.feedback("mapping_door")
+        self.feedback(DeliverFeedback.MAPPING_DOOR)
         robot.stop()
         back = point_in(first, -t * p.approach, -1.2)
         turn_round_in(robot, tracker, detectors)
@@ -154,7 +154,7 @@ class DeliveryMission:
 
     def leave_room(self):
         """Back out through the door the robot came in by, to the corridor's centre line, facing along it."""
-        self.feedback("leaving")
+        self.feedback(DeliverFeedback.LEAVING)
         door, fixes = recentre_on_doorway(self.robot, self.inside, inward=False)
         self.inside = door  # a pass ended by a contact leaves the robot in the doorway: the next goal leaves again
         pass_doorway(self.robot, door, 0.7, -0.7)
@@ -171,7 +171,7 @@ class DeliveryMission:
         route) is made once more (second_look), from the door frame checked on the jambs again: the belief
         then multiplies the two recognitions."""
         robot = self.robot
-        self.feedback("entering")
+        self.feedback(DeliverFeedback.ENTERING)
         door, fixes = recentre_on_doorway(robot, door, inward=True)
         # From here on, the next goal starts by leaving through this door (from the doorway too, when a
         # contact ends the pass).
@@ -182,11 +182,11 @@ class DeliveryMission:
         for look in range(2 if self.p.second_look else 1):
             if look:
                 robot.info("the room map is beyond the rejection distance: mapping %s once more", room.id)
-                self.feedback("entering")
+                self.feedback(DeliverFeedback.ENTERING)
                 door, _ = recentre_on_doorway(robot, door, inward=False)
                 self.inside = door
             self.start_mapping(compose(door, (0.0, self.p.room_grid_shift, 0.0)))
-            self.feedback("mapping_room")
+            self.feedback(DeliverFeedback.MAPPING_ROOM)
             door, self.deepest = explore_room(robot, door, room.id, route, self.drift)
             self.inside = door
             belief = self.recognise("room")
@@ -311,7 +311,7 @@ class DeliveryMission:
             if self.anchor is None:
                 # Lost: the next doorway along the corridor, whichever it is, tells where the robot is.
                 self.expected = ""
-                self.feedback("localizing")
+                self.feedback(DeliverFeedback.LOCALIZING)
                 opening = follow_corridor(robot, tracker, detectors, lambda pose, o: o is not None)
             else:
                 opening = self.drive_to_door(target, room, tracker, detectors)
@@ -344,7 +344,7 @@ class DeliveryMission:
         self.expected = target.id
         if self.current is not None:
             self.set_plan(self.current.id, room.id)
-        self.feedback("driving")
+        self.feedback(DeliverFeedback.DRIVING)
         if along(self.robot.pose(), goal_odom, tracker.axis) < 0:  # face the target door's way along the corridor
             turn_round_in(self.robot, tracker, detectors)
         side = door_side(goal_odom, tracker.axis)
