@@ -6,7 +6,8 @@
        static transform, must provide map -> odom; this stack never publishes it). -->
   <arg name="database"/>
   <arg name="building_frame" default="map"/>
-  <arg name="out_dir" default="$(dirname)/../out"/>
+  <!-- Where the mapper saves locale maps: outside the source tree, which an installed stack does not have. -->
+  <arg name="out_dir" default="$(env HOME)/.ros/locale_maps"/>
   <arg name="mapper_config" default="$(find locale_mapping)/config/rome_sensors.yaml"/>
   <arg name="rviz" default="false"/>
   <!-- rviz's fixed frame: the building frame, or odom on a robot with nothing publishing map -> odom. -->
