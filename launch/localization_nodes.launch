@@ -9,6 +9,8 @@
   <arg name="odom_frame" default="odom"/>
   <arg name="base_frame" default="base_link"/>
   <arg name="planner" default="false"/>
+  <!-- The localizer's coarse pose on locale_localizer/pose (for a metric localizer to start from). -->
+  <arg name="publish_pose" default="false"/>
   <include file="$(find locale_manager)/launch/locale_manager.launch">
     <arg name="database" value="$(arg database)"/>
     <arg name="frame_id" value="$(arg building_frame)"/>
@@ -20,6 +22,7 @@
     <param name="base_frame" value="$(arg base_frame)"/>
     <param name="mapper" value="$(arg mapper)"/>
     <param name="recognise_when_mapped" value="$(eval not planner)"/>
+    <param name="publish_pose" value="$(arg publish_pose)"/>
   </node>
   <node if="$(arg planner)" pkg="locale_delivery" type="delivery_planner" name="delivery_planner" output="screen">
     <param name="mapper" value="$(arg mapper)"/>

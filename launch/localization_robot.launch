@@ -14,6 +14,8 @@
   <arg name="rviz_fixed_frame" default="$(arg building_frame)"/>
   <!-- The delivery planner (needs odom, sonar/k, ir/k, bumper/<name> as the simulator names them: remap). -->
   <arg name="planner" default="true"/>
+  <!-- The coarse pose on locale_localizer/pose, e.g. to relocalise amcl (remap it to amcl's initialpose). -->
+  <arg name="publish_pose" default="false"/>
   <!-- The frame the grids are fixed in while a locale is mapped (see locale_mapping's README): the
        planner's mapping frame when it runs, else odom (mapping by hand). -->
   <arg name="locale_frame" default="$(eval 'delivery_locale' if planner else 'odom')"/>
@@ -27,6 +29,7 @@
     <arg name="database" value="$(arg database)"/>
     <arg name="building_frame" value="$(arg building_frame)"/>
     <arg name="planner" value="$(arg planner)"/>
+    <arg name="publish_pose" value="$(arg publish_pose)"/>
   </include>
   <node if="$(arg rviz)" pkg="rviz" type="rviz" name="rviz" args="-d $(dirname)/../rviz/localization.rviz -f $(arg rviz_fixed_frame)"/>
 </launch>

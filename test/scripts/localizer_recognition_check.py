@@ -3,7 +3,8 @@
 runs it never saw (seed 9); the belief follows the robot's motion along the corridor, the recognised
 locale's frame appears under odom, a map set of nowhere is unknown, a kidnapped robot is found again
 within two recognitions, bad requests are refused by name, and an edit through the locale manager
-retrains the localizer, and the end of a mapping (the mapper's Scan off) triggers a recognition."""
+retrains the localizer, the end of a mapping (the mapper's Scan off) triggers a recognition, and a pose on
+/initialpose seeds the belief, the pose estimate following on ~pose."""
 
 import os
 import shutil
@@ -16,7 +17,7 @@ import rospy
 import rostest
 import tf2_ros
 import yaml
-from geometry_msgs.msg import TransformStamped
+from geometry_msgs.msg import PoseWithCovarianceStamped, TransformStamped
 from locale_msgs.msg import LocaleBelief
 from locale_msgs.srv import EditLocale, RecogniseLocale
 from std_srvs.srv import Trigger
@@ -54,7 +55,7 @@ class LocalizerRecognition(unittest.TestCase):
         cls.odom = static("world", "odom", 1.0, 0.0)
         cls.place(1.85, 1.2)
         cls.node = start_node("locale_localization", "locale_localizer", "locale_localizer",
-                              {"database": cls.database, "frame_id": "world"})
+                              {"database": cls.database, "frame_id": "world", "publish_pose": True})
         rospy.wait_for_service(NODE + "/recognise", timeout=120.0)
         cls.recognise = rospy.ServiceProxy(NODE + "/recognise", RecogniseLocale)
         cls.reset = rospy.ServiceProxy(NODE + "/reset_belief", Trigger)
@@ -63,6 +64,9 @@ class LocalizerRecognition(unittest.TestCase):
         cls.beliefs = []
         cls.lock = threading.Lock()
         rospy.Subscriber(NODE + "/belief", LocaleBelief, cls.on_belief)
+        cls.poses = []
+        rospy.Subscriber(NODE + "/pose", PoseWithCovarianceStamped, lambda m: cls.poses.append(m))
+        cls.initial_pose = rospy.Publisher("/initialpose", PoseWithCovarianceStamped, queue_size=5)
 
     @classmethod
     def tearDownClass(cls):
@@ -192,6 +196,53 @@ class LocalizerRecognition(unittest.TestCase):
         found = wait_until(recognition, 20.0, period=0.1)
         self.assertIsNotNone(found, "no recognition when the Scan went off")
         self.assertEqual(found.most_likely, "door_d320")
+
+    def seed(self, frame, x, y, variance=0.25):
+        """A "2D Pose Estimate"; the belief it produces, or None."""
+        with self.lock:
+            seen = len(self.beliefs)
+        msg = PoseWithCovarianceStamped()
+        msg.header.stamp, msg.header.frame_id = rospy.Time.now(), frame
+        msg.pose.pose.position.x, msg.pose.pose.position.y = x, y
+        msg.pose.pose.orientation.w = 1.0
+        msg.pose.covariance[0] = msg.pose.covariance[7] = variance
+        self.initial_pose.publish(msg)
+
+        def seeded():
+            with self.lock:
+                return next((b for b in self.beliefs[seen:] if b.source == "initialpose"), None)
+
+        return wait_until(seeded, 3.0, period=0.05)
+
+    def test_7_initial_pose(self):
+        wait_until(lambda: self.initial_pose.get_num_connections() > 0, 10.0, period=0.1)
+        self.assertTrue(self.reset().success)
+        d330 = self.locales["door_d330"]["frame"]
+        b = self.seed("world", d330[0], d330[1])
+        self.assertIsNotNone(b, "no belief from /initialpose")
+        self.assertEqual(b.most_likely, "door_d330")
+        self.assertGreater(b.most_likely_probability, 0.9)
+        pose = wait_until(lambda: self.poses and self.poses[-1], 3.0, period=0.05)
+        self.assertEqual(pose.header.frame_id, "world")
+        self.assertLess(abs(pose.pose.pose.position.x - d330[0]) + abs(pose.pose.pose.position.y - d330[1]), 0.5)
+        self.assertGreaterEqual(pose.pose.covariance[0], 0.25 - 1e-9)
+        # In odom (1 m east of the world): transformed to the world first.
+        d350 = self.locales["door_d350"]["frame"]
+        b = self.seed("odom", d350[0] - 1.0, d350[1])
+        self.assertIsNotNone(b)
+        self.assertEqual(b.most_likely, "door_d350")
+        # A frame nobody publishes, a NaN: ignored, the belief stays.
+        self.assertIsNone(self.seed("nowhere", 0.0, 0.0))
+        self.assertIsNone(self.seed("world", float("nan"), 0.0))
+        # The recognition that follows starts from the seed; its pose estimate is published too.
+        self.at_door("door_d350")
+        poses = len(self.poses)
+        r = self.ask("door_d350", "door")
+        self.assertTrue(r.success, r.message)
+        self.assertEqual(r.belief.most_likely, "door_d350")
+        pose = wait_until(lambda: len(self.poses) > poses and self.poses[-1], 3.0, period=0.05)
+        self.assertIsNotNone(pose, "no pose estimate after a recognition")
+        self.assertLess(abs(pose.pose.pose.position.x - d350[0]), 2.0)
 
     def test_4_bad_requests(self):
         r = self.recognise(type_hint="door", map_set=os.path.join(self.tmp, "nowhere/none_run00"))

@@ -37,6 +37,10 @@ LocaleLocalizer::LocaleLocalizer(ros::NodeHandle& nh, ros::NodeHandle& pnh) : tf
   pnh.param("sigma_m", motion.sigma_m, motion.sigma_m);
   pnh.param("adjacency_share", motion.adjacency_share, motion.adjacency_share);
   pnh.param("uniform_floor", motion.uniform_floor, motion.uniform_floor);
+  pnh.param("pose_sigma_m", pose_sigma_m_, pose_sigma_m_);
+  pnh.param("publish_pose", publish_pose_, publish_pose_);
+  if (!(pose_sigma_m_ > 0.0) || !std::isfinite(pose_sigma_m_))
+    throw std::invalid_argument("parameter ~pose_sigma_m must be > 0 m, got " + std::to_string(pose_sigma_m_));
   if (sensors_.empty())
     throw std::invalid_argument("parameter ~sensors must name at least one map (the first aligns)");
   double max_rotation_deg = options.door_match.max_rotation_deg;
@@ -91,6 +95,9 @@ LocaleLocalizer::LocaleLocalizer(ros::NodeHandle& nh, ros::NodeHandle& pnh) : tf
   belief_pub_ = pnh.advertise<locale_msgs::LocaleBelief>("belief", 1, true);
   markers_pub_ = pnh.advertise<visualization_msgs::MarkerArray>("belief_markers", 1, true);
   image_pub_ = pnh.advertise<sensor_msgs::Image>("belief_image", 1, true);
+  if (publish_pose_)
+    pose_pub_ = pnh.advertise<geometry_msgs::PoseWithCovarianceStamped>("pose", 1, true);
+  initial_pose_sub_ = nh.subscribe("initialpose", 1, &LocaleLocalizer::onInitialPose, this);
   services_.push_back(pnh.advertiseService("recognise", &LocaleLocalizer::recognise, this));
   services_.push_back(pnh.advertiseService("reset_belief", &LocaleLocalizer::resetBelief, this));
   publish("reset", false);
@@ -270,6 +277,49 @@ bool LocaleLocalizer::resetBelief(std_srvs::Trigger::Request&, std_srvs::Trigger
   return true;
 }
 
+void LocaleLocalizer::onInitialPose(const ros::MessageEvent<const geometry_msgs::PoseWithCovarianceStamped>& event)
+{
+  if (event.getPublisherName() == ros::this_node::getName())
+    return;
+  const auto msg = event.getMessage();
+  const std::string frame = msg->header.frame_id.empty() ? frame_id_ : msg->header.frame_id;
+  double x = msg->pose.pose.position.x, y = msg->pose.pose.position.y;
+  try
+  {
+    if (frame != frame_id_)  // the latest transform: rviz stamps its estimate with the current time
+    {
+      const auto t = tf_buffer_.lookupTransform(frame_id_, frame, ros::Time(0), ros::Duration(0.5));
+      const tf2::Transform to_building(tf2::Quaternion(t.transform.rotation.x, t.transform.rotation.y,
+                                                       t.transform.rotation.z, t.transform.rotation.w),
+                                       tf2::Vector3(t.transform.translation.x, t.transform.translation.y,
+                                                    t.transform.translation.z));
+      const tf2::Vector3 p = to_building * tf2::Vector3(x, y, msg->pose.pose.position.z);
+      x = p.x();
+      y = p.y();
+    }
+    const double var = (msg->pose.covariance[0] + msg->pose.covariance[7]) / 2.0;
+    const double sigma = std::max(pose_sigma_m_, std::isfinite(var) && var > 0.0 ? std::sqrt(var) : 0.0);
+    filter_->seedNear(x, y, sigma);
+  }
+  catch (const tf2::TransformException& e)
+  {
+    ROS_WARN("locale_localizer: initialpose in frame '%s' ignored: no transform to %s (%s)",
+             frame.c_str(), frame_id_.c_str(), e.what());
+    return;
+  }
+  catch (const std::invalid_argument& e)
+  {
+    ROS_WARN("locale_localizer: initialpose ignored: %s", e.what());
+    return;
+  }
+  // The next displacement is measured from here; without the robot's pose it starts at the next recognition.
+  std::string problem;
+  have_last_pose_ = robotPose(&last_x_, &last_y_, &problem);
+  const locale_msgs::LocaleBelief b = publish("initialpose", false);
+  ROS_INFO("locale_localizer: belief seeded at (%.2f, %.2f) in %s: %s (%.0f %%)", x, y, frame_id_.c_str(),
+           b.most_likely.c_str(), 100.0 * b.most_likely_probability);
+}
+
 locale_msgs::LocaleBelief LocaleLocalizer::publish(const std::string& source, bool unknown)
 {
   locale_msgs::LocaleBelief b;
@@ -288,6 +338,21 @@ locale_msgs::LocaleBelief LocaleLocalizer::publish(const std::string& source, bo
   image_pub_.publish(beliefBarChart(b, db_));
   if (source == "recognition" && !unknown)
     broadcastLocaleFrame(db_.locales()[best]);
+  if (publish_pose_ && ((source == "recognition" && !unknown) || source == "initialpose"))
+  {
+    // Position only: a locale says nothing of the heading, so its variance is a uniform angle's (pi^2 / 3).
+    const auto e = filter_->positionEstimate(pose_sigma_m_);
+    geometry_msgs::PoseWithCovarianceStamped pose;
+    pose.header = b.header;
+    pose.pose.pose.position.x = e.x;
+    pose.pose.pose.position.y = e.y;
+    pose.pose.pose.orientation.w = 1.0;
+    pose.pose.covariance[0] = e.cov_xx;
+    pose.pose.covariance[1] = pose.pose.covariance[6] = e.cov_xy;
+    pose.pose.covariance[7] = e.cov_yy;
+    pose.pose.covariance[35] = M_PI * M_PI / 3.0;
+    pose_pub_.publish(pose);
+  }
   return b;
 }
 

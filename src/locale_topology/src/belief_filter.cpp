@@ -56,6 +56,22 @@ BeliefFilter::BeliefFilter(const LocaleDatabase& db, const MotionModel& model) :
   reset();
 }
 
+void BeliefFilter::seedNear(double x, double y, double sigma_m)
+{
+  if (!std::isfinite(x) || !std::isfinite(y) || !(sigma_m > 0.0) || !std::isfinite(sigma_m))
+    throw std::invalid_argument("a seed position needs finite x and y and a sigma > 0 m");
+  std::vector<double> squared;
+  for (const auto& [px, py] : positions_)
+    squared.push_back((px - x) * (px - x) + (py - y) * (py - y));
+  // Relative to the nearest locale, so that a position far from all of them does not underflow to 0.
+  const double nearest = *std::min_element(squared.begin(), squared.end());
+  std::vector<double> belief;
+  for (double d2 : squared)
+    belief.push_back(std::exp(-(d2 - nearest) / (2.0 * sigma_m * sigma_m)));
+  setBelief(std::move(belief));
+  robot_positions_.clear();
+}
+
 void BeliefFilter::reset()
 {
   belief_.assign(positions_.size(), 1.0 / positions_.size());
@@ -143,6 +159,29 @@ const std::vector<double>& BeliefFilter::update(const std::vector<double>& likel
   normalise(posterior, "posterior values");
   belief_ = std::move(posterior);
   return belief_;
+}
+
+BeliefFilter::PositionEstimate BeliefFilter::positionEstimate(double floor_sigma_m) const
+{
+  if (!(floor_sigma_m >= 0.0) || !std::isfinite(floor_sigma_m))
+    throw std::invalid_argument("a position's floor sigma must be >= 0 m and finite");
+  const auto& at = robot_positions_.empty() ? positions_ : robot_positions_;
+  PositionEstimate e;
+  for (size_t i = 0; i < at.size(); ++i)
+  {
+    e.x += belief_[i] * at[i].first;
+    e.y += belief_[i] * at[i].second;
+  }
+  for (size_t i = 0; i < at.size(); ++i)
+  {
+    const double dx = at[i].first - e.x, dy = at[i].second - e.y;
+    e.cov_xx += belief_[i] * dx * dx;
+    e.cov_xy += belief_[i] * dx * dy;
+    e.cov_yy += belief_[i] * dy * dy;
+  }
+  e.cov_xx += floor_sigma_m * floor_sigma_m;
+  e.cov_yy += floor_sigma_m * floor_sigma_m;
+  return e;
 }
 
 int BeliefFilter::mostLikely() const

@@ -1,5 +1,6 @@
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <numeric>
 
@@ -142,4 +143,57 @@ TEST(BeliefFilter, BadInputIsRefused)
   EXPECT_THROW(BeliefFilter(db, bad), std::invalid_argument);
   const LocaleDatabase empty;
   EXPECT_THROW(BeliefFilter{ empty }, std::invalid_argument);
+}
+
+TEST(BeliefFilter, ASeedPositionFavoursTheLocalesNearIt)
+{
+  const LocaleDatabase db = corridorDatabase();
+  BeliefFilter f(db);
+  f.seedNear(10.2, 0.3, 0.5);  // by door_2; its room's position is 2 m north
+  const auto& b = f.belief();
+  EXPECT_EQ(std::max_element(b.begin(), b.end()) - b.begin(), db.indexOf("door_2"));
+  EXPECT_GT(b[db.indexOf("door_2")], 0.99);
+  f.seedNear(10.0, 1.0, 0.5);  // between the doorway and the room: both likely
+  EXPECT_NEAR(f.belief()[db.indexOf("door_2")], f.belief()[db.indexOf("room_2")], 1e-9);
+  EXPECT_NEAR(sum(b), 1.0, 1e-12);
+  f.seedNear(10.0, 0.0, 10.0);  // a vague seed spreads over the neighbours
+  EXPECT_GT(f.belief()[db.indexOf("door_1")], 0.1);
+  f.seedNear(1e4, 1e4, 0.5);  // far from everything: the nearest still wins, nothing underflows to all 0
+  EXPECT_NEAR(sum(f.belief()), 1.0, 1e-12);
+  EXPECT_EQ(std::max_element(f.belief().begin(), f.belief().end()) - f.belief().begin(), db.indexOf("room_3"));
+  EXPECT_THROW(f.seedNear(std::nan(""), 0.0, 1.0), std::invalid_argument);
+  EXPECT_THROW(f.seedNear(0.0, 0.0, 0.0), std::invalid_argument);
+  EXPECT_THROW(f.seedNear(0.0, 0.0, INFINITY), std::invalid_argument);
+}
+
+TEST(BeliefFilter, ThePositionEstimateIsTheBeliefsMeanAndSpread)
+{
+  const LocaleDatabase db = corridorDatabase();
+  BeliefFilter f(db);
+  std::vector<double> b(db.locales().size(), 0.0);
+  b[db.indexOf("door_2")] = 1.0;
+  f.setBelief(b);
+  auto e = f.positionEstimate(0.5);
+  EXPECT_NEAR(e.x, f.positions()[db.indexOf("door_2")].first, 1e-12);
+  EXPECT_NEAR(e.y, f.positions()[db.indexOf("door_2")].second, 1e-12);
+  EXPECT_NEAR(e.cov_xx, 0.25, 1e-12);
+  EXPECT_NEAR(e.cov_xy, 0.0, 1e-12);
+  // Split between two locales: the mean halfway, the variance a quarter of their distance squared.
+  b[db.indexOf("door_1")] = 1.0;
+  f.setBelief(b);
+  e = f.positionEstimate(0.0);
+  const auto p1 = f.positions()[db.indexOf("door_1")], p2 = f.positions()[db.indexOf("door_2")];
+  EXPECT_NEAR(e.x, (p1.first + p2.first) / 2, 1e-12);
+  EXPECT_NEAR(e.cov_xx, (p1.first - p2.first) * (p1.first - p2.first) / 4, 1e-9);
+  // The last recognition's robot positions take the locales' place.
+  std::vector<std::pair<double, double>> robot = f.positions();
+  robot[db.indexOf("door_1")] = { 100.0, 50.0 };
+  robot[db.indexOf("door_2")] = { 100.0, 50.0 };
+  f.setRobotPositions(robot);
+  e = f.positionEstimate(0.0);
+  EXPECT_NEAR(e.x, 100.0, 1e-12);
+  EXPECT_NEAR(e.y, 50.0, 1e-12);
+  EXPECT_NEAR(e.cov_yy, 0.0, 1e-12);
+  EXPECT_THROW(f.positionEstimate(-1.0), std::invalid_argument);
+  EXPECT_THROW(f.positionEstimate(NAN), std::invalid_argument);
 }

@@ -7,6 +7,7 @@
  */
 #pragma once
 
+#include <geometry_msgs/PoseWithCovarianceStamped.h>
 #include <ros/ros.h>
 #include <std_srvs/Trigger.h>
 #include <tf2_ros/static_transform_broadcaster.h>
@@ -46,6 +47,10 @@ private:
   bool recognise(locale_msgs::RecogniseLocale::Request& req, locale_msgs::RecogniseLocale::Response& res);
   void recogniseNow(const locale_msgs::RecogniseLocale::Request& req, locale_msgs::RecogniseLocale::Response& res);
   bool resetBelief(std_srvs::Trigger::Request&, std_srvs::Trigger::Response& res);
+  /// Someone says where the robot is (rviz's "2D Pose Estimate", a metric localizer): the belief is seeded
+  /// around that position, as wide as its covariance (at least pose_sigma_m).
+  /// Its own ~pose (remapped onto initialpose for a metric localizer) is ignored.
+  void onInitialPose(const ros::MessageEvent<const geometry_msgs::PoseWithCovarianceStamped>& event);
 
   /// The robot's position in frame_id; false (and why in `problem`) without the transform.
   bool robotPose(double* x, double* y, std::string* problem);
@@ -57,7 +62,8 @@ private:
   /// The three nearest locales: distance, prior and posterior (what a wrong or unsure recognition is made of).
   void logNearest(const Recognition& r, const std::vector<double>& prior) const;
 
-  /// Publishes the belief, its markers and bar chart; after a recognition the locale frame.
+  /// Publishes the belief, its markers and bar chart; after a recognition the locale frame and, after a
+  /// recognition or a seed, the pose estimate.
   locale_msgs::LocaleBelief publish(const std::string& source, bool unknown);
   /// The recognised locale's frame under odom: odom <- frame_id (tf) composed with frame_id <- locale.
   void broadcastLocaleFrame(const locale_topology::Locale& l);
@@ -75,12 +81,14 @@ private:
   tf2_ros::TransformListener tf_listener_;
   tf2_ros::StaticTransformBroadcaster static_broadcaster_;
   std::vector<ros::Subscriber> grid_subs_;
-  ros::Subscriber graph_sub_, status_sub_;
+  ros::Subscriber graph_sub_, status_sub_, initial_pose_sub_;
+  double pose_sigma_m_ = 0.5;  ///< how far the robot may stand from its place in a locale
+  bool publish_pose_ = false;
   bool was_scanning_ = false;
   std::string mapped_type_hint_;
   RecogniserOptions options_;
   locale_topology::MotionModel motion_;
-  ros::Publisher belief_pub_, markers_pub_, image_pub_;
+  ros::Publisher belief_pub_, markers_pub_, image_pub_, pose_pub_;
   std::vector<ros::ServiceServer> services_;
 };
 

@@ -44,6 +44,14 @@ public:
   void reset();
   /// A given belief (normalised). @throws std::invalid_argument for a wrong size, negative values or all 0.
   void setBelief(std::vector<double> belief);
+  /**
+   * @brief A belief seeded from a position someone gives (an rviz "2D Pose Estimate", a metric localizer):
+   * each locale weighted by a Gaussian of its position's distance from (x, y) (building frame), `sigma_m`
+   * across; the robot positions are forgotten. A locale far from every position still gets the nearest's
+   * share of the Gaussian's tail, so the belief is never all 0.
+   * @throws std::invalid_argument for a non-finite coordinate or a sigma that is not > 0 and finite.
+   */
+  void seedNear(double x, double y, double sigma_m);
 
   /// The robot moved by (dx, dy) in the building frame since the last recognition: each locale's mass
   /// moves from its robot position (setRobotPositions; else the locale's own position) by (dx, dy).
@@ -66,6 +74,20 @@ public:
 
   const std::vector<double>& belief() const { return belief_; }
   int mostLikely() const;
+
+  /// Where the belief puts the robot (building frame) and how sure it is: a pose a metric localizer can take.
+  struct PositionEstimate
+  {
+    double x = 0.0, y = 0.0;
+    double cov_xx = 0.0, cov_xy = 0.0, cov_yy = 0.0;  ///< m^2
+  };
+  /**
+   * @brief The belief-weighted mean of where the robot stands in each locale (the last recognition's robot
+   * positions, else the locales' positions) and its covariance, plus `floor_sigma_m`^2 on the diagonal for
+   * how far the robot may be from that place within the locale.
+   * @throws std::invalid_argument for a floor that is negative or not finite.
+   */
+  PositionEstimate positionEstimate(double floor_sigma_m) const;
   /// Where the filter places each locale (x, y) in the building frame.
   const std::vector<std::pair<double, double>>& positions() const { return positions_; }
 
