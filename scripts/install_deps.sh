@@ -17,7 +17,7 @@ PACKAGES=(
   libactionlib-msgs-dev python3-actionlib-msgs ros-actionlib-msgs python3-actionlib
   libtf2-dev libtf2-ros-dev libtf2-geometry-msgs-dev libtf2-msgs-dev
   python3-tf2-ros python3-tf2-geometry-msgs
-  pluginlib-dev
+  pluginlib-dev libcv-bridge-dev libimage-transport-dev
   rviz librviz-dev
   # MRPT 2.5, OpenCV, Eigen
   libmrpt-maps-dev libmrpt-obs-dev libmrpt-slam-dev libmrpt-kinematics-dev

@@ -36,5 +36,6 @@
   <test_depend>visualization_msgs</test_depend>
   <test_depend>locale_lab</test_depend>
   <test_depend>python3-numpy</test_depend>
+  <test_depend>python3-opencv</test_depend>
   <test_depend>python3-rospkg</test_depend>
 </package>

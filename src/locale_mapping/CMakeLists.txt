@@ -1,8 +1,8 @@
 cmake_minimum_required(VERSION 3.16)
 project(locale_mapping)
 
-set(CATKIN_DEPS roscpp pluginlib tf2 tf2_ros tf2_msgs geometry_msgs nav_msgs sensor_msgs std_srvs locale_msgs
-                locale_core locale_vision locale_features rosbag roslib)
+set(CATKIN_DEPS roscpp pluginlib tf2 tf2_ros tf2_msgs geometry_msgs nav_msgs sensor_msgs cv_bridge image_transport
+                std_srvs locale_msgs locale_core locale_vision locale_features rosbag roslib)
 find_package(catkin REQUIRED COMPONENTS ${CATKIN_DEPS})
 find_package(yaml-cpp REQUIRED)
 

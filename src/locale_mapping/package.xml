@@ -22,6 +22,8 @@
   <depend>geometry_msgs</depend>
   <depend>nav_msgs</depend>
   <depend>sensor_msgs</depend>
+  <depend>cv_bridge</depend>
+  <depend>image_transport</depend>
   <depend>std_srvs</depend>
   <depend>tf2_msgs</depend>
   <depend>rosbag</depend>

@@ -6,7 +6,8 @@ give the same laser map, file for file, with the same range limit and no-return 
 configuration, log_to_maps' options). Two drives: a box-shaped room with an open doorway written here
 (beams through it have no return: +Inf in the bag, 81.91 in the log), and a run of EB 312's exploration
 driven in our simulator (sim_drive_logs: drifting odometry, a laser ray-cast in the building), whose bag
-is made from its CARMEN log."""
+is made from its CARMEN log. A camera drive as a bag, its images raw and compressed (PNG, as image_transport's
+compressed plugin records them), live and offline: one vision map."""
 
 import math
 import os
@@ -23,7 +24,7 @@ from locale_msgs.msg import MapperStatus
 from locale_msgs.srv import SaveLocaleMaps
 from nav_msgs.msg import Odometry
 from std_srvs.srv import Trigger
-from sensor_msgs.msg import CameraInfo, LaserScan
+from sensor_msgs.msg import CameraInfo, CompressedImage, LaserScan
 from tf2_msgs.msg import TFMessage
 
 from locale_test_support import tool, wait_until
@@ -75,13 +76,27 @@ def drive():
     return out
 
 
+def png(image):
+    """A mono8 sensor_msgs/Image as image_transport's compressed plugin publishes it in PNG."""
+    import cv2
+    import numpy as np
+    pixels = np.frombuffer(image.data, dtype=np.uint8).reshape(image.height, image.width)
+    ok, data = cv2.imencode(".png", pixels)
+    assert ok
+    msg = CompressedImage(format="mono8; png compressed ", data=data.tobytes())
+    msg.header = image.header
+    return msg
+
+
 class ImportBagMatchesLogs(unittest.TestCase):
     @classmethod
     def setUpClass(cls):
         rospy.init_node("import_bag_matches_log_check")
         cls.tmp = tempfile.mkdtemp(prefix="import_bag_")
-        cls.status = None
-        rospy.Subscriber("/himm_mapper/status", MapperStatus, lambda m: setattr(cls, "status", m))
+        cls.status = {}
+        for mapper in ("himm_mapper", "himm_mapper_compressed"):
+            rospy.Subscriber("/%s/status" % mapper, MapperStatus,
+                             lambda m, mapper=mapper: cls.status.__setitem__(mapper, m))
 
     @classmethod
     def tearDownClass(cls):
@@ -123,19 +138,19 @@ class ImportBagMatchesLogs(unittest.TestCase):
                     (BEAMS, " ".join("%.9g" % (r if math.isfinite(r) else NO_RETURN) for r in ranges)) +
                     laser + robot + (t, t)))
 
-    def play_and_save(self, bag, name, readings, sensor="laser", rate=4):
+    def play_and_save(self, bag, name, readings, sensor="laser", rate=4, mapper="himm_mapper"):
         """The bag played into a cleared mapper; the saved map's bytes (of `sensor`)."""
-        self.assertTrue(wait_until(lambda: self.status is not None, 30.0, period=0.1), "no mapper status")
-        rospy.ServiceProxy("/himm_mapper/reset", Trigger)()
+        self.assertTrue(wait_until(lambda: mapper in self.status, 30.0, period=0.1), "no status of " + mapper)
+        rospy.ServiceProxy("/%s/reset" % mapper, Trigger)()
         # -d 1: a second after advertising each topic, for the mapper to connect; else the bag's one
         # /tf_static message can go out before it listens (1 run in 10: every reading "unknown frame").
         play = subprocess.run(["rosbag", "play", "--clock", "-q", "-d", "1", "-r", str(rate), bag],
                               capture_output=True, text=True, timeout=120)
         self.assertEqual(play.returncode, 0, play.stderr)
-        status = lambda: next((s for s in self.status.sensors if s.name == sensor), None)
+        status = lambda: next((s for s in self.status[mapper].sensors if s.name == sensor), None)
         wait_until(lambda: status() is not None and status().readings_used >= readings, 10.0, period=0.1)
         self.assertEqual(status().readings_used, readings, "status %s" % status())
-        saved = rospy.ServiceProxy("/himm_mapper/save_locale_maps", SaveLocaleMaps)(name=name)
+        saved = rospy.ServiceProxy("/%s/save_locale_maps" % mapper, SaveLocaleMaps)(name=name)
         self.assertTrue(saved.success, saved.message)
         with open(next(p for p in saved.files if p.endswith("%s_%s.pgm" % (name, sensor))), "rb") as f:
             return f.read()
@@ -148,9 +163,9 @@ class ImportBagMatchesLogs(unittest.TestCase):
         with open(os.path.join(self.tmp, name + "_laser.pgm"), "rb") as f:
             return f.read()
 
-    def offline_bag(self, bag, name, expect="", sensor="laser"):
+    def offline_bag(self, bag, name, expect="", sensor="laser", config="mapper_bag_test.yaml"):
         """The bag through bag_to_maps with the live mapper's configuration file (no master)."""
-        config = os.path.join(os.path.dirname(os.path.realpath(__file__)), "..", "config", "mapper_bag_test.yaml")
+        config = os.path.join(os.path.dirname(os.path.realpath(__file__)), "..", "config", config)
         run = subprocess.run([tool("locale_mapping", "bag_to_maps"), bag, self.tmp, name, "--config", config],
                              capture_output=True, text=True, timeout=60)
         self.assertEqual(run.returncode, 0, run.stdout + run.stderr)
@@ -211,15 +226,14 @@ class ImportBagMatchesLogs(unittest.TestCase):
         self.assert_same(live, self.offline(prefix + ".rawlog", "rawlog_eb312", len(scans)), "rawlog")
         self.assert_same(live, self.offline_bag(bag, "offline_bag_eb312"), "bag read offline")
 
-    def test_3_a_camera_drive_as_a_bag(self):
-        """A left-looking camera driven past stripes 2 m and 3 m away (images with their camera_info,
-        nav_msgs/Odometry, tf): rosbag play into the vision plugin and bag_to_maps, the same vision map."""
-        bag = os.path.join(self.tmp, "camera.bag")
-        t0, speed, frames = 2000.0, 0.5, 150  # its clock after the other bags'
+    def write_camera_bag(self, path, t0, compressed=False, frames=150, speed=0.5):
+        """A left-looking camera driven past stripes 2 m and 3 m away from time t0: images (raw, or PNG on
+        <topic>/compressed) with their camera_info, nav_msgs/Odometry and tf; with compressed, one image that
+        does not decode after the last frame."""
         info = CameraInfo(width=WIDTH, height=HEIGHT)
         info.K = [FOCAL, 0, WIDTH / 2, 0, FOCAL, HEIGHT / 2, 0, 0, 1]
         info.header.frame_id = "camera_left_optical"
-        with rosbag.Bag(bag, "w") as b:
+        with rosbag.Bag(path, "w") as b:
             start = rospy.Time.from_sec(t0 - 1.0)
             # The optical frame's z axis along the robot's +y (REP-103 optical axes).
             optical = transform(start, "base_link", "camera_left_optical", (0.0, 0.2, 0.0))
@@ -242,7 +256,21 @@ class ImportBagMatchesLogs(unittest.TestCase):
                     # Its camera_info just before it: the bag's order of messages stamped alike is not kept.
                     info.header.stamp = stamp
                     b.write("/camera/left/camera_info", info, stamp - rospy.Duration(0.001))
-                    b.write("/camera/left/image_raw", stripes_image(stamp, columns), stamp)
+                    image = stripes_image(stamp, columns)
+                    if compressed:
+                        b.write("/camera/left/image_raw/compressed", png(image), stamp)
+                    else:
+                        b.write("/camera/left/image_raw", image, stamp)
+                elif k == frames and compressed:
+                    garbage = CompressedImage(format="mono8; png compressed ", data=b"not a png")
+                    garbage.header.stamp, garbage.header.frame_id = stamp, "camera_left_optical"
+                    b.write("/camera/left/image_raw/compressed", garbage, stamp)
+
+    def test_3_a_camera_drive_as_a_bag(self):
+        """The camera drive: rosbag play into the vision plugin and bag_to_maps, the same vision map; its
+        images compressed, the same map again, live and offline."""
+        bag = os.path.join(self.tmp, "camera.bag")
+        self.write_camera_bag(bag, 2000.0)  # its clock after the other bags'
         offline = self.offline_bag(bag, "offline_camera", "vision: ", sensor="vision")
         tool_output = self.last_offline_output
         used = int(tool_output.split("vision: ")[1].split(" readings used")[0])
@@ -253,6 +281,26 @@ class ImportBagMatchesLogs(unittest.TestCase):
         differing = sum(1 for u, v in zip(live, offline) if u != v)
         self.assertEqual(differing, 0, "%d bytes differ between the live and the offline vision maps" % differing)
 
+        # Compressed, 100 s later (the mappers' tf buffers would clear on a jump back): the map of the raw
+        # images of that drive, offline and live.
+        raw_later, compressed = os.path.join(self.tmp, "camera_later.bag"), os.path.join(self.tmp, "camera_png.bag")
+        self.write_camera_bag(raw_later, 2100.0)
+        self.write_camera_bag(compressed, 2100.0, compressed=True)
+        offline_raw = self.offline_bag(raw_later, "offline_camera_later", "vision: ", sensor="vision")
+        used = int(self.last_offline_output.split("vision: ")[1].split(" readings used")[0])
+        offline_compressed = self.offline_bag(compressed, "offline_camera_png", "vision: %d readings used" % used,
+                                              sensor="vision", config="mapper_bag_compressed_test.yaml")
+        self.assertIn("does not decode", self.last_offline_output)
+        differing = sum(1 for u, v in zip(offline_compressed, offline_raw) if u != v)
+        self.assertEqual(differing, 0, "%d bytes differ between the compressed and the raw bag's offline vision "
+                         "maps" % differing)
+        live_compressed = self.play_and_save(compressed, "bag_camera_png", used, sensor="vision", rate=1,
+                                             mapper="himm_mapper_compressed")
+        differing = sum(1 for u, v in zip(live_compressed, offline_raw) if u != v)
+        self.assertEqual(differing, 0, "%d bytes differ between the compressed bag's live vision map and the raw "
+                         "bag's" % differing)
+        vision = next(s for s in self.status["himm_mapper_compressed"].sensors if s.name == "vision")
+        self.assertGreaterEqual(vision.rejected_bad_input, 1, "the image that does not decode is not counted")
 
 if __name__ == "__main__":
     rostest.rosrun("locale_integration_tests", "import_bag_matches_log", ImportBagMatchesLogs)

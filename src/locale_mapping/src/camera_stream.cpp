@@ -2,6 +2,7 @@
 
 #include "locale_mapping/msg_conversion.h"
 
+#include <cv_bridge/cv_bridge.h>
 #include <tf2/exceptions.h>
 
 #include <algorithm>
@@ -12,6 +13,36 @@ namespace locale_mapping
 std::string cameraNamespace(const std::string& image_topic)
 {
   return image_topic.substr(0, image_topic.find_last_of('/') + 1);
+}
+
+bool decompress(const sensor_msgs::CompressedImage& compressed, sensor_msgs::Image* image, std::string* problem)
+{
+  if (compressed.data.empty())
+  {
+    *problem = "compressed image (format '" + compressed.format + "') has no data";
+    return false;
+  }
+  try
+  {
+    // No target encoding: the decoded image as it was (mono8 or bgr8); toGrey makes it grey as for raw ones.
+    cv_bridge::CvImagePtr decoded = cv_bridge::toCvCopy(compressed);
+    if (!decoded || decoded->image.empty())
+      throw std::runtime_error("no image decoded");
+    decoded->toImageMsg(*image);
+    image->header = compressed.header;
+    return true;
+  }
+  catch (const std::exception& e)  // cv_bridge::Exception and cv::Exception both
+  {
+    *problem = "compressed image (format '" + compressed.format + "', " + std::to_string(compressed.data.size()) +
+               " bytes) does not decode: " + e.what();
+    return false;
+  }
+}
+
+std::string transportTopic(const std::string& image_topic, const std::string& transport)
+{
+  return transport == "raw" ? image_topic : image_topic + "/" + transport;
 }
 
 OdometryMotion motionOf(const nav_msgs::Odometry& odometry)

@@ -146,6 +146,9 @@ PluginConfig readPlugin(const YAML::Node& root, const std::string& where, const 
     p.odom_topic = keys.text("odom_topic", p.odom_topic);
     p.base_frame = keys.text("base_frame", p.base_frame);
     p.debug_images = keys.flag("debug_images", p.debug_images);
+    p.image_transport = keys.text("image_transport", p.image_transport);
+    if (p.image_transport != "raw" && p.image_transport != "compressed")
+      keys.fail("image_transport", "must be raw or compressed, got '" + p.image_transport + "'");
   }
   p.grid.validate();
   return p;

@@ -1,6 +1,8 @@
 // Lateral-motion vision: side-looking cameras (sensor_msgs/Image + CameraInfo) and odometry into one
 // vision HIMM grid. The EPI work is locale_vision's, per camera in CameraStream (bag_to_maps runs it
-// offline); this plugin subscribes, looks up tf and publishes the debug images.
+// offline); this plugin subscribes (image_transport), looks up tf and publishes the debug images.
+#include <image_transport/exception.h>
+#include <image_transport/image_transport.h>
 #include <pluginlib/class_list_macros.hpp>
 #include <nav_msgs/Odometry.h>
 #include <sensor_msgs/CameraInfo.h>
@@ -22,6 +24,7 @@ protected:
   void onInitialize() override
   {
     options_ = config().lmv;
+    image_transport_ = std::make_unique<image_transport::ImageTransport>(nh_);
     base_frame_ = config().base_frame;
     debug_images_ = config().debug_images;
     odom_sub_ = nh_.subscribe(config().odom_topic, 200, &VisionPlugin::onOdometry, this);
@@ -42,9 +45,7 @@ protected:
       const std::string short_name = label.substr(label.find_last_of('/') + 1);
       camera->info_sub = nh_.subscribe<sensor_msgs::CameraInfo>(
           camera->info_topic, 1, [this, camera](const sensor_msgs::CameraInfo::ConstPtr& m) { onInfo(*camera, m); });
-      // Deep queues: faster than real time the frames come in bursts, and a dropped frame breaks the EPI.
-      camera->image_sub = nh_.subscribe<sensor_msgs::Image>(
-          topic, 50, [this, camera](const sensor_msgs::Image::ConstPtr& m) { onImage(*camera, m); });
+      subscribeImages(camera);
       if (debug_images_)
       {
         camera->epi_pub = private_nh_.advertise<sensor_msgs::Image>(short_name + "/epi", 1);
@@ -62,10 +63,43 @@ private:
   {
     Camera(bool forward, const locale_vision::LmvOptions& options) : stream(forward, options) {}
     std::string topic, info_topic;
-    ros::Subscriber image_sub, info_sub;
+    image_transport::Subscriber image_sub;
+    ros::Subscriber compressed_sub, info_sub;
     ros::Publisher epi_pub, traces_pub;
     CameraStream stream;
   };
+
+  /// Through image_transport with the configured transport. Where its plugin for "compressed" is not
+  /// installed (Debian ships none), the compressed topic is subscribed to directly and decoded by cv_bridge.
+  void subscribeImages(const std::shared_ptr<Camera>& camera)
+  {
+    // Deep queues: faster than real time the frames come in bursts, and a dropped frame breaks the EPI.
+    const uint32_t queue = 50;
+    const std::string& transport = config().image_transport;
+    const auto on_image = [this, camera](const sensor_msgs::ImageConstPtr& m) { onImage(*camera, m); };
+    try
+    {
+      camera->image_sub = image_transport_->subscribe(camera->topic, queue, on_image, ros::VoidPtr(),
+                                                     image_transport::TransportHints(transport));
+      return;
+    }
+    catch (const image_transport::TransportLoadException& e)
+    {
+      if (transport != "compressed")
+        throw std::invalid_argument("image_transport cannot load transport '" + transport + "': " + e.what());
+    }
+    const std::string topic = transportTopic(nh_.resolveName(camera->topic), transport);
+    ROS_INFO("[%s] no image_transport plugin for 'compressed': %s decoded with cv_bridge", name().c_str(),
+             topic.c_str());
+    camera->compressed_sub = nh_.subscribe<sensor_msgs::CompressedImage>(
+        topic, queue, [this, camera, topic](const sensor_msgs::CompressedImage::ConstPtr& m) {
+          auto image = boost::make_shared<sensor_msgs::Image>();
+          std::string problem;
+          if (!decompress(*m, image.get(), &problem))
+            return rejectBadInput(topic + ": " + problem);
+          onImage(*camera, image);
+        });
+  }
 
   void onOdometry(const nav_msgs::Odometry::ConstPtr& msg)
   {
@@ -149,6 +183,7 @@ private:
   std::string base_frame_;
   bool debug_images_ = true;
   ros::Subscriber odom_sub_;
+  std::unique_ptr<image_transport::ImageTransport> image_transport_;
   std::vector<std::shared_ptr<Camera>> cameras_;
   std::optional<OdometryMotion> odometry_;  // the latest
 };

@@ -40,6 +40,7 @@ TEST(MapperConfig, TheRobotsConfigurationGivesEachPluginItsGrid)
   const PluginConfig& vision = c.plugins[3];
   EXPECT_EQ(vision.grid.model, locale_core::SensorModelKind::kRange);
   EXPECT_DOUBLE_EQ(vision.lmv.max_depth, 6.0);
+  EXPECT_EQ(vision.image_transport, "raw");
   EXPECT_EQ(c.pluginOf("camera/left/image_raw"), &vision);
   EXPECT_EQ(c.pluginOf("ir/3"), &c.plugins[1]);
   EXPECT_EQ(c.pluginOf("scan"), nullptr);
@@ -84,6 +85,9 @@ TEST(MapperConfig, ProblemsNameTheKey)
             std::string::npos);
   EXPECT_NE(refusal("plugins: [{name: v, type: locale_mapping::VisionPlugin}]\nv: {topics: [c], max_depth: x}")
                 .find("/m/v/max_depth must be a number"),
+            std::string::npos);
+  EXPECT_NE(refusal("plugins: [{name: v, type: locale_mapping::VisionPlugin}]\nv: {topics: [c], image_transport: theora}")
+                .find("/m/v/image_transport must be raw or compressed, got 'theora'"),
             std::string::npos);
   EXPECT_NE(refusal("plugins: [{name: a b, type: locale_mapping::SonarPlugin}]").find("plugins[0]"),
             std::string::npos);

@@ -1,9 +1,13 @@
 #include <gtest/gtest.h>
+#include <opencv2/imgcodecs.hpp>
+#include <opencv2/imgproc.hpp>
 #include <tf2/LinearMath/Quaternion.h>
 
+#include <algorithm>
 #include <cmath>
 #include <stdexcept>
 
+#include "locale_mapping/camera_stream.h"
 #include "locale_mapping/msg_conversion.h"
 
 using namespace locale_mapping;
@@ -87,4 +91,47 @@ TEST(MsgConversion, OpticalFrameHeadingIsItsZAxis)
   const auto pose = toOpticalPose2D(t);
   EXPECT_NEAR(pose.theta, M_PI / 2, 1e-9);
   EXPECT_DOUBLE_EQ(pose.x, 0.5);
+}
+
+TEST(MsgConversion, CompressedImagesDecodeToTheImageTheyWere)
+{
+  cv::Mat grey(16, 64, CV_8UC1);
+  for (int v = 0; v < grey.rows; ++v)
+    for (int u = 0; u < grey.cols; ++u)
+      grey.at<uint8_t>(v, u) = static_cast<uint8_t>(u * 4 + v);
+  sensor_msgs::CompressedImage compressed;
+  compressed.header.stamp = ros::Time(7.25);
+  compressed.header.frame_id = "camera_left_optical";
+  compressed.format = "mono8; png compressed ";
+  ASSERT_TRUE(cv::imencode(".png", grey, compressed.data));
+  sensor_msgs::Image image;
+  std::string problem;
+  ASSERT_TRUE(decompress(compressed, &image, &problem)) << problem;
+  EXPECT_EQ(image.header.stamp, compressed.header.stamp);
+  EXPECT_EQ(image.header.frame_id, "camera_left_optical");
+  EXPECT_EQ(image.encoding, "mono8");
+  ASSERT_EQ(image.width, 64u);
+  ASSERT_EQ(image.height, 16u);
+  std::vector<uint8_t> pixels;
+  ASSERT_TRUE(toGrey(image, &pixels));
+  EXPECT_TRUE(std::equal(pixels.begin(), pixels.end(), grey.data));
+
+  // A colour JPEG decodes to bgr8, which toGrey takes as it takes a raw one.
+  cv::Mat colour;
+  cv::cvtColor(grey, colour, cv::COLOR_GRAY2BGR);
+  compressed.format = "bgr8; jpeg compressed bgr8";
+  ASSERT_TRUE(cv::imencode(".jpg", colour, compressed.data));
+  ASSERT_TRUE(decompress(compressed, &image, &problem)) << problem;
+  EXPECT_EQ(image.encoding, "bgr8");
+  EXPECT_TRUE(toGrey(image, &pixels));
+
+  compressed.data = { 1, 2, 3, 4, 5 };
+  EXPECT_FALSE(decompress(compressed, &image, &problem));
+  EXPECT_NE(problem.find("does not decode"), std::string::npos) << problem;
+  compressed.data.clear();
+  EXPECT_FALSE(decompress(compressed, &image, &problem));
+  EXPECT_NE(problem.find("no data"), std::string::npos) << problem;
+
+  EXPECT_EQ(transportTopic("camera/left/image_raw", "raw"), "camera/left/image_raw");
+  EXPECT_EQ(transportTopic("camera/left/image_raw", "compressed"), "camera/left/image_raw/compressed");
 }

@@ -1,7 +1,8 @@
 // bag_to_maps BAG OUT_DIR NAME [--config MAPPER.yaml] [--namespace /]: a bag replayed offline, without a
 // master, as himm_mapper would map it live with the same configuration file: each plugin's topics converted
 // by the plugins' own conversions (laser scans beam by beam, sonar and IR ranges, bumper states, camera
-// images with their CameraInfo and the odometry's speed through motion vision), each reading placed with
+// images, raw or compressed as the configuration's image_transport says, with their CameraInfo and the
+// odometry's speed through motion vision), each reading placed with
 // the bag's tf at its stamp and inserted through the core grid builder, into one locale map set NAME.
 // A bag recorded without the odometry's tf (its nav_msgs/Odometry only) gets it from the Odometry
 // messages: header.frame_id -> child_frame_id at each stamp.
@@ -181,17 +182,24 @@ int main(int argc, char** argv)
 
     // The grids, in the configuration's order, and which plugin reads each topic of the bag.
     std::vector<locale_core::SensorGridSpec> specs;
-    std::map<std::string, int> plugin_of;  // resolved topic -> plugin index
+    std::map<std::string, int> plugin_of;  // resolved topic as recorded -> plugin index
+    std::map<std::string, std::string> image_topic_of;  // e.g. <ns>/image_raw/compressed -> <ns>/image_raw
     std::vector<std::unique_ptr<Cameras>> cameras(config.plugins.size());
     std::map<std::string, int> vision_odometry;  // odometry topic -> vision plugin index
     for (std::size_t k = 0; k < config.plugins.size(); ++k)
     {
       const locale_mapping::PluginConfig& p = config.plugins[k];
       specs.push_back(p.grid);
-      for (const std::string& t : p.topics)
-        plugin_of[resolved(ns, t)] = static_cast<int>(k);
-      for (const std::string& t : p.forward_topics)
-        plugin_of[resolved(ns, t)] = static_cast<int>(k);
+      std::vector<std::string> topics = p.topics;
+      topics.insert(topics.end(), p.forward_topics.begin(), p.forward_topics.end());
+      for (const std::string& t : topics)
+      {
+        const bool camera = p.type == locale_mapping::kVisionPlugin;
+        const std::string recorded =
+            camera ? locale_mapping::transportTopic(resolved(ns, t), p.image_transport) : resolved(ns, t);
+        plugin_of[recorded] = static_cast<int>(k);
+        image_topic_of[recorded] = resolved(ns, t);
+      }
       if (p.type == locale_mapping::kVisionPlugin)
       {
         cameras[k] = std::make_unique<Cameras>(p, ns);
@@ -280,15 +288,23 @@ int main(int argc, char** argv)
       }
       else if (p.type == locale_mapping::kVisionPlugin)
       {
-        if (const auto image = m.instantiate<sensor_msgs::Image>())
+        sensor_msgs::Image::ConstPtr image = m.instantiate<sensor_msgs::Image>();
+        std::string problem;
+        if (const auto compressed = m.instantiate<sensor_msgs::CompressedImage>())
         {
-          std::string problem;
-          const auto readings = cameras[k]->add(topic, *image, tf, &problem);
-          if (!problem.empty() && ++images_refused <= 5)
-            std::cerr << "  skipped an image on " << topic << ": " << problem << "\n";
-          for (const auto& r : readings)
-            place(r, k);
+          auto decoded = boost::make_shared<sensor_msgs::Image>();
+          if (locale_mapping::decompress(*compressed, decoded.get(), &problem))
+            image = decoded;
         }
+        std::vector<locale_mapping::PendingReading> readings;
+        if (image)
+          readings = cameras[k]->add(image_topic_of.at(topic), *image, tf, &problem);
+        else if (problem.empty())
+          problem = "a " + m.getDataType() + ", not an image of transport '" + p.image_transport + "'";
+        if (!problem.empty() && ++images_refused <= 5)
+          std::cerr << "  skipped an image on " << topic << ": " << problem << "\n";
+        for (const auto& r : readings)
+          place(r, k);
       }
     }
     std::cout << bag_path << ": " << all.size() << " messages over " << (all.getEndTime() - all.getBeginTime()).toSec()

@@ -7,6 +7,7 @@
  */
 #include <nav_msgs/Odometry.h>
 #include <sensor_msgs/CameraInfo.h>
+#include <sensor_msgs/CompressedImage.h>
 #include <sensor_msgs/Image.h>
 #include <tf2/buffer_core.h>
 
@@ -37,6 +38,16 @@ OdometryMotion motionOf(const nav_msgs::Odometry& odometry);
 /// An image's pixels as grey levels (mono8 as is, rgb8 / bgr8 averaged); false for other encodings or
 /// a buffer shorter than its step says.
 bool toGrey(const sensor_msgs::Image& image, std::vector<uint8_t>* grey);
+
+/**
+ * @brief A compressed image (JPEG, PNG: sensor_msgs/CompressedImage as image_transport's compressed plugin
+ * publishes it) decoded by cv_bridge into the image it was, mono8 or bgr8, with its header. False, with
+ * `problem` set, for data that does not decode.
+ */
+bool decompress(const sensor_msgs::CompressedImage& compressed, sensor_msgs::Image* image, std::string* problem);
+
+/// The topic a camera's images arrive on with `transport` ("raw": the image topic itself).
+std::string transportTopic(const std::string& image_topic, const std::string& transport);
 
 class CameraStream
 {

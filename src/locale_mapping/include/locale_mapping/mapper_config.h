@@ -37,6 +37,9 @@ struct PluginConfig
   std::string odom_topic = "odom";
   std::string base_frame = "base_link";
   bool debug_images = true;
+  /// How images arrive: "raw" (`<topic>`, sensor_msgs/Image) or "compressed" (`<topic>/compressed`,
+  /// sensor_msgs/CompressedImage, as image_transport's compressed plugin publishes and bags record it).
+  std::string image_transport = "raw";
   locale_vision::LmvOptions lmv;
 };
 
