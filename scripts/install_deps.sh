@@ -17,7 +17,8 @@ PACKAGES=(
   libactionlib-msgs-dev python3-actionlib-msgs ros-actionlib-msgs python3-actionlib
   libtf2-dev libtf2-ros-dev libtf2-geometry-msgs-dev libtf2-msgs-dev
   python3-tf2-ros python3-tf2-geometry-msgs
-  pluginlib-dev libcv-bridge-dev libimage-transport-dev
+  pluginlib-dev libcv-bridge-dev libimage-transport-dev libdiagnostic-updater-dev python3-diagnostic-updater
+  libdynamic-reconfigure-config-init-mutex-dev python3-dynamic-reconfigure
   rviz librviz-dev
   # MRPT 2.5, OpenCV, Eigen
   libmrpt-maps-dev libmrpt-obs-dev libmrpt-slam-dev libmrpt-kinematics-dev

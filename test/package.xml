@@ -11,6 +11,8 @@
 
   <buildtool_depend>catkin</buildtool_depend>
   <test_depend>rostest</test_depend>
+  <test_depend>diagnostic_msgs</test_depend>
+  <test_depend>dynamic_reconfigure</test_depend>
   <test_depend>locale_test_support</test_depend>
   <test_depend>rospy</test_depend>
   <test_depend>locale_mapping</test_depend>

@@ -1,10 +1,12 @@
 cmake_minimum_required(VERSION 3.16)
 project(locale_localization)
 
-set(CATKIN_DEPS roscpp tf2 tf2_ros geometry_msgs nav_msgs sensor_msgs std_srvs visualization_msgs locale_msgs
+set(CATKIN_DEPS roscpp tf2 tf2_ros diagnostic_updater dynamic_reconfigure geometry_msgs nav_msgs sensor_msgs std_srvs visualization_msgs locale_msgs
     locale_core locale_features locale_topology locale_manager locale_mapping locale_classify)
 find_package(catkin REQUIRED COMPONENTS ${CATKIN_DEPS})
 find_package(OpenCV 4 REQUIRED COMPONENTS core imgproc)
+# The thresholds a user tunes live (dynamic_reconfigure): LocalizerConfig.h.
+generate_dynamic_reconfigure_options(cfg/Localizer.cfg)
 
 catkin_package(INCLUDE_DIRS include LIBRARIES locale_recogniser locale_localizer_node CATKIN_DEPENDS ${CATKIN_DEPS})
 
@@ -24,7 +26,7 @@ target_link_libraries(locale_recogniser PUBLIC ${locale_features_LIBRARIES} ${lo
 # The node's class and its belief view, and a thin main.
 add_library(locale_localizer_node src/localizer_node.cpp src/belief_view.cpp)
 target_link_libraries(locale_localizer_node locale_recogniser ${catkin_LIBRARIES} ${OpenCV_LIBS})
-add_dependencies(locale_localizer_node ${catkin_EXPORTED_TARGETS})
+add_dependencies(locale_localizer_node ${catkin_EXPORTED_TARGETS} ${PROJECT_NAME}_gencfg)
 add_executable(locale_localizer src/localizer_main.cpp)
 target_link_libraries(locale_localizer locale_localizer_node)
 

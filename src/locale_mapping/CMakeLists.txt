@@ -2,9 +2,11 @@ cmake_minimum_required(VERSION 3.16)
 project(locale_mapping)
 
 set(CATKIN_DEPS roscpp pluginlib tf2 tf2_ros tf2_msgs geometry_msgs nav_msgs sensor_msgs cv_bridge image_transport
-                std_srvs locale_msgs locale_core locale_vision locale_features rosbag roslib)
+                diagnostic_updater dynamic_reconfigure std_srvs locale_msgs locale_core locale_vision locale_features rosbag roslib)
 find_package(catkin REQUIRED COMPONENTS ${CATKIN_DEPS})
 find_package(yaml-cpp REQUIRED)
+# The thresholds a user tunes live (dynamic_reconfigure): MapperTimingConfig.h, RangeLimitsConfig.h.
+generate_dynamic_reconfigure_options(cfg/MapperTiming.cfg cfg/RangeLimits.cfg)
 
 catkin_package(
   INCLUDE_DIRS include
@@ -23,9 +25,9 @@ include_directories(include ${catkin_INCLUDE_DIRS})
 # The configuration, message conversion, the plugin base and the mapper class: the node, the plugins and
 # bag_to_maps share it.
 add_library(locale_mapping src/mapper_config.cpp src/msg_conversion.cpp src/sensor_plugin.cpp src/camera_stream.cpp
-                           src/himm_mapper.cpp)
+                           src/sensor_health.cpp src/himm_mapper.cpp)
 target_link_libraries(locale_mapping ${catkin_LIBRARIES} yaml-cpp)
-add_dependencies(locale_mapping ${catkin_EXPORTED_TARGETS})
+add_dependencies(locale_mapping ${catkin_EXPORTED_TARGETS} ${PROJECT_NAME}_gencfg)
 
 add_library(locale_mapping_plugins src/sonar_plugin.cpp src/infrared_plugin.cpp src/bumper_plugin.cpp
                                    src/vision_plugin.cpp src/laser_plugin.cpp)
@@ -54,7 +56,8 @@ install(FILES sensor_plugins.xml DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION}
 install(DIRECTORY launch config DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION})
 
 if(CATKIN_ENABLE_TESTING)
-  catkin_add_gtest(locale_mapping_tests test/test_msg_conversion.cpp test/test_mapper_config.cpp)
+  catkin_add_gtest(locale_mapping_tests test/test_msg_conversion.cpp test/test_mapper_config.cpp
+                   test/test_sensor_health.cpp)
   target_link_libraries(locale_mapping_tests locale_mapping ${GTEST_MAIN_LIBRARIES})
   target_compile_definitions(locale_mapping_tests PRIVATE LOCALE_MAPPING_CONFIG="${CMAKE_CURRENT_SOURCE_DIR}/config")
   # The node with a real master: messages and tf in, grids, status and saved maps out.

@@ -24,6 +24,8 @@
   <depend>sensor_msgs</depend>
   <depend>cv_bridge</depend>
   <depend>image_transport</depend>
+  <depend>diagnostic_updater</depend>
+  <depend>dynamic_reconfigure</depend>
   <depend>std_srvs</depend>
   <depend>tf2_msgs</depend>
   <depend>rosbag</depend>
@@ -33,6 +35,7 @@
   <exec_depend>std_msgs</exec_depend>
   <exec_depend>rviz</exec_depend>
   <test_depend>rostest</test_depend>
+  <test_depend>diagnostic_msgs</test_depend>
   <test_depend>gtest</test_depend>
   <test_depend>locale_test_support</test_depend>
   <test_depend>python3-numpy</test_depend>

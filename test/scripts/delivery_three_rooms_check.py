@@ -2,7 +2,8 @@
 """rostest: three deliveries in the simulated building, end to end. The localizer is trained on 6 runs per
 locale (build_dataset, seed 5); the robot starts in the corridor not knowing where it is (goal relocalize),
 then delivers to a second and a third room from where the last delivery left it. Each must end with the
-planner reporting success, the robot truly inside the target room (ground truth), and no bumper contact."""
+planner reporting success, the robot truly inside the target room (ground truth), and no bumper contact; the
+planner's /diagnostics count them."""
 
 import shutil
 import tempfile
@@ -12,6 +13,7 @@ import unittest
 import actionlib
 import rospy
 import rostest
+from diagnostic_msgs.msg import DiagnosticArray, DiagnosticStatus
 from locale_msgs.msg import BumperState, DeliverAction, DeliverFeedback, DeliverGoal
 from nav_msgs.msg import Odometry
 from locale_delivery.geometry import inside_polygon
@@ -42,6 +44,9 @@ class DeliveryThreeRooms(unittest.TestCase):
         rospy.Subscriber("/ground_truth", Odometry, cls.on_truth)
         for name in ("front", "left", "back", "right"):
             rospy.Subscriber("/bumper/" + name, BumperState, cls.on_bumper, name)
+        cls.diagnostics = []
+        rospy.Subscriber("/diagnostics", DiagnosticArray,
+                         lambda m: cls.diagnostics.extend(s for s in m.status if s.name == "delivery_planner: delivery"))
         cls.client = actionlib.SimpleActionClient("/delivery_planner/deliver", DeliverAction)
         if not cls.client.wait_for_server(rospy.Duration(120.0)):
             raise RuntimeError("no /delivery_planner/deliver action server")
@@ -87,6 +92,14 @@ class DeliveryThreeRooms(unittest.TestCase):
         for state in (DeliverFeedback.LOCALIZING, DeliverFeedback.DRIVING, DeliverFeedback.MAPPING_DOOR,
                       DeliverFeedback.MAPPING_ROOM, DeliverFeedback.LEAVING):
             self.assertIn(state, feedback_states)
+        # /diagnostics: idle again, the three counted, its inputs healthy.
+        seen = len(self.diagnostics)
+        status = wait_until(lambda: self.diagnostics[seen:] and self.diagnostics[-1], 10.0, period=0.1)
+        self.assertTrue(status, "no planner status on /diagnostics")
+        values = {v.key: v.value for v in status.values}
+        self.assertEqual((status.level, status.message), (DiagnosticStatus.OK, "idle"), status)
+        self.assertGreaterEqual(int(values["deliveries delivered"]), 3, values)
+        self.assertIn("delivered to", values["last result"])
 
     def test_an_unknown_room_is_refused_by_name(self):
         self.client.send_goal(DeliverGoal(room="EB 999"))

@@ -4,7 +4,8 @@ runs it never saw (seed 9); the belief follows the robot's motion along the corr
 locale's frame appears under odom, a map set of nowhere is unknown, a kidnapped robot is found again
 within two recognitions, bad requests are refused by name, and an edit through the locale manager
 retrains the localizer, the end of a mapping (the mapper's Scan off) triggers a recognition, and a pose on
-/initialpose seeds the belief, the pose estimate following on ~pose."""
+/initialpose seeds the belief, the pose estimate following on ~pose; the rejection quantile tuned live
+(dynamic_reconfigure) rejects more known doors when lowered; the belief's health is on /diagnostics."""
 
 import os
 import shutil
@@ -17,6 +18,7 @@ import rospy
 import rostest
 import tf2_ros
 import yaml
+from diagnostic_msgs.msg import DiagnosticArray, DiagnosticStatus
 from geometry_msgs.msg import PoseWithCovarianceStamped, TransformStamped
 from locale_msgs.msg import LocaleBelief
 from locale_msgs.srv import EditLocale, RecogniseLocale
@@ -66,6 +68,9 @@ class LocalizerRecognition(unittest.TestCase):
         rospy.Subscriber(NODE + "/belief", LocaleBelief, cls.on_belief)
         cls.poses = []
         rospy.Subscriber(NODE + "/pose", PoseWithCovarianceStamped, lambda m: cls.poses.append(m))
+        cls.diagnostics = []
+        rospy.Subscriber("/diagnostics", DiagnosticArray,
+                         lambda m: cls.diagnostics.extend(s for s in m.status if s.name == "locale_localizer: belief"))
         cls.initial_pose = rospy.Publisher("/initialpose", PoseWithCovarianceStamped, queue_size=5)
 
     @classmethod
@@ -112,6 +117,15 @@ class LocalizerRecognition(unittest.TestCase):
         self.assertAlmostEqual(t.transform.translation.y, frame[1], places=3)
         with self.lock:
             self.assertTrue(any(b.source == "recognition" for b in self.beliefs))
+        # /diagnostics: sure of EB 360's door, ten recognitions and more.
+        seen = len(self.diagnostics)
+        status = wait_until(lambda: self.diagnostics[seen:] and self.diagnostics[-1], 5.0, period=0.1)
+        self.assertTrue(status, "no belief status on /diagnostics")
+        values = {v.key: v.value for v in status.values}
+        self.assertEqual(status.level, DiagnosticStatus.OK, status)
+        self.assertEqual(status.message, "door_d360")
+        self.assertGreaterEqual(int(values["recognitions"]), 10)
+        self.assertLess(float(values["normalised entropy"]), 0.5)
 
     def test_2_room_after_its_door(self):
         self.assertTrue(self.reset().success)
@@ -243,6 +257,25 @@ class LocalizerRecognition(unittest.TestCase):
         pose = wait_until(lambda: len(self.poses) > poses and self.poses[-1], 3.0, period=0.05)
         self.assertIsNotNone(pose, "no pose estimate after a recognition")
         self.assertLess(abs(pose.pose.pose.position.x - d350[0]), 2.0)
+
+    def test_8_reconfigured_live(self):
+        from dynamic_reconfigure.client import Client
+        client = Client(NODE, timeout=10.0)
+        self.assertAlmostEqual(client.get_configuration(timeout=5.0)["rejection_quantile"], 0.95)
+        doors = ["door_d315", "door_d330", "door_d340", "door_d355"]
+
+        def rejected():
+            self.assertTrue(self.reset().success)
+            return sum(self.ask(d, "door").belief.unknown for d in doors)
+
+        lenient = rejected()
+        config = client.update_configuration({"rejection_quantile": 0.0, "temperature": 0.2})
+        self.assertEqual(config["rejection_quantile"], 0.0)
+        strict = rejected()
+        rospy.loginfo("reconfigure: known doors rejected %d/4 at quantile 0.95, %d/4 at 0.0", lenient, strict)
+        self.assertGreater(strict, lenient, "a lower rejection quantile rejects more")
+        client.update_configuration({"rejection_quantile": 0.95, "temperature": 0.05})
+        self.assertEqual(rejected(), lenient, "restored")
 
     def test_4_bad_requests(self):
         r = self.recognise(type_hint="door", map_set=os.path.join(self.tmp, "nowhere/none_run00"))

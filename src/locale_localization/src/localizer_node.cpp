@@ -100,6 +100,12 @@ LocaleLocalizer::LocaleLocalizer(ros::NodeHandle& nh, ros::NodeHandle& pnh) : tf
   initial_pose_sub_ = nh.subscribe("initialpose", 1, &LocaleLocalizer::onInitialPose, this);
   services_.push_back(pnh.advertiseService("recognise", &LocaleLocalizer::recognise, this));
   services_.push_back(pnh.advertiseService("reset_belief", &LocaleLocalizer::resetBelief, this));
+  // Started with the parameters read above (the server takes them from the parameter server).
+  reconfigure_ = std::make_unique<dynamic_reconfigure::Server<LocalizerConfig>>(pnh);
+  reconfigure_->setCallback([this](LocalizerConfig& config, uint32_t level) { onReconfigure(config, level); });
+  diagnostics_.setHardwareID(ros::this_node::getName());
+  diagnostics_.add("belief", this, &LocaleLocalizer::diagnose);
+  diagnostics_timer_ = nh.createTimer(ros::Duration(1.0), [this](const ros::TimerEvent&) { diagnostics_.update(); });
   publish("reset", false);
 }
 
@@ -258,9 +264,15 @@ void LocaleLocalizer::recogniseNow(const locale_msgs::RecogniseLocale::Request& 
     res.nearest = r.nearest >= 0 ? db_.locales()[r.nearest].id : "";
     res.nearest_distance = r.nearest >= 0 ? r.distance[r.nearest] : 0.0;
     res.belief = publish("recognition", r.unknown);
+    ++recognitions_;
+    unknown_ += r.unknown;
+    last_recognition_ = ros::Time::now();
+    last_problem_ = problem;
   }
   catch (const std::exception& e)
   {
+    ++failed_;
+    last_problem_ = e.what();
     res.success = false;
     res.message = e.what();
     ROS_WARN("locale_localizer: recognition failed: %s", e.what());
@@ -275,6 +287,67 @@ bool LocaleLocalizer::resetBelief(std_srvs::Trigger::Request&, std_srvs::Trigger
   res.success = true;
   res.message = "every locale equally likely";
   return true;
+}
+
+void LocaleLocalizer::onReconfigure(LocalizerConfig& config, uint32_t)
+{
+  try
+  {
+    locale_topology::MotionModel motion = motion_;
+    motion.sigma_m = config.sigma_m;
+    motion.adjacency_share = config.adjacency_share;
+    motion.uniform_floor = config.uniform_floor;
+    if (!(config.pose_sigma_m > 0.0))
+      throw std::invalid_argument("pose_sigma_m must be > 0 m");
+    filter_->setMotionModel(motion);  // checks before anything changes
+    recogniser_->setDecision(config.temperature, config.rejection_quantile);
+    motion_ = motion;
+    options_.temperature = config.temperature;
+    options_.rejection_quantile = config.rejection_quantile;
+    pose_sigma_m_ = config.pose_sigma_m;
+    ROS_INFO("locale_localizer: temperature %.3f, rejection quantile %.2f (distance %.3f), sigma %.2f m, adjacency "
+             "%.2f, floor %.3f, pose sigma %.2f m",
+             config.temperature, config.rejection_quantile, recogniser_->defaultThreshold(), config.sigma_m,
+             config.adjacency_share, config.uniform_floor, config.pose_sigma_m);
+  }
+  catch (const std::invalid_argument& e)
+  {
+    ROS_ERROR("locale_localizer: reconfiguration refused (%s); keeping the values in use", e.what());
+    filter_->setMotionModel(motion_);
+    config.temperature = options_.temperature;
+    config.rejection_quantile = options_.rejection_quantile;
+    config.sigma_m = motion_.sigma_m;
+    config.adjacency_share = motion_.adjacency_share;
+    config.uniform_floor = motion_.uniform_floor;
+    config.pose_sigma_m = pose_sigma_m_;
+  }
+}
+
+void LocaleLocalizer::diagnose(diagnostic_updater::DiagnosticStatusWrapper& stat)
+{
+  const std::vector<double>& b = filter_->belief();
+  const int best = filter_->mostLikely();
+  const double entropy = locale_topology::normalisedEntropy(b);
+  using diagnostic_msgs::DiagnosticStatus;
+  if (recognitions_ == 0)
+    stat.summary(DiagnosticStatus::WARN, "no recognition yet");
+  else if (b[best] < 0.5)
+    stat.summary(DiagnosticStatus::WARN, "not sure: " + db_.locales()[best].id + " at " +
+                                             std::to_string(static_cast<int>(100.0 * b[best] + 0.5)) + " %");
+  else
+    stat.summary(DiagnosticStatus::OK, db_.locales()[best].id);
+  stat.add("most likely", db_.locales()[best].id);
+  stat.addf("probability", "%.3f", b[best]);
+  stat.addf("normalised entropy", "%.3f", entropy);
+  stat.add("locales", db_.locales().size());
+  stat.add("training patterns", recogniser_->patterns());
+  stat.add("recognitions", recognitions_);
+  stat.add("recognitions unknown", unknown_);
+  stat.add("recognitions failed", failed_);
+  stat.addf("since the last recognition (s)", "%.1f",
+            last_recognition_.isZero() ? -1.0 : (ros::Time::now() - last_recognition_).toSec());
+  if (!last_problem_.empty())
+    stat.add("last problem", last_problem_);
 }
 
 void LocaleLocalizer::onInitialPose(const ros::MessageEvent<const geometry_msgs::PoseWithCovarianceStamped>& event)

@@ -47,16 +47,31 @@ LocaleRecogniser::LocaleRecogniser(const locale_topology::LocaleDatabase& db, co
     for (Eigen::Index j = i + 1; j < n; ++j)
       if (pattern_locale_[i] == pattern_locale_[j])
         same(i, j) = same(j, i) = locale_features::matchDistance(patterns_[i], patterns_[j], matchOf(pattern_locale_[i]));
-  std::vector<int> all(static_cast<size_t>(n));
+  same_locale_distance_ = std::move(same);
+  default_threshold_ = thresholdAt(options.rejection_quantile);
+}
+
+double LocaleRecogniser::thresholdAt(double quantile) const
+{
+  std::vector<int> all(patterns_.size());
   std::iota(all.begin(), all.end(), 0);
   try
   {
-    default_threshold_ = locale_classify::rejectionThreshold(same, pattern_locale_, all, options.rejection_quantile);
+    return locale_classify::rejectionThreshold(same_locale_distance_, pattern_locale_, all, quantile);
   }
   catch (const std::invalid_argument&)
   {
-    default_threshold_ = 0.0;  // no locale has two patterns: nothing to learn a threshold from, no rejection
+    return 0.0;  // no locale has two patterns: nothing to learn a threshold from, no rejection
   }
+}
+
+void LocaleRecogniser::setDecision(double temperature, double rejection_quantile)
+{
+  if (!(temperature > 0.0) || !std::isfinite(temperature) || !(rejection_quantile >= 0.0 && rejection_quantile <= 1.0))
+    throw std::invalid_argument("recogniser: temperature > 0 and rejection_quantile within [0, 1] are required");
+  options_.temperature = temperature;
+  options_.rejection_quantile = rejection_quantile;
+  default_threshold_ = thresholdAt(rejection_quantile);
 }
 
 const locale_features::MatchOptions& LocaleRecogniser::matchOf(int locale) const

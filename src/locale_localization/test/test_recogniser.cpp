@@ -185,3 +185,22 @@ TEST(LocaleRecogniser, KnowsWhereEachLocalesTrainingGridsLie)
   EXPECT_DOUBLE_EQ(y, -2.0);
   EXPECT_FALSE(recogniser.patternOrigin(f.db.indexOf("door_c"), &x, &y)) << "no patterns, no grid";
 }
+
+TEST(LocaleRecogniser, TheDecisionCanBeTunedWithoutReloading)
+{
+  const Fixture f;
+  LocaleRecogniser recogniser(f.db, f.dir);
+  const double at_95 = recogniser.defaultThreshold();
+  const auto query = box(33, 31, 40, 25, 8);
+  const double door_b_at_05 = recogniser.recognise(query, "").likelihood[f.db.indexOf("door_b")];
+  recogniser.setDecision(0.5, 0.0);
+  EXPECT_LE(recogniser.defaultThreshold(), at_95) << "the smallest same-locale distance";
+  EXPECT_DOUBLE_EQ(recogniser.options().temperature, 0.5);
+  EXPECT_GT(recogniser.recognise(query, "").likelihood[f.db.indexOf("door_b")], door_b_at_05)
+      << "a warmer likelihood is flatter";
+  recogniser.setDecision(0.05, 0.95);
+  EXPECT_DOUBLE_EQ(recogniser.defaultThreshold(), at_95);
+  EXPECT_THROW(recogniser.setDecision(0.0, 0.5), std::invalid_argument);
+  EXPECT_THROW(recogniser.setDecision(0.05, 1.5), std::invalid_argument);
+  EXPECT_DOUBLE_EQ(recogniser.defaultThreshold(), at_95) << "a refused change changes nothing";
+}

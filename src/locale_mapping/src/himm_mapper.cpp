@@ -1,6 +1,8 @@
 #include "locale_mapping/himm_mapper.h"
 
+#include <cmath>
 #include <cstdio>
+#include <limits>
 #include <cstdlib>
 #include <stdexcept>
 
@@ -11,6 +13,7 @@
 #include "locale_features/features.h"
 #include "locale_mapping/msg_conversion.h"
 #include "locale_mapping/node_constants.h"
+#include "locale_mapping/sensor_health.h"
 
 namespace locale_mapping
 {
@@ -103,6 +106,25 @@ HimmMapper::HimmMapper(const ros::NodeHandle& nh, const ros::NodeHandle& private
     grid_publishers_.push_back(
         private_nh_.advertise<nav_msgs::OccupancyGrid>(spec.name + "/" + kGridTopicSuffix, 1, /*latch=*/true));
     plugins_.push_back(std::move(plugin));
+    const size_t index = plugins_.size() - 1;
+    last_diagnosed_.emplace_back(ros::Time::now(), plugins_[index]->status());
+    diagnostics_.add(spec.name, [this, index](diagnostic_updater::DiagnosticStatusWrapper& stat) {
+      diagnose(index, stat);
+    });
+  }
+  diagnostics_.setHardwareID(ros::this_node::getName());
+  // Started with the parameters read above (the servers take them from the parameter server).
+  timing_server_ = std::make_unique<dynamic_reconfigure::Server<MapperTimingConfig>>(private_nh_);
+  timing_server_->setCallback([this](MapperTimingConfig& c, uint32_t level) { onTiming(c, level); });
+  for (size_t i = 0; i < plugins_.size(); ++i)
+  {
+    const std::string& type = params_.config.plugins[i].type;
+    if (type != kSonarPlugin && type != kLaserPlugin)
+      continue;
+    range_servers_.push_back(std::make_unique<dynamic_reconfigure::Server<RangeLimitsConfig>>(
+        ros::NodeHandle(private_nh_, params_.config.plugins[i].name)));
+    range_servers_.back()->setCallback(
+        [this, i](RangeLimitsConfig& c, uint32_t level) { onRangeLimits(i, c, level); });
   }
   status_publisher_ = private_nh_.advertise<locale_msgs::MapperStatus>(kStatusTopic, 1, /*latch=*/true);
   reset_service_ = private_nh_.advertiseService(kResetService, &HimmMapper::onReset, this);
@@ -124,6 +146,58 @@ void HimmMapper::onUpdateTimer(const ros::TimerEvent&)
 void HimmMapper::onPublishTimer(const ros::TimerEvent&)
 {
   publish(false);
+  diagnostics_.update();  // at its own ~diagnostic_period
+}
+
+void HimmMapper::onTiming(MapperTimingConfig& config, uint32_t)
+{
+  params_.config.max_reading_age = config.max_reading_age;
+  params_.config.tf_wait = config.tf_wait;
+  params_.context.max_reading_age = ros::Duration(config.max_reading_age);
+  params_.context.tf_wait = ros::Duration(config.tf_wait);
+  for (auto& plugin : plugins_)
+    plugin->setTiming(params_.context.max_reading_age, params_.context.tf_wait);
+  ROS_INFO("[himm_mapper] max_reading_age %.2f s, tf_wait %.2f s", config.max_reading_age, config.tf_wait);
+}
+
+void HimmMapper::onRangeLimits(size_t plugin, RangeLimitsConfig& config, uint32_t)
+{
+  PluginConfig& spec = params_.config.plugins[plugin];
+  locale_core::RangeLimits limits = spec.grid.limits;
+  limits.range_limit = config.range_limit;
+  limits.no_return_clear = config.no_return_clear < 0.0 ? std::numeric_limits<double>::infinity() : config.no_return_clear;
+  try
+  {
+    plugins_[plugin]->setRangeLimits(limits);
+    spec.grid.limits = limits;
+    ROS_INFO("[himm_mapper] %s: range_limit %.2f m, no_return_clear %.2f m", spec.name.c_str(), limits.range_limit,
+             limits.no_return_clear);
+  }
+  catch (const std::invalid_argument& e)
+  {
+    ROS_ERROR("[himm_mapper] %s: range limits refused (%s); keeping the ones in use", spec.name.c_str(), e.what());
+    config.range_limit = spec.grid.limits.range_limit;
+    config.no_return_clear = std::isinf(spec.grid.limits.no_return_clear) ? -1.0 : spec.grid.limits.no_return_clear;
+  }
+}
+
+void HimmMapper::diagnose(size_t plugin, diagnostic_updater::DiagnosticStatusWrapper& stat)
+{
+  const ros::Time now = ros::Time::now();
+  const locale_msgs::SensorStatus status = plugins_[plugin]->status();
+  auto& [then, before] = last_diagnosed_[plugin];
+  const SensorHealth h = assessSensor(before, status, (now - then).toSec());
+  then = now;
+  before = status;
+  using diagnostic_msgs::DiagnosticStatus;
+  const unsigned char level = h.level == SensorHealth::Level::kOk   ? DiagnosticStatus::OK :
+                              h.level == SensorHealth::Level::kWarn ? DiagnosticStatus::WARN :
+                                                                      DiagnosticStatus::ERROR;
+  stat.summary(level, h.summary);
+  stat.add("type", status.type);
+  stat.add("scanning", scanning_ ? "true" : "false");
+  for (const auto& [key, value] : h.values)
+    stat.add(key, value);
 }
 
 void HimmMapper::publish(bool force)

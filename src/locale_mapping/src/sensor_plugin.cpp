@@ -30,6 +30,23 @@ void SensorPlugin::initialize(const PluginConfig& config, const ros::NodeHandle&
   onInitialize();
 }
 
+void SensorPlugin::setTiming(const ros::Duration& max_reading_age, const ros::Duration& tf_wait)
+{
+  std::lock_guard<std::mutex> lock(mutex_);
+  context_.max_reading_age = max_reading_age;
+  context_.tf_wait = tf_wait;
+}
+
+void SensorPlugin::setRangeLimits(const locale_core::RangeLimits& limits)
+{
+  locale_core::SensorGridSpec spec = config_.grid;
+  spec.limits = limits;
+  auto inserter = std::make_unique<locale_core::SensorGridInserter>(spec);  // validates the spec
+  std::lock_guard<std::mutex> lock(mutex_);
+  config_.grid = spec;
+  inserter_ = std::move(inserter);
+}
+
 void SensorPlugin::subscribeRanges()
 {
   for (const std::string& topic : config_.topics)

@@ -28,17 +28,23 @@ bool finiteNonNegative(double v)
 {
   return std::isfinite(v) && v >= 0.0;
 }
+
+
+void validate(const MotionModel& model)
+{
+  if (!(model.sigma_m > 0.0) || !std::isfinite(model.sigma_m) || !finiteNonNegative(model.sigma_per_metre) ||
+      !finiteNonNegative(model.room_depth_m) || !(model.adjacency_share >= 0.0 && model.adjacency_share < 1.0) ||
+      !(model.uniform_floor >= 0.0 && model.uniform_floor < 1.0))
+    throw std::invalid_argument("motion model: sigma_m > 0, sigma_per_metre and room_depth_m >= 0, "
+                                "adjacency_share and uniform_floor within [0, 1) are required");
+}
 }  // namespace
 
 BeliefFilter::BeliefFilter(const LocaleDatabase& db, const MotionModel& model) : model_(model)
 {
   if (db.locales().empty())
     throw std::invalid_argument("a belief filter needs at least one locale");
-  if (!(model.sigma_m > 0.0) || !finiteNonNegative(model.sigma_per_metre) || !finiteNonNegative(model.room_depth_m) ||
-      !(model.adjacency_share >= 0.0 && model.adjacency_share < 1.0) ||
-      !(model.uniform_floor >= 0.0 && model.uniform_floor < 1.0))
-    throw std::invalid_argument("motion model: sigma_m > 0, sigma_per_metre and room_depth_m >= 0, "
-                                "adjacency_share and uniform_floor within [0, 1) are required");
+  validate(model);
   for (const Locale& l : db.locales())
   {
     double x = l.frame.x, y = l.frame.y;
@@ -70,6 +76,14 @@ void BeliefFilter::seedNear(double x, double y, double sigma_m)
     belief.push_back(std::exp(-(d2 - nearest) / (2.0 * sigma_m * sigma_m)));
   setBelief(std::move(belief));
   robot_positions_.clear();
+}
+
+void BeliefFilter::setMotionModel(const MotionModel& model)
+{
+  validate(model);
+  if (model.room_depth_m != model_.room_depth_m)
+    throw std::invalid_argument("motion model: room_depth_m places the rooms and is fixed at construction");
+  model_ = model;
 }
 
 void BeliefFilter::reset()
@@ -187,6 +201,17 @@ BeliefFilter::PositionEstimate BeliefFilter::positionEstimate(double floor_sigma
 int BeliefFilter::mostLikely() const
 {
   return static_cast<int>(std::max_element(belief_.begin(), belief_.end()) - belief_.begin());
+}
+
+double normalisedEntropy(const std::vector<double>& belief)
+{
+  if (belief.size() < 2)
+    return 1.0;
+  double h = 0.0;
+  for (double p : belief)
+    if (p > 0.0)
+      h -= p * std::log(p);
+  return h / std::log(static_cast<double>(belief.size()));
 }
 
 }  // namespace locale_topology

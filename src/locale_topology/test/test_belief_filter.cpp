@@ -197,3 +197,33 @@ TEST(BeliefFilter, ThePositionEstimateIsTheBeliefsMeanAndSpread)
   EXPECT_THROW(f.positionEstimate(-1.0), std::invalid_argument);
   EXPECT_THROW(f.positionEstimate(NAN), std::invalid_argument);
 }
+
+TEST(BeliefFilter, NormalisedEntropyGoesFromSureToUniform)
+{
+  EXPECT_DOUBLE_EQ(normalisedEntropy({ 1.0, 0.0, 0.0, 0.0 }), 0.0);
+  EXPECT_NEAR(normalisedEntropy({ 0.25, 0.25, 0.25, 0.25 }), 1.0, 1e-12);
+  EXPECT_NEAR(normalisedEntropy({ 0.5, 0.5, 0.0, 0.0 }), 0.5, 1e-12);
+  EXPECT_DOUBLE_EQ(normalisedEntropy({ 1.0 }), 1.0);
+}
+
+TEST(BeliefFilter, TheMotionModelCanBeTunedLive)
+{
+  const LocaleDatabase db = corridorDatabase();
+  BeliefFilter f(db);
+  f.setBelief(certainAt(db, "door_1"));
+  MotionModel wide;
+  wide.sigma_m = 20.0;
+  wide.uniform_floor = 0.0;
+  f.setMotionModel(wide);
+  EXPECT_DOUBLE_EQ(f.motionModel().sigma_m, 20.0);
+  EXPECT_DOUBLE_EQ(f.belief()[db.indexOf("door_1")], 1.0) << "the belief is kept";
+  f.predict(0.0, 0.0);
+  EXPECT_LT(f.belief()[db.indexOf("door_1")], 0.5) << "a wide model spreads a standing robot's belief";
+  MotionModel bad = wide;
+  bad.sigma_m = 0.0;
+  EXPECT_THROW(f.setMotionModel(bad), std::invalid_argument);
+  bad = wide;
+  bad.room_depth_m += 1.0;
+  EXPECT_THROW(f.setMotionModel(bad), std::invalid_argument);
+  EXPECT_DOUBLE_EQ(f.motionModel().sigma_m, 20.0) << "a refused model changes nothing";
+}

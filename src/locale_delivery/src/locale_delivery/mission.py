@@ -9,7 +9,9 @@ locale is mapped in the frame the robot perceived for it, as the training runs w
 import math
 
 import actionlib
+import diagnostic_updater
 import rospy
+from diagnostic_msgs.msg import DiagnosticStatus
 import tf2_ros
 from geometry_msgs.msg import Point, TransformStamped
 from locale_msgs.msg import DeliverAction, DeliverFeedback, DeliverResult, LocaleBelief, LocaleGraph
@@ -55,6 +57,11 @@ class DeliveryMission:
         self.current = None  # that door's graph node
         self.inside = None   # the door frame (odometry) of the room the robot delivered to and stands in
         self.drift = HeadingDrift()  # odometry's heading drift, learned on the rooms' walls from goal to goal
+        self.state, self.results, self.last_message = "idle", {"delivered": 0, "failed": 0}, ""
+        self.diagnostics = diagnostic_updater.Updater()
+        self.diagnostics.setHardwareID(rospy.get_name())
+        self.diagnostics.add("delivery", self.diagnose)
+        self.diagnostics_timer = rospy.Timer(rospy.Duration(1.0), lambda _: self.diagnostics.update())
         self.server.start()
         self.robot.info("ready: ~deliver (manager %s, localizer %s, mapper %s)", p.manager, p.localizer, p.mapper)
 
@@ -195,7 +202,27 @@ class DeliveryMission:
         return belief
 
     # ---- the action -----------------------------------------------------------------------------------------
+    def diagnose(self, stat):
+        """/diagnostics: the goal's state, the deliveries so far, and the inputs the planner drives on."""
+        odom_age, heard = self.sensors.health()
+        if odom_age is None or odom_age > 1.0:
+            stat.summary(DiagnosticStatus.WARN if self.state == "idle" else DiagnosticStatus.ERROR,
+                         "no odometry" + ("" if odom_age is None else " for %.1f s" % odom_age))
+        elif heard < (self.p.sonar_count + 1) // 2:
+            stat.summary(DiagnosticStatus.WARN, "%d of %d sonars heard in the last second" % (heard, self.p.sonar_count))
+        else:
+            stat.summary(DiagnosticStatus.OK, self.state)
+        stat.add("state", self.state)
+        stat.add("deliveries delivered", str(self.results["delivered"]))
+        stat.add("deliveries failed", str(self.results["failed"]))
+        stat.add("last result", self.last_message)
+        stat.add("odometry age (s)", "never" if odom_age is None else "%.2f" % odom_age)
+        stat.add("sonars heard", "%d of %d" % (heard, self.p.sonar_count))
+        stat.add("anchored at door", self.current.id if self.current is not None else "")
+        return stat
+
     def feedback(self, state):
+        self.state = state
         f = DeliverFeedback()
         f.state = state
         f.plan, f.directions = list(self.plan_ids), list(self.plan_directions)
@@ -273,6 +300,8 @@ class DeliveryMission:
         self.show_plan()
         self.robot.info("%s (%.0f s, %d recognitions, %d re-plans)", result.message, result.duration,
                         len(self.recognitions), self.replans)
+        self.state, self.last_message = "idle", result.message
+        self.results["delivered" if result.delivered else "failed"] += 1
         if self.server.is_preempt_requested():
             self.server.set_preempted(result, result.message)
         elif result.delivered:

@@ -30,12 +30,15 @@ class Sensors:
         self.ir_queue = deque(maxlen=400)  # (time, index, detected, min_range, max_range), for ir_readings()
         self.contact = {}
         self.mounts = {}  # sonar index -> (x, y, yaw) in the base frame
+        self.odom_arrival = None  # clock() at the last odometry message
+        self.sonar_arrival = {}   # index -> clock() at its last usable range
 
     # ---- inputs ---------------------------------------------------------------------------------------------
     def on_odom(self, msg):
         yaw = yaw_of(msg.pose.pose.orientation)
         with self.lock:
             self.pose = (msg.pose.pose.position.x, msg.pose.pose.position.y, yaw)
+            self.odom_arrival = self.clock()
 
     def on_sonar(self, msg, k):
         """False for a NaN range (ignored)."""
@@ -43,6 +46,7 @@ class Sensors:
             return False
         with self.lock:
             self.sonar[k] = (msg.range, msg.header.stamp)
+            self.sonar_arrival[k] = self.clock()
             self.recent.setdefault(k, deque(maxlen=3)).append(msg.range)
         return True
 
@@ -56,6 +60,14 @@ class Sensors:
     def on_bumper(self, msg, name):
         with self.lock:
             self.contact[name] = msg.contact
+
+    def health(self, max_age=1.0):
+        """(odometry's age in s or None if never, sonars heard within max_age s): what the planner drives on."""
+        now = self.clock()
+        with self.lock:
+            odom_age = None if self.odom_arrival is None else now - self.odom_arrival
+            heard = sum(1 for t in self.sonar_arrival.values() if now - t <= max_age)
+        return odom_age, heard
 
     # ---- sonar ----------------------------------------------------------------------------------------------
     def centre_distance(self, k):

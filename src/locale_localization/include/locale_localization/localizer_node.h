@@ -7,6 +7,8 @@
  */
 #pragma once
 
+#include <diagnostic_updater/diagnostic_updater.h>
+#include <dynamic_reconfigure/server.h>
 #include <geometry_msgs/PoseWithCovarianceStamped.h>
 #include <ros/ros.h>
 #include <std_srvs/Trigger.h>
@@ -20,6 +22,7 @@
 #include <vector>
 
 #include "locale_core/himm_grid.h"
+#include "locale_localization/LocalizerConfig.h"
 #include "locale_localization/recogniser.h"
 #include "locale_msgs/LocaleBelief.h"
 #include "locale_msgs/LocaleGraph.h"
@@ -62,6 +65,12 @@ private:
   /// The three nearest locales: distance, prior and posterior (what a wrong or unsure recognition is made of).
   void logNearest(const Recognition& r, const std::vector<double>& prior) const;
 
+  /// dynamic_reconfigure: the decision and the motion model, applied to the next recognition; a value the
+  /// cores refuse is reported and the one in use kept.
+  void onReconfigure(LocalizerConfig& config, uint32_t level);
+  /// /diagnostics: how sure the belief is, what the recognitions gave.
+  void diagnose(diagnostic_updater::DiagnosticStatusWrapper& stat);
+
   /// Publishes the belief, its markers and bar chart; after a recognition the locale frame and, after a
   /// recognition or a seed, the pose estimate.
   locale_msgs::LocaleBelief publish(const std::string& source, bool unknown);
@@ -90,6 +99,12 @@ private:
   locale_topology::MotionModel motion_;
   ros::Publisher belief_pub_, markers_pub_, image_pub_, pose_pub_;
   std::vector<ros::ServiceServer> services_;
+  diagnostic_updater::Updater diagnostics_;
+  std::unique_ptr<dynamic_reconfigure::Server<LocalizerConfig>> reconfigure_;
+  ros::Timer diagnostics_timer_;
+  unsigned long recognitions_ = 0, unknown_ = 0, failed_ = 0;
+  ros::Time last_recognition_;
+  std::string last_problem_;  ///< of the last recognition: a missing transform, a failure
 };
 
 }  // namespace locale_localization

@@ -6,6 +6,8 @@
  */
 #pragma once
 
+#include <Eigen/Core>
+
 #include <map>
 #include <string>
 #include <vector>
@@ -59,6 +61,13 @@ public:
   bool patternOrigin(int c, double* x, double* y) const;
   /// The threshold of a locale without a learned rejection distance (0 with fewer than two patterns of a locale).
   double defaultThreshold() const { return default_threshold_; }
+  /**
+   * @brief A new temperature and rejection quantile (a user tuning them live) without reloading the
+   * patterns: the default threshold is the new quantile of the same training distances.
+   * @throws std::invalid_argument for a temperature that is not > 0 or a quantile outside [0, 1]; nothing changes then.
+   */
+  void setDecision(double temperature, double rejection_quantile);
+  const RecogniserOptions& options() const { return options_; }
 
 private:
   locale_topology::LocaleDatabase db_;
@@ -67,8 +76,10 @@ private:
   std::vector<int> pattern_locale_;
   std::map<int, locale_core::GridGeometry> pattern_geometry_;  ///< per locale with patterns: its first one's
   double default_threshold_ = 0.0;
+  Eigen::MatrixXd same_locale_distance_;  ///< between training patterns of one locale (others +inf)
 
   const locale_features::MatchOptions& matchOf(int locale) const;
+  double thresholdAt(double quantile) const;
 };
 
 }  // namespace locale_localization

@@ -4,6 +4,8 @@
  */
 #pragma once
 
+#include <diagnostic_updater/diagnostic_updater.h>
+#include <dynamic_reconfigure/server.h>
 #include <pluginlib/class_loader.hpp>
 #include <ros/ros.h>
 #include <std_srvs/SetBool.h>
@@ -18,6 +20,8 @@
 #include <locale_msgs/GetLocaleFeatures.h>
 #include <locale_msgs/SaveLocaleMaps.h>
 
+#include "locale_mapping/MapperTimingConfig.h"
+#include "locale_mapping/RangeLimitsConfig.h"
 #include "locale_mapping/mapper_config.h"
 #include "locale_mapping/sensor_plugin.h"
 
@@ -51,6 +55,11 @@ private:
   bool onSetScanning(std_srvs::SetBool::Request& req, std_srvs::SetBool::Response& res);
   bool onSave(locale_msgs::SaveLocaleMaps::Request& req, locale_msgs::SaveLocaleMaps::Response& res);
   bool onFeatures(locale_msgs::GetLocaleFeatures::Request& req, locale_msgs::GetLocaleFeatures::Response& res);
+  /// dynamic_reconfigure: the staleness rules for every plugin; a range plugin's limits under ~<plugin>.
+  void onTiming(MapperTimingConfig& config, uint32_t level);
+  void onRangeLimits(size_t plugin, RangeLimitsConfig& config, uint32_t level);
+  /// One /diagnostics status per plugin: its readings' rate and rejections since the last look.
+  void diagnose(size_t plugin, diagnostic_updater::DiagnosticStatusWrapper& stat);
 
   ros::NodeHandle nh_, private_nh_;
   MapperParameters params_;
@@ -63,6 +72,10 @@ private:
   ros::ServiceServer reset_service_, scanning_service_, save_service_, features_service_;
   ros::Timer update_timer_, publish_timer_;
   bool scanning_;
+  diagnostic_updater::Updater diagnostics_;
+  std::vector<std::pair<ros::Time, locale_msgs::SensorStatus>> last_diagnosed_;  ///< per plugin
+  std::unique_ptr<dynamic_reconfigure::Server<MapperTimingConfig>> timing_server_;
+  std::vector<std::unique_ptr<dynamic_reconfigure::Server<RangeLimitsConfig>>> range_servers_;
 };
 
 }  // namespace locale_mapping

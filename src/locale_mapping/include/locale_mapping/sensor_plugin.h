@@ -88,6 +88,11 @@ public:
   void reset();
   /// While off, readings are counted as ignored and not buffered.
   void setScanning(bool scanning);
+  /// New staleness rules (the mapper's max_reading_age and tf_wait, tuned live).
+  void setTiming(const ros::Duration& max_reading_age, const ros::Duration& tf_wait);
+  /// New range limits for the next readings (tuned live); the grid is kept.
+  /// @throws std::invalid_argument for limits the grid spec refuses; nothing changes then.
+  void setRangeLimits(const locale_core::RangeLimits& limits);
 
   const std::string& name() const { return config_.name; }
   /// A copy taken under the plugin's lock.

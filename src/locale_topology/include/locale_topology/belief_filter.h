@@ -42,6 +42,10 @@ public:
 
   /// Every locale equally likely.
   void reset();
+  /// A new motion model for the next predictions (a user tuning it live); the belief is kept.
+  /// @throws std::invalid_argument for a bad model or another room_depth_m (it placed the rooms).
+  void setMotionModel(const MotionModel& model);
+  const MotionModel& motionModel() const { return model_; }
   /// A given belief (normalised). @throws std::invalid_argument for a wrong size, negative values or all 0.
   void setBelief(std::vector<double> belief);
   /**
@@ -98,5 +102,8 @@ private:
   std::vector<std::pair<double, double>> robot_positions_;  ///< empty: the robot is at the locales' positions
   std::vector<std::vector<int>> neighbours_;
 };
+
+/// A belief's entropy over its maximum, log(n): 0 sure of one locale, 1 every locale alike (1 for n = 1).
+double normalisedEntropy(const std::vector<double>& belief);
 
 }  // namespace locale_topology
