@@ -6,7 +6,8 @@ set -eo pipefail
 here=$(cd "$(dirname "$0")/.." && pwd)
 [ -f "$here/out/eb_floor3.locales.yaml" ] || { echo "run_delivery_bench.sh: no trained database; run make locales" >&2; exit 1; }
 export PATH=/usr/bin:$PATH ROS_HOME=${ROS_HOME:-$here/out/ros}
-roslaunch --skip-log-check "$here/launch/delivery_bench.launch" runs:="${DELIVERY_RUNS:-50}" \
+roslaunch --skip-log-check "$here/launch/delivery_bench.launch" database:="$here/out/eb_floor3.locales.yaml" \
+  results:="$here/out/results.json" runs:="${DELIVERY_RUNS:-50}" \
   seed:="${DELIVERY_SEED:-1}" > "$here/out/delivery_bench.log" 2>&1 || true
 grep '^{"bench"' "$here/out/delivery_bench.log"
 grep -q '^{"bench": "delivery",' "$here/out/delivery_bench.log" ||

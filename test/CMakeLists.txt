@@ -25,6 +25,10 @@ if(CATKIN_ENABLE_TESTING)
   # Every command-line tool answers --help with its usage and exit code 0.
   add_test(NAME tools_help
            COMMAND ${CATKIN_ENV} /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/scripts/tools_help_check.py -v)
+  # catkin_make install, then roslaunch from the install space in a clean environment.
+  add_test(NAME install_space
+           COMMAND ${CATKIN_ENV} /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/scripts/install_space_check.py
+                   ${CMAKE_BINARY_DIR} ${CMAKE_INSTALL_PREFIX} -v)
   # make floorplans (scripts/run_floorplans.py) end to end on a plan the test draws; no master needed.
   add_test(NAME floorplans_command
            COMMAND ${CATKIN_ENV} /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/scripts/floorplans_command_check.py -v)

@@ -40,7 +40,7 @@ if(CATKIN_ENABLE_TESTING)
     test/test_rawlog_replay.cpp test/test_visits.cpp test/test_revisits.cpp)
   target_link_libraries(locale_import_tests locale_import ${GTEST_MAIN_LIBRARIES})
   target_compile_definitions(locale_import_tests PRIVATE
-    LOCALE_IMPORT_TEST_WORLD="${CMAKE_CURRENT_SOURCE_DIR}/../../maps/eb_floor3.world.yaml"
+    LOCALE_IMPORT_TEST_WORLD="${CMAKE_CURRENT_SOURCE_DIR}/../locale_bringup/maps/eb_floor3.world.yaml"
     LOCALE_IMPORT_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/test/data")
   # The command end to end (ctest runs it with the gtests).
   add_test(NAME log_to_maps_command

@@ -67,9 +67,9 @@ if(CATKIN_ENABLE_TESTING)
   target_link_libraries(locale_sim_feature_tests locale_sim ${locale_features_LIBRARIES} ${OpenCV_LIBS}
                         ${GTEST_MAIN_LIBRARIES})
   target_compile_definitions(locale_sim_feature_tests PRIVATE
-    LOCALE_SIM_MAPS="${CMAKE_CURRENT_SOURCE_DIR}/../../maps")
+    LOCALE_SIM_MAPS="${CMAKE_CURRENT_SOURCE_DIR}/../locale_bringup/maps")
   target_compile_definitions(locale_sim_tests PRIVATE
     LOCALE_SIM_CONFIG="${CMAKE_CURRENT_SOURCE_DIR}/config"
     LOCALE_SIM_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/test/data"
-    LOCALE_SIM_MAPS="${CMAKE_CURRENT_SOURCE_DIR}/../../maps")
+    LOCALE_SIM_MAPS="${CMAKE_CURRENT_SOURCE_DIR}/../locale_bringup/maps")
 endif()

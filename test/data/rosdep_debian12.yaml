@@ -2,8 +2,8 @@
 # package.xml files, system keys with their Debian 12 (bookworm) packages, ROS keys apart.
 ros: [actionlib, actionlib_msgs, catkin, cv_bridge, diagnostic_msgs, diagnostic_updater,
   dynamic_reconfigure, geometry_msgs, image_transport, message_generation, message_runtime,
-  nav_msgs, pluginlib, rosbag, roscpp, rosgraph_msgs, roslib, rospy, rostest, rviz,
-  sensor_msgs, std_msgs, std_srvs, tf2, tf2_msgs, tf2_ros, visualization_msgs]
+  nav_msgs, pluginlib, rosbag, roscpp, rosgraph_msgs, roslaunch, roslib, rospy, rostest,
+  rviz, sensor_msgs, std_msgs, std_srvs, tf2, tf2_msgs, tf2_ros, visualization_msgs]
 rosdistro_commit: 8468e88ccd523427f9131e39d2af0938f1c298b2
 system:
   eigen: [libeigen3-dev]

@@ -45,9 +45,10 @@ class SimLaserMapping(unittest.TestCase):
             s = status[0]
             return next((p for p in s.sensors if p.name == "laser"), None) if s else None
 
-        self.assertTrue(wait_until(lambda: laser_status() is not None and laser_status().cells_sensed > 200, 30.0,
-                                   period=0.2), "the mapper's laser grid did not grow: %s" % laser_status())
-        self.assertGreater(laser_status().readings_used, 1000)
+        # More than five scans' beams used, and the grid grown (three scans alone can sense 200 cells).
+        self.assertTrue(wait_until(lambda: laser_status() is not None and laser_status().cells_sensed > 200 and
+                                   laser_status().readings_used > 1000, 30.0, period=0.2),
+                        "the mapper's laser grid did not grow: %s" % laser_status())
 
 
 if __name__ == "__main__":

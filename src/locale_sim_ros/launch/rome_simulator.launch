@@ -1,6 +1,6 @@
 <launch>
   <!-- The simulated ROME in a world, in simulated time (it publishes /clock). -->
-  <arg name="world" default="$(find locale_sim)/../../maps/eb_floor3.world.yaml"/>
+  <arg name="world"/>  <!-- the built-in building: $(find locale_bringup)/maps/eb_floor3.world.yaml -->
   <arg name="robot_description" default="$(find locale_sim)/config/rome.yaml"/>
   <arg name="start_locale" default="door_d330"/>  <!-- "": start at start_x, start_y, start_yaw -->
   <arg name="start_x" default="0.0"/>

@@ -25,11 +25,11 @@
     <arg name="config" value="$(arg mapper_config)"/>
     <arg name="locale_frame" value="$(arg locale_frame)"/>
   </include>
-  <include file="$(dirname)/localization_nodes.launch">
+  <include file="$(find locale_bringup)/launch/localization_nodes.launch">
     <arg name="database" value="$(arg database)"/>
     <arg name="building_frame" value="$(arg building_frame)"/>
     <arg name="planner" value="$(arg planner)"/>
     <arg name="publish_pose" value="$(arg publish_pose)"/>
   </include>
-  <node if="$(arg rviz)" pkg="rviz" type="rviz" name="rviz" args="-d $(dirname)/../rviz/localization.rviz -f $(arg rviz_fixed_frame)"/>
+  <node if="$(arg rviz)" pkg="rviz" type="rviz" name="rviz" args="-d $(find locale_bringup)/rviz/localization.rviz -f $(arg rviz_fixed_frame)"/>
 </launch>

@@ -1,7 +1,7 @@
 <launch>
   <!-- make demo-mapping: the simulated ROME explores a room of the default world, the HIMM mapper maps it,
        and mapping_summary saves the maps and prints a summary. -->
-  <arg name="out_dir" default="$(dirname)/../out"/>
+  <arg name="out_dir" default="$(env HOME)/.ros/locale_maps"/>
   <arg name="locale" default="room_eb330"/>
   <arg name="run" default="0"/>
   <arg name="seed" default="1"/>
@@ -10,7 +10,7 @@
 
   <param name="/use_sim_time" value="true"/>
   <node pkg="locale_sim_ros" type="rome_simulator" name="rome_simulator" output="screen">
-    <param name="world" value="$(dirname)/../maps/eb_floor3.world.yaml"/>
+    <param name="world" value="$(find locale_bringup)/maps/eb_floor3.world.yaml"/>
     <param name="robot_description" value="$(find locale_sim)/config/rome.yaml"/>
     <param name="explore_locale" value="$(arg locale)"/>
     <param name="explore_run" value="$(arg run)"/>
@@ -29,5 +29,5 @@
     <param name="map_name" value="demo_$(arg locale)"/>
     <param name="summary_file" value="$(arg out_dir)/demo_summary.txt"/>
   </node>
-  <node if="$(arg rviz)" pkg="rviz" type="rviz" name="rviz" args="-d $(dirname)/../rviz/rome_sim.rviz"/>
+  <node if="$(arg rviz)" pkg="rviz" type="rviz" name="rviz" args="-d $(find locale_bringup)/rviz/rome_sim.rviz"/>
 </launch>
