@@ -29,6 +29,9 @@ if(CATKIN_ENABLE_TESTING)
   add_test(NAME install_space
            COMMAND ${CATKIN_ENV} /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/scripts/install_space_check.py
                    ${CMAKE_BINARY_DIR} ${CMAKE_INSTALL_PREFIX} -v)
+  # A building's locales file and a log's visits become a database without a world; no master.
+  add_test(NAME database_from_log
+           COMMAND ${CATKIN_ENV} /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/scripts/database_from_log_check.py -v)
   # make floorplans (scripts/run_floorplans.py) end to end on a plan the test draws; no master needed.
   add_test(NAME floorplans_command
            COMMAND ${CATKIN_ENV} /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/scripts/floorplans_command_check.py -v)

@@ -1,7 +1,7 @@
 cmake_minimum_required(VERSION 3.16)
 project(locale_manager)
 
-set(CATKIN_DEPS roscpp std_srvs visualization_msgs geometry_msgs locale_msgs locale_topology locale_world)
+set(CATKIN_DEPS roscpp std_srvs visualization_msgs geometry_msgs locale_msgs locale_topology locale_world locale_import)
 find_package(catkin REQUIRED COMPONENTS ${CATKIN_DEPS})
 
 catkin_package(INCLUDE_DIRS include LIBRARIES locale_manager_conversions CATKIN_DEPENDS ${CATKIN_DEPS})

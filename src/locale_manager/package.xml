@@ -18,4 +18,5 @@
   <depend>locale_msgs</depend>
   <depend>locale_topology</depend>
   <depend>locale_world</depend>
+  <depend>locale_import</depend>
 </package>

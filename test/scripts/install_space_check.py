@@ -87,6 +87,18 @@ class InstallSpace(unittest.TestCase):
             for node in expected.get(name, []):
                 self.assertIn(node, r.stdout.split(), name)
 
+    def test_2b_the_robots_names_reach_the_planner(self):
+        r = self.installed("roslaunch --dump-params locale_bringup localization_robot.launch database:=%s "
+                           "sonar_topic:=/pioneer/sonar{k}/range sonar_frame:=sonar{k}_link odom_topic:=/pioneer/odom "
+                           "base_frame:=base_footprint" % self.database)
+        self.assertEqual(r.returncode, 0, r.stdout + r.stderr)
+        params = yaml.safe_load(r.stdout)
+        self.assertEqual(params["/delivery_planner/sonar_topic"], "/pioneer/sonar{k}/range")
+        self.assertEqual(params["/delivery_planner/sonar_frame"], "sonar{k}_link")
+        self.assertEqual(params["/delivery_planner/odom_topic"], "/pioneer/odom")
+        self.assertEqual(params["/delivery_planner/base_frame"], "base_footprint")
+        self.assertEqual(params["/locale_localizer/base_frame"], "base_footprint")
+
     def test_3_the_simulated_building_runs_from_the_install_space(self):
         launch = subprocess.Popen(
             ["bash", "-c", "source %s/local_setup.bash && exec roslaunch -p %d locale_bringup localization_sim.launch "

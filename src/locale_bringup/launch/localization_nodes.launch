@@ -11,6 +11,14 @@
   <arg name="planner" default="false"/>
   <!-- The localizer's coarse pose on locale_localizer/pose (for a metric localizer to start from). -->
   <arg name="publish_pose" default="false"/>
+  <!-- The planner's inputs and output: the robot's names (patterns with the transducer's {k}, a bumper's {name}). -->
+  <arg name="odom_topic" default="odom"/>
+  <arg name="cmd_vel_topic" default="cmd_vel"/>
+  <arg name="sonar_topic" default="sonar/{k}"/>
+  <arg name="ir_topic" default="ir/{k}"/>
+  <arg name="bumper_topic" default="bumper/{name}"/>
+  <arg name="sonar_frame" default="sonar_{k}"/>
+  <arg name="ir_frame" default="ir_{k}"/>
   <include file="$(find locale_manager)/launch/locale_manager.launch">
     <arg name="database" value="$(arg database)"/>
     <arg name="frame_id" value="$(arg building_frame)"/>
@@ -28,5 +36,12 @@
     <param name="mapper" value="$(arg mapper)"/>
     <param name="odom_frame" value="$(arg odom_frame)"/>
     <param name="base_frame" value="$(arg base_frame)"/>
+    <param name="odom_topic" value="$(arg odom_topic)"/>
+    <param name="sonar_topic" value="$(arg sonar_topic)"/>
+    <param name="ir_topic" value="$(arg ir_topic)"/>
+    <param name="bumper_topic" value="$(arg bumper_topic)"/>
+    <param name="sonar_frame" value="$(arg sonar_frame)"/>
+    <param name="ir_frame" value="$(arg ir_frame)"/>
+    <remap from="cmd_vel" to="$(arg cmd_vel_topic)"/>
   </node>
 </launch>

@@ -1,19 +1,30 @@
 <launch>
   <!-- Coarse-level localization and delivery on a real robot: the same nodes as localization_sim.launch
        without the simulator. The robot's driver publishes odom -> base_link, the sensor frames and sensor_msgs/Range
-       topics; remap them here (or in the mapper's config) to the mapper's names. The building frame is
+       topics: name them below for the planner and in mapper_config for the mapper. The building frame is
        whatever frame the database's locale frames were recorded in (default map: another localizer, or a
        static transform, must provide map -> odom; this stack never publishes it). -->
   <arg name="database"/>
   <arg name="building_frame" default="map"/>
+  <arg name="odom_frame" default="odom"/>
+  <arg name="base_frame" default="base_link"/>
   <!-- Where the mapper saves locale maps: outside the source tree, which an installed stack does not have. -->
   <arg name="out_dir" default="$(env HOME)/.ros/locale_maps"/>
   <arg name="mapper_config" default="$(find locale_mapping)/config/rome_sensors.yaml"/>
   <arg name="rviz" default="false"/>
   <!-- rviz's fixed frame: the building frame, or odom on a robot with nothing publishing map -> odom. -->
   <arg name="rviz_fixed_frame" default="$(arg building_frame)"/>
-  <!-- The delivery planner (needs odom, sonar/k, ir/k, bumper/<name> as the simulator names them: remap). -->
+  <!-- The delivery planner: odometry, a ring of range sensors, IR detectors and bumpers in, cmd_vel out. -->
   <arg name="planner" default="true"/>
+  <!-- The robot's topic and mount-frame names for the planner (patterns: {k} the transducer's index, {name} a
+       bumper's); the mapper's topics are in mapper_config (its plugins' topics and odom_topic). -->
+  <arg name="odom_topic" default="odom"/>
+  <arg name="cmd_vel_topic" default="cmd_vel"/>
+  <arg name="sonar_topic" default="sonar/{k}"/>
+  <arg name="ir_topic" default="ir/{k}"/>
+  <arg name="bumper_topic" default="bumper/{name}"/>
+  <arg name="sonar_frame" default="sonar_{k}"/>
+  <arg name="ir_frame" default="ir_{k}"/>
   <!-- The coarse pose on locale_localizer/pose, e.g. to relocalise amcl (remap it to amcl's initialpose). -->
   <arg name="publish_pose" default="false"/>
   <!-- The frame the grids are fixed in while a locale is mapped (see locale_mapping's README): the
@@ -28,8 +39,17 @@
   <include file="$(find locale_bringup)/launch/localization_nodes.launch">
     <arg name="database" value="$(arg database)"/>
     <arg name="building_frame" value="$(arg building_frame)"/>
+    <arg name="odom_frame" value="$(arg odom_frame)"/>
+    <arg name="base_frame" value="$(arg base_frame)"/>
     <arg name="planner" value="$(arg planner)"/>
     <arg name="publish_pose" value="$(arg publish_pose)"/>
+    <arg name="odom_topic" value="$(arg odom_topic)"/>
+    <arg name="cmd_vel_topic" value="$(arg cmd_vel_topic)"/>
+    <arg name="sonar_topic" value="$(arg sonar_topic)"/>
+    <arg name="ir_topic" value="$(arg ir_topic)"/>
+    <arg name="bumper_topic" value="$(arg bumper_topic)"/>
+    <arg name="sonar_frame" value="$(arg sonar_frame)"/>
+    <arg name="ir_frame" value="$(arg ir_frame)"/>
   </include>
   <node if="$(arg rviz)" pkg="rviz" type="rviz" name="rviz" args="-d $(find locale_bringup)/rviz/localization.rviz -f $(arg rviz_fixed_frame)"/>
 </launch>

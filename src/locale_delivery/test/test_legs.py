@@ -155,6 +155,19 @@ class ParametersTest(unittest.TestCase):
             with self.assertRaisesRegex(ValueError, "~" + name):
                 PlannerParameters(lambda n, default, name=name, value=value: value if n == name else default)
 
+    def test_the_robots_topic_and_frame_names(self):
+        p = PlannerParameters(lambda name, default: default)  # the simulator's
+        self.assertEqual((p.sonar_topic.format(k=7), p.ir_topic.format(k=2), p.bumper_topic.format(name="front"),
+                          p.sonar_frame.format(k=0), p.odom_topic), ("sonar/7", "ir/2", "bumper/front", "sonar_0", "odom"))
+        given = {"sonar_topic": "/pioneer/sonar_ring/{k}/range", "sonar_frame": "sonar{k}_link"}
+        p = PlannerParameters(lambda name, default: given.get(name, default))
+        self.assertEqual((p.sonar_topic.format(k=23), p.sonar_frame.format(k=3)),
+                         ("/pioneer/sonar_ring/23/range", "sonar3_link"))
+        for name, value in (("sonar_topic", "sonar/"), ("ir_topic", "ir/{name}"), ("bumper_topic", "bumper/{k}"),
+                            ("sonar_frame", "sonar_{k"), ("ir_frame", 3)):
+            with self.assertRaisesRegex(ValueError, "~" + name):
+                PlannerParameters(lambda n, default, name=name, value=value: value if n == name else default)
+
 
 if __name__ == "__main__":
     unittest.main()

@@ -1,9 +1,13 @@
-// Builds a locale database from a simulator world (and, optionally, the dataset that trained it): the
-// thesis's weekend experiment in one step. Locales and frames come from the world; the corridor
-// relations from the exploration tour, which passes the doors in order along the corridor; patterns
-// and each locale's route (how its first training run drove it) from the dataset's index.csv.
+// Builds a locale database from a simulator world, or from a building's locales file (log_to_maps's
+// --locales: a real building, no world), and optionally the dataset that trains it (the simulator's, or
+// log_to_maps's visits of a log). Locales and frames come from the world or the file; the corridor
+// relations from the world's exploration tour (the doors in order along the corridor) or, without a
+// world, the shortest tree over the doors; a file's room is entered through the door at its frame;
+// patterns and each locale's route (how its first training run drove it) from the dataset's index.csv.
 #include <algorithm>
+#include <cmath>
 #include <filesystem>
+#include <fstream>
 #include <iostream>
 #include <map>
 #include <string>
@@ -11,6 +15,7 @@
 
 #include "locale_core/command_line.h"
 #include "locale_core/dataset_index.h"
+#include "locale_import/visits.h"
 #include "locale_world/world_io.h"
 #include "locale_topology/database_file.h"
 
@@ -18,7 +23,13 @@ namespace fs = std::filesystem;
 
 namespace
 {
-const char* kUsage = "usage: build_locale_database --world WORLD.yaml --out DATABASE.yaml [--dataset DIR]\n";
+const char* kUsage =
+    "usage: build_locale_database (--world WORLD.yaml | --locales LOCALES.yaml) --out DATABASE.yaml [--dataset DIR]\n"
+    "  --world    a simulator world: its locales and frames, the doors related in order along the corridor\n"
+    "  --locales  a building's locales file (log_to_maps --locales: id, name, type, frame, polygon): rooms\n"
+    "             entered through the door at their frame (within 1 m), doors related by the shortest tree\n"
+    "  --dataset  a dataset (index.csv) whose map sets become the locales' training patterns; a locale the\n"
+    "             building does not have is refused by name\n";
 
 int usage()
 {
@@ -49,13 +60,101 @@ std::map<std::string, Trained> datasetLocales(const fs::path& dataset, const fs:
   }
   return out;
 }
+/// The database of a building's locales file: rooms entered through the door at their frame, the doors
+/// related by the shortest tree over their positions.
+locale_topology::LocaleDatabase fromLocalesFile(const std::string& path)
+{
+  std::ifstream in(path);
+  if (!in)
+    throw std::runtime_error("cannot read the locales file " + path);
+  const std::vector<locale_import::LocaleRegion> regions = locale_import::readLocaleRegions(in, path);
+  locale_topology::LocaleDatabase db;
+  const std::string file = fs::path(path).filename().string();
+  db.name = file.substr(0, file.find('.'));  // building.locales.yaml: "building"
+  std::vector<const locale_import::LocaleRegion*> doors;
+  for (const auto& r : regions)
+    if (r.type == "door")
+      doors.push_back(&r);
+  std::vector<std::pair<double, double>> positions;
+  for (const auto* d : doors)
+  {
+    locale_topology::Locale l;
+    l.id = d->id;
+    l.name = d->name;
+    l.type = locale_topology::LocaleType::kDoor;
+    l.frame = d->frame;
+    db.addLocale(l);
+    positions.emplace_back(d->frame.x, d->frame.y);
+  }
+  for (const auto& [a, b] : locale_topology::nearestDoorTree(positions))
+    db.relate(doors[a]->id, doors[b]->id, locale_topology::RelationKind::kCorridor);
+  for (const auto& r : regions)
+  {
+    if (r.type != "room")
+      continue;
+    const locale_import::LocaleRegion* door = nullptr;
+    double nearest = 1.0;  // m: a room's frame is its door's
+    for (const auto* d : doors)
+    {
+      const double distance = std::hypot(d->frame.x - r.frame.x, d->frame.y - r.frame.y);
+      if (distance <= nearest)
+      {
+        nearest = distance;
+        door = d;
+      }
+    }
+    if (!door)
+      throw std::runtime_error(path + ": room '" + r.id + "' has no door within 1 m of its frame (a room's frame is " +
+                               "its door's: the doorway's midpoint, y into the room)");
+    locale_topology::Locale l;
+    l.id = r.id;
+    l.name = r.name;
+    l.type = locale_topology::LocaleType::kRoom;
+    l.frame = r.frame;
+    l.entered_through = door->id;
+    db.addLocale(l);
+  }
+  return db;
+}
+
+locale_topology::LocaleDatabase fromWorld(const std::string& path)
+{
+  const locale_world::World world = locale_world::loadWorld(path);
+  locale_topology::LocaleDatabase db;
+  db.name = world.name;
+  std::vector<const locale_world::Locale*> doors;
+  for (const auto& l : world.locales())
+    if (l.type == locale_world::LocaleType::kDoor)
+      doors.push_back(&l);
+  std::sort(doors.begin(), doors.end(), [](auto* a, auto* b) { return a->frame.x < b->frame.x; });
+  auto add = [&](const locale_world::Locale& l, const std::string& entered_through) {
+    locale_topology::Locale t;
+    t.id = l.id;
+    t.name = l.name;
+    t.type = l.type == locale_world::LocaleType::kDoor ? locale_topology::LocaleType::kDoor
+                                                     : locale_topology::LocaleType::kRoom;
+    t.frame = l.frame;
+    t.entered_through = entered_through;
+    db.addLocale(t);
+  };
+  for (size_t k = 0; k < doors.size(); ++k)  // the tour along the corridor, west to east
+  {
+    add(*doors[k], "");
+    if (k > 0)
+      db.relate(doors[k - 1]->id, doors[k]->id, locale_topology::RelationKind::kCorridor);
+  }
+  for (const auto& l : world.locales())
+    if (l.type == locale_world::LocaleType::kRoom)
+      add(l, "door_" + l.doorway);
+  return db;
+}
 }  // namespace
 
 int main(int argc, char** argv)
 {
   if (locale_core::answeredHelp(argc, argv, kUsage))
     return 0;
-  std::string world_path, out_path, dataset;
+  std::string world_path, locales_path, out_path, dataset;
   for (int i = 1; i < argc; ++i)
   {
     const std::string a = argv[i];
@@ -63,6 +162,8 @@ int main(int argc, char** argv)
       return usage();
     if (a == "--world")
       world_path = argv[++i];
+    else if (a == "--locales")
+      locales_path = argv[++i];
     else if (a == "--out")
       out_path = argv[++i];
     else if (a == "--dataset")
@@ -70,45 +171,27 @@ int main(int argc, char** argv)
     else
       return usage();
   }
-  if (world_path.empty() || out_path.empty())
+  if (world_path.empty() == locales_path.empty() || out_path.empty())
     return usage();
   try
   {
-    const locale_world::World world = locale_world::loadWorld(world_path);
+    locale_topology::LocaleDatabase db = world_path.empty() ? fromLocalesFile(locales_path) : fromWorld(world_path);
     const fs::path out_dir = fs::absolute(fs::path(out_path)).parent_path();
-    const auto trained = dataset.empty() ? std::map<std::string, Trained>() : datasetLocales(fs::path(dataset), out_dir);
-    locale_topology::LocaleDatabase db;
-    db.name = world.name;
-    std::vector<const locale_world::Locale*> doors;
-    for (const auto& l : world.locales())
-      if (l.type == locale_world::LocaleType::kDoor)
-        doors.push_back(&l);
-    std::sort(doors.begin(), doors.end(), [](auto* a, auto* b) { return a->frame.x < b->frame.x; });
-    auto add = [&](const locale_world::Locale& l, const std::string& entered_through) {
-      locale_topology::Locale t;
-      t.id = l.id;
-      t.name = l.name;
-      t.type = l.type == locale_world::LocaleType::kDoor ? locale_topology::LocaleType::kDoor
-                                                       : locale_topology::LocaleType::kRoom;
-      t.frame = l.frame;
-      t.entered_through = entered_through;
-      const auto it = trained.find(l.id);
-      if (it != trained.end())
-      {
-        t.patterns = it->second.patterns;
-        t.route = it->second.route;
-      }
-      db.addLocale(t);
-    };
-    for (size_t k = 0; k < doors.size(); ++k)  // the tour along the corridor, west to east
+    if (!dataset.empty())
     {
-      add(*doors[k], "");
-      if (k > 0)
-        db.relate(doors[k - 1]->id, doors[k]->id, locale_topology::RelationKind::kCorridor);
+      std::size_t trained_locales = 0;
+      for (const auto& [id, trained] : datasetLocales(fs::path(dataset), out_dir))
+      {
+        if (!db.contains(id))
+          throw std::runtime_error("the dataset " + dataset + " has visits of locale '" + id +
+                                   "', which the building does not have");
+        db.retrainLocale(id, trained.patterns, 0.0);
+        db.setRoute(id, trained.route);
+        ++trained_locales;
+      }
+      std::cout << "build_locale_database: " << trained_locales << " of " << db.locales().size()
+                << " locales have training map sets\n";
     }
-    for (const auto& l : world.locales())
-      if (l.type == locale_world::LocaleType::kRoom)
-        add(l, "door_" + l.doorway);
     locale_topology::saveDatabase(db, out_path);
     std::cout << "build_locale_database: " << db.locales().size() << " locales, " << db.relations().size()
               << " relations -> " << out_path << "\n";

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
 namespace locale_topology
 {
@@ -193,6 +194,38 @@ void LocaleDatabase::reindex()
   index_.clear();
   for (size_t i = 0; i < locales_.size(); ++i)
     index_[locales_[i].id] = static_cast<int>(i);
+}
+
+std::vector<std::pair<int, int>> nearestDoorTree(const std::vector<std::pair<double, double>>& positions)
+{
+  const int n = static_cast<int>(positions.size());
+  std::vector<std::pair<int, int>> edges;
+  if (n < 2)
+    return edges;
+  std::vector<bool> in_tree(n, false);
+  std::vector<double> best(n, std::numeric_limits<double>::infinity());
+  std::vector<int> from(n, -1);
+  best[0] = 0.0;
+  for (int step = 0; step < n; ++step)
+  {
+    int next = -1;
+    for (int i = 0; i < n; ++i)
+      if (!in_tree[i] && (next < 0 || best[i] < best[next]))
+        next = i;
+    in_tree[next] = true;
+    if (from[next] >= 0)
+      edges.emplace_back(std::min(from[next], next), std::max(from[next], next));
+    for (int i = 0; i < n; ++i)
+    {
+      const double d = std::hypot(positions[i].first - positions[next].first, positions[i].second - positions[next].second);
+      if (!in_tree[i] && d < best[i])
+      {
+        best[i] = d;
+        from[i] = next;
+      }
+    }
+  }
+  return edges;
 }
 
 }  // namespace locale_topology

@@ -1,6 +1,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <set>
 
 #include "corridor.h"
 
@@ -53,4 +54,22 @@ TEST(LocaleDatabase, EditsAndBadRequestsNameTheLocale)
   EXPECT_THROW(db.addLocale(Locale{ "room_9", "", LocaleType::kRoom, {}, "door_9", {}, 0.0, {} }),
                std::invalid_argument);
   EXPECT_FALSE(db.contains("room_9")) << "all or nothing";
+}
+
+TEST(NearestDoorTree, JoinsAStraightCorridorsDoorsInOrderAndABranchAlongIt)
+{
+  // Doors on both sides of a corridor along x, given out of order.
+  const std::vector<std::pair<double, double>> corridor = { { 7.5, 2.4 }, { 1.8, 2.4 }, { 12.8, 0.0 }, { 4.0, 0.0 } };
+  const auto edges = nearestDoorTree(corridor);
+  ASSERT_EQ(edges.size(), 3u);
+  using Edges = std::set<std::pair<int, int>>;
+  const Edges expected = { { 1, 3 }, { 0, 3 }, { 0, 2 } };  // 1.8 - 4.0 - 7.5 - 12.8
+  EXPECT_EQ(Edges(edges.begin(), edges.end()), expected);
+  // A T: a branch going north from the corridor's middle door.
+  const std::vector<std::pair<double, double>> tee = { { 0, 0 }, { 5, 0 }, { 10, 0 }, { 5, 5 }, { 5, 10 } };
+  const auto t = nearestDoorTree(tee);
+  const Edges branch = { { 0, 1 }, { 1, 2 }, { 1, 3 }, { 3, 4 } };
+  EXPECT_EQ(Edges(t.begin(), t.end()), branch);
+  EXPECT_TRUE(nearestDoorTree({ { 1.0, 1.0 } }).empty());
+  EXPECT_TRUE(nearestDoorTree({}).empty());
 }

@@ -41,9 +41,9 @@ class DeliveryMission:
     def __init__(self, parameters):
         p = self.p = parameters
         self.sensors = Sensors(p.sonar_count, p.ir_count, rospy.get_time)
-        self.subscribers = subscribe(self.sensors, p.bumpers,
+        self.subscribers = subscribe(self.sensors, p,
                                      lambda text: rospy.logwarn_throttle(10.0, "[delivery_planner] " + text))
-        read_mounts(self.sensors, p.base_frame)
+        read_mounts(self.sensors, p.base_frame, p.sonar_frame, p.ir_frame)
         self.server = actionlib.SimpleActionServer("~deliver", DeliverAction, self.execute, auto_start=False)
         self.robot = Robot(self.sensors, p, self.server.is_preempt_requested)
         self.graph = None

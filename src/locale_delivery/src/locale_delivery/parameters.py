@@ -29,6 +29,13 @@ NAMES = {"manager": "locale_manager", "localizer": "locale_localizer", "mapper":
          "odom_frame": "odom", "mapping_frame": "delivery_locale", "base_frame": "base_link"}
 
 
+# The robot's sensor topics and mount frames: patterns with the transducer's index {k} or the bumper's {name}
+# (the defaults are the simulator's names; a real robot's driver may use others).
+TOPICS = [("sonar_topic", "sonar/{k}", "k"), ("ir_topic", "ir/{k}", "k"), ("bumper_topic", "bumper/{name}", "name"),
+          ("sonar_frame", "sonar_{k}", "k"), ("ir_frame", "ir_{k}", "k")]
+NAMES["odom_topic"] = "odom"
+
+
 class PlannerParameters:
     """The parameters from `get(name, default)` (rospy.get_param with "~" names, or a dict's get in a
     test). Raises ValueError naming a bad one."""
@@ -64,3 +71,12 @@ class PlannerParameters:
         if not (isinstance(self.ir_count, int) and self.ir_count >= 8 and self.ir_count % 8 == 0):
             raise ValueError("~ir_count must be a positive multiple of 8, got %r" % (self.ir_count,))
         self.bumpers = get("bumpers", ["front", "left", "back", "right"])
+        for name, default, field in TOPICS:
+            value = get(name, default)
+            try:
+                ok = isinstance(value, str) and "{%s}" % field in value and not value.format(**{field: 0}).endswith("/")
+            except (KeyError, IndexError, ValueError):
+                ok = False  # another {field}, an unbalanced brace
+            if not ok:
+                raise ValueError("~%s must be a name with {%s} in it, got %r" % (name, field, value))
+            setattr(self, name, value)

@@ -174,8 +174,9 @@ class Sensors:
             return ", ".join(sorted(name for name, pressed in self.contact.items() if pressed))
 
 
-def subscribe(sensors, bumpers, warn):
-    """The sensors' topics (relative: remap them to the robot's): odom, sonar/<k>, ir/<k>, bumper/<name>."""
+def subscribe(sensors, p, warn):
+    """The sensors' topics, named by the parameters' patterns (relative names resolve in the node's
+    namespace): odom_topic, sonar_topic, ir_topic and bumper_topic for each transducer and bumper."""
     import rospy
     from locale_msgs.msg import BumperState
     from nav_msgs.msg import Odometry
@@ -183,19 +184,20 @@ def subscribe(sensors, bumpers, warn):
 
     def on_sonar(msg, k):
         if not sensors.on_sonar(msg, k):
-            warn("sonar/%d: NaN range ignored" % k)
+            warn("%s: NaN range ignored" % p.sonar_topic.format(k=k))
 
-    subscribers = [rospy.Subscriber("sonar/%d" % k, Range, on_sonar, k, queue_size=5)
+    subscribers = [rospy.Subscriber(p.sonar_topic.format(k=k), Range, on_sonar, k, queue_size=5)
                    for k in range(sensors.sonar_count)]
-    subscribers += [rospy.Subscriber("ir/%d" % k, Range, sensors.on_ir, k, queue_size=5)
+    subscribers += [rospy.Subscriber(p.ir_topic.format(k=k), Range, sensors.on_ir, k, queue_size=5)
                     for k in range(sensors.ir_count)]
-    subscribers += [rospy.Subscriber("bumper/" + name, BumperState, sensors.on_bumper, name, queue_size=5)
-                    for name in bumpers]
-    subscribers.append(rospy.Subscriber("odom", Odometry, sensors.on_odom, queue_size=5))
+    subscribers += [rospy.Subscriber(p.bumper_topic.format(name=name), BumperState, sensors.on_bumper, name,
+                                     queue_size=5)
+                    for name in p.bumpers]
+    subscribers.append(rospy.Subscriber(p.odom_topic, Odometry, sensors.on_odom, queue_size=5))
     return subscribers
 
 
-def read_mounts(sensors, base_frame):
+def read_mounts(sensors, base_frame, sonar_frame="sonar_{k}", ir_frame="ir_{k}"):
     """The sonar and IR mounts (x, y, yaw in the base frame) from tf: frames sonar_<k> and ir_<k>.
     Raises RuntimeError naming the frame that has no transform within 30 s."""
     import rospy
@@ -203,10 +205,10 @@ def read_mounts(sensors, base_frame):
 
     buffer = tf2_ros.Buffer()
     tf2_ros.TransformListener(buffer)
-    for prefix, n, mounts in (("sonar", sensors.sonar_count, sensors.mounts),
-                              ("ir", sensors.ir_count, sensors.ir_mounts)):
+    for prefix, pattern, n, mounts in (("sonar", sonar_frame, sensors.sonar_count, sensors.mounts),
+                                       ("ir", ir_frame, sensors.ir_count, sensors.ir_mounts)):
         for k in range(n):
-            frame = "%s_%d" % (prefix, k)
+            frame = pattern.format(k=k)
             try:
                 t = buffer.lookup_transform(base_frame, frame, rospy.Time(0), rospy.Duration(30.0)).transform
             except tf2_ros.TransformException as e:

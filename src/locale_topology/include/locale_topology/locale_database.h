@@ -130,4 +130,12 @@ private:
   std::map<std::string, int> index_;
 };
 
+/**
+ * @brief Corridor relations where nothing says which doors follow each other (a building taught or cut from a
+ * log, without a world): the doors joined by the shortest tree over their positions (Prim's minimum spanning
+ * tree), a straight corridor's doors each to the next along it, a branching one's along its branches.
+ * Returns pairs of indices into `positions` (x, y), each with the lower index first, in the order added.
+ */
+std::vector<std::pair<int, int>> nearestDoorTree(const std::vector<std::pair<double, double>>& positions);
+
 }  // namespace locale_topology
