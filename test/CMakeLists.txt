@@ -16,6 +16,7 @@ if(CATKIN_ENABLE_TESTING)
   add_rostest(localizer_recognition.test)
   add_rostest(sim_kidnapped_robot.test)
   add_rostest(delivery_three_rooms.test)
+  add_rostest(teach_building.test)
   # Every package.xml key resolves on Debian 12 and every imported Python module is declared; no master.
   add_test(NAME rosdep_keys
            COMMAND ${CATKIN_ENV} /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/scripts/rosdep_keys_check.py -v)

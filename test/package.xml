@@ -24,6 +24,7 @@
   <test_depend>locale_localization</test_depend>
   <test_depend>locale_delivery</test_depend>
   <test_depend>locale_bringup</test_depend>
+  <test_depend>locale_teach</test_depend>
   <test_depend>locale_import</test_depend>
   <test_depend>rosbag</test_depend>
   <test_depend>actionlib</test_depend>

@@ -20,4 +20,5 @@
   <exec_depend>locale_manager</exec_depend>
   <exec_depend>locale_localization</exec_depend>
   <exec_depend>locale_delivery</exec_depend>
+  <exec_depend>locale_teach</exec_depend>
 </package>

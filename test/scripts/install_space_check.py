@@ -69,12 +69,12 @@ class InstallSpace(unittest.TestCase):
             self.assertTrue(os.path.isfile(os.path.join(PREFIX, "share", "locale_bringup", f)), f)
 
     def test_2_every_launch_file_resolves(self):
-        required = {"localization_robot.launch": "database:=%s rviz:=true" % self.database,
+        required = {"localization_robot.launch": "database:=%s rviz:=true teach:=true" % self.database,
                     "localization_sim.launch": "database:=%s" % self.database,
                     "localization_nodes.launch": "database:=%s planner:=true" % self.database,
                     "delivery_bench.launch": "database:=%s results:=%s/results.json" % (self.database, self.home)}
         expected = {"localization_robot.launch": ["/himm_mapper", "/locale_manager", "/locale_localizer",
-                                                  "/delivery_planner", "/rviz"],
+                                                  "/delivery_planner", "/locale_teacher", "/rviz"],
                     "localization_sim.launch": ["/rome_simulator", "/himm_mapper", "/locale_localizer", "/rviz"],
                     "delivery_bench.launch": ["/rome_simulator", "/delivery_planner", "/delivery_bench"],
                     "demo_mapping.launch": ["/rome_simulator", "/himm_mapper", "/mapping_summary"]}

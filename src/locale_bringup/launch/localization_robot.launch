@@ -25,11 +25,13 @@
   <arg name="bumper_topic" default="bumper/{name}"/>
   <arg name="sonar_frame" default="sonar_{k}"/>
   <arg name="ir_frame" default="ir_{k}"/>
+  <!-- The locale teacher (locale_teach): teach the building live, `teach start door` ... `teach done ID`. -->
+  <arg name="teach" default="false"/>
   <!-- The coarse pose on locale_localizer/pose, e.g. to relocalise amcl (remap it to amcl's initialpose). -->
   <arg name="publish_pose" default="false"/>
   <!-- The frame the grids are fixed in while a locale is mapped (see locale_mapping's README): the
-       planner's mapping frame when it runs, else odom (mapping by hand). -->
-  <arg name="locale_frame" default="$(eval 'delivery_locale' if planner else 'odom')"/>
+       planner's and the teacher's mapping frame when either runs, else odom (mapping by hand). -->
+  <arg name="locale_frame" default="$(eval 'delivery_locale' if planner or teach else 'odom')"/>
 
   <include file="$(find locale_mapping)/launch/himm_mapper.launch">
     <arg name="save_directory" value="$(arg out_dir)"/>
@@ -51,5 +53,10 @@
     <arg name="sonar_frame" value="$(arg sonar_frame)"/>
     <arg name="ir_frame" value="$(arg ir_frame)"/>
   </include>
+  <node if="$(arg teach)" pkg="locale_teach" type="locale_teacher" name="locale_teacher" output="screen">
+    <param name="building_frame" value="$(arg building_frame)"/>
+    <param name="odom_frame" value="$(arg odom_frame)"/>
+    <param name="base_frame" value="$(arg base_frame)"/>
+  </node>
   <node if="$(arg rviz)" pkg="rviz" type="rviz" name="rviz" args="-d $(find locale_bringup)/rviz/localization.rviz -f $(arg rviz_fixed_frame)"/>
 </launch>
