@@ -28,8 +28,7 @@ class TeachBuilding(unittest.TestCase):
     @classmethod
     def setUpClass(cls):
         rospy.init_node("teach_building_check")
-        cls.dir = rospy.get_param("~dir")
-        shutil.rmtree(cls.dir, ignore_errors=True)
+        cls.dir = rospy.get_param("~dir")  # new for each launch: the manager starts without a database
         for service in ("/rome_simulator/set_pose", "/locale_teacher/start", "/locale_teacher/teach",
                         "/himm_mapper/set_scanning", "/locale_manager/add_locale"):
             rospy.wait_for_service(service, timeout=60.0)
@@ -39,6 +38,10 @@ class TeachBuilding(unittest.TestCase):
         cls.scanning = rospy.ServiceProxy("/himm_mapper/set_scanning", SetBool)
         cls.cmd = rospy.Publisher("/cmd_vel", Twist, queue_size=1)
         cls.place = rospy.Publisher("/locale_teacher/place_frame", PoseStamped, queue_size=1, latch=True)
+
+    @classmethod
+    def tearDownClass(cls):
+        shutil.rmtree(cls.dir, ignore_errors=True)
 
     def move(self, v, w, seconds):
         rate, end = rospy.Rate(20), rospy.Time.now() + rospy.Duration(seconds)
