@@ -1,10 +1,11 @@
 #!/usr/bin/python3
-"""rostest: two doorways of the simulated building taught live through the locale teacher, which gets no
-world: the robot stands in each doorway facing into the room (or the frame is placed as in rviz), `start`,
-a drive through the doorway and along the corridor, `teach`; twice each. The database the manager saved has
-the two doors with their frames as the robot stood, two map sets each and the corridor between them; a
-localizer started on it recognises a third drive of each door; a teach before a start, a bad type and a
-pose placed nowhere are refused by name."""
+"""rostest: two doorways and a room of the simulated building taught live through the locale teacher, which
+gets no world: the robot stands in each doorway facing into the room (or the frame is placed as in rviz),
+`start`, a drive through the doorway and along the corridor (or through the room), `teach`; twice each. The
+database the manager saved has the two doors with their frames as the robot stood, the room entered through
+its door, two map sets each and the corridor between the doors; a localizer started on it recognises a
+third drive of each; a teach before a start, a bad type, a pose placed nowhere and a new room without its
+door are refused by name."""
 
 import math
 import os
@@ -70,6 +71,15 @@ class TeachBuilding(unittest.TestCase):
         self.move(0.0, turn, math.pi / turn)
         self.move(0.25, 0.0, 6.0)
 
+    def drive_the_room(self):
+        """EB 330 from its doorway: 1.5 m in, east along the room between the wall and the benches, back."""
+        turn = 0.8
+        self.move(0.25, 0.0, 6.0)
+        self.move(0.0, -turn, math.pi / 2 / turn)
+        self.move(0.25, 0.0, 18.0)
+        self.move(0.0, turn, math.pi / turn)
+        self.move(0.25, 0.0, 18.0)
+
     def test_1_refusals(self):
         r = self.teach(id="door_d330")
         self.assertFalse(r.success)
@@ -103,10 +113,24 @@ class TeachBuilding(unittest.TestCase):
                 r = self.teach(id=door, name=door.replace("door_d", "EB ") + " door")
                 self.assertTrue(r.success, r.message)
                 self.assertEqual(r.patterns, visit + 1)
+            self.in_doorway("door_d330")
+            r = self.start(type="room", frame_source="robot")
+            self.assertTrue(r.success, r.message)
+            self.drive_the_room()
+            if visit == 0:
+                r = self.teach(id="room_eb330", name="EB 330")
+                self.assertFalse(r.success, "a new room without its door")
+                self.assertIn("entered_through", r.message)
+            r = self.teach(id="room_eb330", name="EB 330", entered_through="door_d330")
+            self.assertTrue(r.success, r.message)
+            self.assertEqual(r.patterns, visit + 1)
         with open(os.path.join(self.dir, "building.yaml")) as f:
             db = yaml.safe_load(f)
-        doors = {l["id"]: l for l in db["locales"]}
+        doors = {l["id"]: l for l in db["locales"] if l["type"] == "door"}
         self.assertEqual(set(doors), set(DOORS))
+        room = next(l for l in db["locales"] if l["id"] == "room_eb330")
+        self.assertEqual(room["entered_through"], "door_d330")
+        self.assertEqual(len(room["patterns"]), 2)
         for door, (x, y) in DOORS.items():
             self.assertEqual(len(doors[door]["patterns"]), 2)
             self.assertAlmostEqual(doors[door]["frame"][0], x, delta=0.05)
@@ -134,6 +158,16 @@ class TeachBuilding(unittest.TestCase):
                 rospy.loginfo("teach: a third drive of %s recognised as %s (nearest %s at %.3f)", door,
                               r.belief.most_likely, r.nearest, r.nearest_distance)
                 self.assertEqual(r.nearest, door)
+            self.in_doorway("door_d330")
+            self.assertTrue(self.start(type="room", frame_source="robot").success)
+            self.drive_the_room()
+            self.assertTrue(self.scanning(False).success)
+            rospy.sleep(1.5)
+            r = recognise(type_hint="room")
+            self.assertTrue(r.success, r.message)
+            rospy.loginfo("teach: a third drive of room_eb330: nearest %s at %.3f, unknown %s", r.nearest,
+                          r.nearest_distance, r.belief.unknown)
+            self.assertEqual(r.nearest, "room_eb330")
         finally:
             stop_node(localizer)
 
