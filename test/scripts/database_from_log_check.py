@@ -58,8 +58,7 @@ class DatabaseFromLog(unittest.TestCase):
         dataset = os.path.join(self.tmp, "dataset")
         r = self.run_tool("locale_import", "log_to_maps", log, dataset, "--locales", locales)
         self.assertEqual(r.returncode, 0, r.stdout + r.stderr)
-        database = os.path.join(self.tmp, "db", "building.yaml")
-        os.makedirs(os.path.dirname(database))
+        database = os.path.join(self.tmp, "db", "building.yaml")  # its directory made by the tool
         r = self.run_tool("locale_manager", "build_locale_database", "--locales", locales, "--dataset", dataset,
                           "--out", database)
         self.assertEqual(r.returncode, 0, r.stdout + r.stderr)

@@ -64,6 +64,11 @@ class InstallSpace(unittest.TestCase):
                             "the install space's package path reaches %s (a parent workspace?)" % entry)
         for found in lines[1:]:
             self.assertTrue(found.startswith(os.path.join(PREFIX, "share")), found)
+        # The command-line tools on the PATH (locale_bringup's environment hook), from the install space.
+        r = self.installed("which log_to_maps build_locale_database deliver teach bag_to_maps")
+        self.assertEqual(r.returncode, 0, r.stdout + r.stderr)
+        for found in r.stdout.split():
+            self.assertTrue(found.startswith(os.path.join(PREFIX, "lib")), found)
         for f in ("launch/localization_sim.launch", "launch/localization_robot.launch", "rviz/localization.rviz",
                   "maps/eb_floor3.world.yaml"):
             self.assertTrue(os.path.isfile(os.path.join(PREFIX, "share", "locale_bringup", f)), f)

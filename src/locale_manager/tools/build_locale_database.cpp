@@ -177,6 +177,7 @@ int main(int argc, char** argv)
   {
     locale_topology::LocaleDatabase db = world_path.empty() ? fromLocalesFile(locales_path) : fromWorld(world_path);
     const fs::path out_dir = fs::absolute(fs::path(out_path)).parent_path();
+    fs::create_directories(out_dir);  // the database's directory, made if missing
     if (!dataset.empty())
     {
       std::size_t trained_locales = 0;
