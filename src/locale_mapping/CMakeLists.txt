@@ -38,8 +38,11 @@ set_target_properties(himm_mapper_node PROPERTIES OUTPUT_NAME himm_mapper)
 target_link_libraries(himm_mapper_node locale_mapping ${catkin_LIBRARIES})
 
 # Bags offline: the plugins' conversions and models without a master.
+# and, with --locales, cut into visits by locale_import's one visit finder and dataset writer.
+find_package(locale_import REQUIRED)
 add_executable(bag_to_maps tools/bag_to_maps.cpp)
-target_link_libraries(bag_to_maps locale_mapping ${catkin_LIBRARIES})
+target_include_directories(bag_to_maps PRIVATE ${locale_import_INCLUDE_DIRS})
+target_link_libraries(bag_to_maps locale_mapping ${locale_import_LIBRARIES} ${catkin_LIBRARIES})
 
 add_executable(locale_map_publisher_node src/locale_map_publisher_node.cpp)
 set_target_properties(locale_map_publisher_node PROPERTIES OUTPUT_NAME locale_map_publisher)

@@ -15,6 +15,8 @@
   <depend>locale_msgs</depend>
   <depend>locale_vision</depend>
   <depend>locale_features</depend>
+  <build_depend>locale_import</build_depend>
+  <exec_depend>locale_import</exec_depend>
   <depend>roscpp</depend>
   <depend>pluginlib</depend>
   <depend>tf2</depend>

@@ -3,7 +3,9 @@
 doorways, the building's locales file (log_to_maps --locales), log_to_maps cutting the visits into a
 dataset, build_locale_database --locales making the database from the same file and the dataset: each
 room entered through its door, the doors related, the visits as training map sets that load, and a
-dataset locale the building lacks refused by name. No master."""
+dataset locale the building lacks refused by name. The same drive as a bag (tf and LaserScan): bag_to_maps
+--locales cuts the same visits, with the same scans, into laser maps that agree but for beams along cell
+edges. No master."""
 
 import math
 import os
@@ -24,20 +26,69 @@ LOCALES = """locales:
 """
 
 
+# Off the cells' boundaries (x = 0 would put the beam straight ahead on one: float32 angles would tip it).
+STAYS = [((0.07, 1.0), 25), ((0.07, 3.5), 30), ((0.07, -1.0), 3), ((6.07, -1.0), 3), ((6.07, 1.0), 25),
+         ((6.07, 3.5), 30)]
+MAX_RANGE = 8.0
+
+
+def box_ranges():
+    """The scan's ranges as float32 values (what a LaserScan holds), for the log and the bag alike."""
+    import numpy as np
+    return [float(np.float32(2.0 / max(abs(math.cos(math.radians(i - 90))), 0.3))) for i in range(181)]
+
+
+YAW = 1.5707963  # facing +y, as the log writes it (the log and the bag give the same poses to the digit)
+
+
+def poses():
+    """(t, x, y) one a second along the stays."""
+    t = 0
+    for (x, y), seconds in STAYS:
+        for k in range(seconds):
+            yield t, x, round(y + 0.01 * k, 3)
+            t += 1
+
+
+def write_bag(path):
+    """The drive as a bag: odom -> base_link at each scan (and between), the laser on base_link, LaserScan."""
+    import rosbag
+    import rospy
+    from geometry_msgs.msg import TransformStamped
+    from sensor_msgs.msg import LaserScan
+    from tf2_msgs.msg import TFMessage
+
+    def transform(stamp, parent, child, x, y, yaw):
+        t = TransformStamped()
+        t.header.stamp, t.header.frame_id, t.child_frame_id = stamp, parent, child
+        t.transform.translation.x, t.transform.translation.y = x, y
+        t.transform.rotation.z, t.transform.rotation.w = math.sin(yaw / 2), math.cos(yaw / 2)
+        return t
+
+    ranges = box_ranges()
+    with rosbag.Bag(path, "w") as bag:
+        start = rospy.Time.from_sec(99.0)
+        bag.write("/tf_static", TFMessage([transform(start, "base_link", "laser", 0, 0, 0)]), start)
+        for t, x, y in poses():
+            for dt in (-0.1, 0.0, 0.1):  # the pose around each scan, for its interpolation
+                stamp = rospy.Time.from_sec(100.0 + t + dt)
+                bag.write("/tf", TFMessage([transform(stamp, "odom", "base_link", x, y, YAW)]), stamp)
+            stamp = rospy.Time.from_sec(100.0 + t)
+            scan = LaserScan(angle_min=-math.pi / 2, angle_max=math.pi / 2, angle_increment=math.pi / 180,
+                             range_min=0.05, range_max=MAX_RANGE, ranges=ranges)
+            scan.header.stamp, scan.header.frame_id = stamp, "laser"
+            bag.write("/scan", scan, stamp)
+
+
 def drive(path):
     """One scan a second: 25 s in door A's region, 30 s in room A, out, along the corridor, 25 s in door B's
     region, 30 s in room B; a box of walls 2 m round the robot (the scans need not be true to map)."""
-    stays = [((0.0, 1.0), 25), ((0.0, 3.5), 30), ((0.0, -1.0), 3), ((6.0, -1.0), 3), ((6.0, 1.0), 25),
-             ((6.0, 3.5), 30)]
-    t = 0
+    ranges = " ".join("%.9g" % r for r in box_ranges())
     with open(path, "w") as f:
-        for (x, y), seconds in stays:
-            for k in range(seconds):
-                yk = y + 0.01 * k
-                f.write("ODOM %.3f %.3f 1.5707963 0 0 0 %d host %d\n" % (x, yk, t, t))
-                ranges = " ".join("%.3f" % (2.0 / max(abs(math.cos(math.radians(i - 90))), 0.3)) for i in range(181))
-                f.write("FLASER 181 %s %.3f %.3f 1.5707963 %.3f %.3f 1.5707963 %d host %d\n" % (ranges, x, yk, x, yk, t, t))
-                t += 1
+        for t, x, y in poses():
+            t += 100
+            f.write("ODOM %.3f %.3f %r 0 0 0 %d host %d\n" % (x, y, YAW, t, t))
+            f.write("FLASER 181 %s %.3f %.3f %r %.3f %.3f %r %d host %d\n" % (ranges, x, y, YAW, x, y, YAW, t, t))
 
 
 class DatabaseFromLog(unittest.TestCase):
@@ -92,6 +143,36 @@ class DatabaseFromLog(unittest.TestCase):
         self.assertEqual(r.returncode, 1)
         self.assertRegex(r.stderr, "locale '(room|door)_b', which the building does not have")
         self.assertFalse(os.path.exists(os.path.join(self.tmp, "bad.yaml")))
+
+        # The same drive recorded as a bag: the same visits, the same laser maps.
+        bag = os.path.join(self.tmp, "drive.bag")
+        write_bag(bag)
+        config = os.path.join(self.tmp, "laser.yaml")
+        with open(config, "w") as f:
+            f.write("locale_frame: odom\nplugins:\n  - {name: laser, type: locale_mapping::LaserPlugin}\n"
+                    "laser:\n  topics: [scan]\n")
+        from_bag = os.path.join(self.tmp, "bag_visits")
+        r = self.run_tool("locale_mapping", "bag_to_maps", bag, from_bag, "--locales", locales, "--config", config)
+        self.assertEqual(r.returncode, 0, r.stdout + r.stderr)
+        self.assertIn("4 visits of 20 s or more to 4 locales", r.stdout)
+        with open(os.path.join(dataset, "index.csv")) as f, open(os.path.join(from_bag, "index.csv")) as g:
+            logged = [line.split(",")[10] for line in f.readlines()[1:]]
+            bagged = [line.split(",")[10] for line in g.readlines()[1:]]
+        self.assertEqual(bagged, logged, "the bag's visits are the log's")
+        for map_set in logged:
+            with open(os.path.join(dataset, map_set + "_laser.pgm"), "rb") as f, \
+                    open(os.path.join(from_bag, map_set + "_laser.pgm"), "rb") as g:
+                a, b = f.read(), g.read()
+            # The same cells but for beams along cell edges, which LaserScan's float32 angles tip the other
+            # way (measured: about 45 of 800 sensed cells); a map in the wrong frame differs almost everywhere.
+            sensed = sum(1 for u in a[-10000:] if u != 255)  # 255: never sensed
+            differing = sum(1 for u, v in zip(a[-10000:], b[-10000:]) if u != v)
+            self.assertGreater(sensed, 300, map_set)
+            self.assertLess(differing, 0.1 * sensed, "%s: the bag's laser map differs in %d of %d cells" %
+                            (map_set, differing, sensed))
+        r = self.run_tool("locale_mapping", "bag_to_maps", bag, from_bag, "walk", "--locales", locales)
+        self.assertEqual(r.returncode, 1)
+        self.assertIn("not both", r.stderr)
 
 
 if __name__ == "__main__":

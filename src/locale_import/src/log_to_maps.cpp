@@ -174,46 +174,11 @@ void writeDataset(const Log& log, const std::string& out_dir, const std::vector<
   for (const auto& sample : log.trajectory())
     if (sample.first >= start && sample.first <= end)
       window.push_back(sample);
-  const std::vector<locale_import::Visit> visits = locale_import::findVisits(window, regions, min_visit);
-  std::cout << visits.size() << " visits of " << min_visit << " s or more to " << regions.size() << " locales\n";
-  std::map<std::size_t, int> runs;
-  std::vector<locale_core::DatasetIndexRow> rows;
-  for (const locale_import::Visit& v : visits)
-  {
-    const locale_import::LocaleRegion& region = regions[v.locale];
-    const int run = ++runs[v.locale];
-    locale_core::GridGeometry geometry;
-    if (region.type == "room")
-      geometry.origin_y = -2.0;
-    std::cout << region.id << " visit " << run << ": " << v.start << " to " << v.end << " s, " << v.path_length
-              << " m; ";
-    const std::vector<locale_core::SensorGrid> grids = log.grids(v.start, v.end, region.frame, geometry);
-    if (grids.empty())
-      continue;
-    const std::string name = region.id + "_visit" + std::to_string(run);
-    locale_core::saveLocaleMaps(out_dir + "/" + region.id, name, grids);
-    locale_core::DatasetIndexRow row;
-    row.locale_id = region.id;
-    row.locale_name = region.name;
-    row.locale_type = region.type;
-    row.run = run;
-    row.path_length = v.path_length;
-    row.duration = v.end - v.start;
-    row.map_name = region.id + "/" + name;
-    for (const char* sensor : { "laser", "sonar" })
-    {
-      int cells = 0;
-      for (const auto& g : grids)
-        if (g.sensor == sensor)
-          cells = g.grid.countSensed();
-      row.cells.emplace_back(sensor, cells);
-    }
-    rows.push_back(row);
-  }
-  if (rows.empty())
-    throw std::runtime_error("no visit with anything to map: no index written");
-  locale_core::writeDatasetIndex(out_dir + "/index.csv", rows);
-  std::cout << "wrote " << rows.size() << " map sets and " << out_dir << "/index.csv\n";
+  locale_import::writeVisitDataset(window, regions, min_visit, out_dir, { "laser", "sonar" },
+                                   [&log](double from, double to, const locale_core::Pose2D& frame,
+                                          const locale_core::GridGeometry& geometry) {
+                                     return log.grids(from, to, frame, geometry);
+                                   });
 }
 }  // namespace
 

@@ -4,6 +4,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <iostream>
+#include <map>
 #include <stdexcept>
 
 #include "locale_world/world_io.h"
@@ -148,6 +150,55 @@ std::vector<Visit> findVisits(const Trajectory& trajectory, const std::vector<Lo
   }
   std::stable_sort(visits.begin(), visits.end(), [](const Visit& a, const Visit& b) { return a.start < b.start; });
   return visits;
+}
+
+std::vector<locale_core::DatasetIndexRow> writeVisitDataset(const Trajectory& trajectory,
+                                                            const std::vector<LocaleRegion>& regions, double min_visit,
+                                                            const std::string& out_dir,
+                                                            const std::vector<std::string>& sensors,
+                                                            const WindowMapper& map_window)
+{
+  const std::vector<Visit> visits = findVisits(trajectory, regions, min_visit);
+  std::cout << visits.size() << " visits of " << min_visit << " s or more to " << regions.size() << " locales\n";
+  std::map<std::size_t, int> runs;
+  std::vector<locale_core::DatasetIndexRow> rows;
+  for (const Visit& v : visits)
+  {
+    const LocaleRegion& region = regions[v.locale];
+    const int run = ++runs[v.locale];
+    locale_core::GridGeometry geometry;
+    if (region.type == "room")
+      geometry.origin_y = -2.0;
+    std::cout << region.id << " visit " << run << ": " << v.start << " to " << v.end << " s, " << v.path_length
+              << " m; ";
+    const std::vector<locale_core::SensorGrid> grids = map_window(v.start, v.end, region.frame, geometry);
+    if (grids.empty())
+      continue;
+    const std::string name = region.id + "_visit" + std::to_string(run);
+    locale_core::saveLocaleMaps(out_dir + "/" + region.id, name, grids);
+    locale_core::DatasetIndexRow row;
+    row.locale_id = region.id;
+    row.locale_name = region.name;
+    row.locale_type = region.type;
+    row.run = run;
+    row.path_length = v.path_length;
+    row.duration = v.end - v.start;
+    row.map_name = region.id + "/" + name;
+    for (const std::string& sensor : sensors)
+    {
+      int cells = 0;
+      for (const auto& g : grids)
+        if (g.sensor == sensor)
+          cells = g.grid.countSensed();
+      row.cells.emplace_back(sensor, cells);
+    }
+    rows.push_back(row);
+  }
+  if (rows.empty())
+    throw std::runtime_error("no visit with anything to map: no index written");
+  locale_core::writeDatasetIndex(out_dir + "/index.csv", rows);
+  std::cout << "wrote " << rows.size() << " map sets and " << out_dir << "/index.csv\n";
+  return rows;
 }
 
 }  // namespace locale_import

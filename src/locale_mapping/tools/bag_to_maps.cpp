@@ -16,6 +16,7 @@
 #include <tf2/exceptions.h>
 #include <tf2_msgs/TFMessage.h>
 
+#include <fstream>
 #include <iostream>
 #include <map>
 #include <memory>
@@ -33,15 +34,21 @@
 #include "locale_mapping/mapper_config.h"
 #include "locale_mapping/msg_conversion.h"
 #include "locale_mapping/sensor_plugin.h"
+#include "locale_import/visits.h"
 
 namespace
 {
 const char* kUsage =
-    "usage: bag_to_maps BAG OUT_DIR NAME [--config MAPPER.yaml] [--namespace /]\n"
+    "usage: bag_to_maps BAG OUT_DIR (NAME | --locales LOCALES.yaml [--min-visit S] [--base-frame F])\n"
+    "                   [--config MAPPER.yaml] [--namespace /]\n"
     "  the bag's readings mapped as himm_mapper maps them with the configuration MAPPER.yaml (default: the\n"
     "  package's config/rome_sensors.yaml): each plugin's topics, relative names resolved in --namespace,\n"
-    "  placed with the bag's tf in the configuration's locale_frame; the grids that took a reading saved as\n"
-    "  map set NAME under OUT_DIR\n";
+    "  placed with the bag's tf in the configuration's locale_frame\n"
+    "  NAME       the grids that took a reading saved as map set NAME under OUT_DIR\n"
+    "  --locales  a dataset instead: every stay of at least --min-visit s (default 20) of the robot\n"
+    "             (--base-frame, default base_link) inside a locale of LOCALES.yaml (log_to_maps's\n"
+    "             format, frames and polygons in locale_frame), mapped in that locale's frame;\n"
+    "             OUT_DIR/index.csv lists them\n";
 
 struct Counts
 {
@@ -152,44 +159,18 @@ private:
   std::map<std::string, sensor_msgs::CameraInfo::ConstPtr> infos_;         // by namespace
   std::optional<locale_mapping::OdometryMotion> odometry_;                 // the latest
 };
-}  // namespace
 
-int main(int argc, char** argv)
+/// The bag's readings through the configuration's plugins, as the mapper would take them live.
+class Replay
 {
-  if (locale_core::answeredHelp(argc, argv, kUsage))
-    return 0;
-  if (argc < 4 || argc % 2)
+public:
+  Replay(rosbag::Bag& bag, const locale_mapping::MapperConfig& config, const std::string& ns, tf2::BufferCore& tf)
+    : bag_(bag), config_(config), ns_(ns), tf_(tf)
   {
-    std::cerr << kUsage;
-    return 2;
-  }
-  const std::string bag_path = argv[1], out_dir = argv[2], name = argv[3];
-  std::string config_path = ros::package::getPath("locale_mapping") + "/config/rome_sensors.yaml", ns = "/";
-  try
-  {
-    for (int i = 4; i + 1 < argc; i += 2)
-    {
-      const std::string option = argv[i], value = argv[i + 1];
-      if (option == "--config")
-        config_path = value;
-      else if (option == "--namespace")
-        ns = value;
-      else
-        throw std::invalid_argument("unknown option " + option + "\n" + kUsage);
-    }
-    locale_core::validateMapName(name, "map set name");
-    const locale_mapping::MapperConfig config = locale_mapping::loadMapperConfig(config_path);
-
-    // The grids, in the configuration's order, and which plugin reads each topic of the bag.
-    std::vector<locale_core::SensorGridSpec> specs;
-    std::map<std::string, int> plugin_of;  // resolved topic as recorded -> plugin index
-    std::map<std::string, std::string> image_topic_of;  // e.g. <ns>/image_raw/compressed -> <ns>/image_raw
-    std::vector<std::unique_ptr<Cameras>> cameras(config.plugins.size());
-    std::map<std::string, int> vision_odometry;  // odometry topic -> vision plugin index
     for (std::size_t k = 0; k < config.plugins.size(); ++k)
     {
       const locale_mapping::PluginConfig& p = config.plugins[k];
-      specs.push_back(p.grid);
+      specs_.push_back(p.grid);
       std::vector<std::string> topics = p.topics;
       topics.insert(topics.end(), p.forward_topics.begin(), p.forward_topics.end());
       for (const std::string& t : topics)
@@ -197,26 +178,35 @@ int main(int argc, char** argv)
         const bool camera = p.type == locale_mapping::kVisionPlugin;
         const std::string recorded =
             camera ? locale_mapping::transportTopic(resolved(ns, t), p.image_transport) : resolved(ns, t);
-        plugin_of[recorded] = static_cast<int>(k);
-        image_topic_of[recorded] = resolved(ns, t);
+        plugin_of_[recorded] = static_cast<int>(k);
+        image_topic_of_[recorded] = resolved(ns, t);
       }
-      if (p.type == locale_mapping::kVisionPlugin)
-      {
-        cameras[k] = std::make_unique<Cameras>(p, ns);
-        vision_odometry[cameras[k]->odomTopic()] = static_cast<int>(k);
-      }
-      else if (p.type != locale_mapping::kSonarPlugin && p.type != locale_mapping::kInfraredPlugin &&
-               p.type != locale_mapping::kLaserPlugin && p.type != locale_mapping::kBumperPlugin)
+      if (p.type != locale_mapping::kVisionPlugin && p.type != locale_mapping::kSonarPlugin &&
+          p.type != locale_mapping::kInfraredPlugin && p.type != locale_mapping::kLaserPlugin &&
+          p.type != locale_mapping::kBumperPlugin)
         std::cerr << "  plugin '" << p.name << "' of type " << p.type << " is not one bag_to_maps replays: left out\n";
     }
-    locale_core::LocaleGridBuilder grids(specs, config.geometry);
-    std::vector<Counts> counts(config.plugins.size());
+  }
 
-    rosbag::Bag bag(bag_path, rosbag::bagmode::Read);
-    rosbag::View all(bag);
-    tf2::BufferCore tf((all.getEndTime() - all.getBeginTime()) + ros::Duration(10.0));
-    readTransforms(bag, &tf);
-
+  /**
+   * @brief The grids that took a reading, of the messages stamped within [start, end] (the whole bag without
+   * them), each reading placed in the configuration's locale_frame, or, given `frame` (a pose of that frame),
+   * in `frame`; printed per plugin: readings used and why others were not.
+   */
+  std::vector<locale_core::SensorGrid> grids(const std::optional<ros::Time>& start, const std::optional<ros::Time>& end,
+                                             const std::optional<locale_core::Pose2D>& frame,
+                                             const locale_core::GridGeometry& geometry)
+  {
+    std::vector<std::unique_ptr<Cameras>> cameras(config_.plugins.size());  // fresh motion vision per replay
+    std::map<std::string, int> vision_odometry;                             // odometry topic -> vision plugin
+    for (std::size_t k = 0; k < config_.plugins.size(); ++k)
+      if (config_.plugins[k].type == locale_mapping::kVisionPlugin)
+      {
+        cameras[k] = std::make_unique<Cameras>(config_.plugins[k], ns_);
+        vision_odometry[cameras[k]->odomTopic()] = static_cast<int>(k);
+      }
+    locale_core::LocaleGridBuilder builder(specs_, geometry);
+    std::vector<Counts> counts(config_.plugins.size());
     const auto place = [&](const locale_mapping::PendingReading& r, int k) {
       Counts& c = counts[k];
       if (!locale_core::isUsable(r.reading.range_class))
@@ -227,21 +217,27 @@ int main(int argc, char** argv)
       locale_core::Pose2D pose;
       try
       {
-        pose = locale_mapping::sensorPose(tf, config.locale_frame, r);
+        pose = locale_mapping::sensorPose(tf_, config_.locale_frame, r);
       }
       catch (const tf2::TransformException&)
       {
         ++c.no_transform;
         return;
       }
-      if (grids.insert(k, pose, r.reading) == locale_core::InsertOutcome::kInserted)
+      if (frame)
+        pose = frame->relative(pose);
+      if (builder.insert(k, pose, r.reading) == locale_core::InsertOutcome::kInserted)
         ++c.used;
       else
         ++c.refused;
     };
     std::size_t bad_scans = 0, images_refused = 0;
-    // The readings, in the order they were recorded.
-    for (const rosbag::MessageInstance& m : all)
+    rosbag::View view;
+    if (start && end)
+      view.addQuery(bag_, *start, *end);
+    else
+      view.addQuery(bag_);
+    for (const rosbag::MessageInstance& m : view)  // in the order they were recorded
     {
       const std::string& topic = m.getTopic();
       if (m.getDataType() == "sensor_msgs/CameraInfo")
@@ -254,11 +250,11 @@ int main(int argc, char** argv)
       if (const auto odom = vision_odometry.find(topic); odom != vision_odometry.end())
         if (const auto msg = m.instantiate<nav_msgs::Odometry>())
           cameras[odom->second]->setOdometry(*msg);
-      const auto plugin = plugin_of.find(topic);
-      if (plugin == plugin_of.end())
+      const auto plugin = plugin_of_.find(topic);
+      if (plugin == plugin_of_.end())
         continue;
       const int k = plugin->second;
-      const locale_mapping::PluginConfig& p = config.plugins[k];
+      const locale_mapping::PluginConfig& p = config_.plugins[k];
       if (p.type == locale_mapping::kLaserPlugin)
       {
         if (const auto scan = m.instantiate<sensor_msgs::LaserScan>())
@@ -298,7 +294,7 @@ int main(int argc, char** argv)
         }
         std::vector<locale_mapping::PendingReading> readings;
         if (image)
-          readings = cameras[k]->add(image_topic_of.at(topic), *image, tf, &problem);
+          readings = cameras[k]->add(image_topic_of_.at(topic), *image, tf_, &problem);
         else if (problem.empty())
           problem = "a " + m.getDataType() + ", not an image of transport '" + p.image_transport + "'";
         if (!problem.empty() && ++images_refused <= 5)
@@ -307,27 +303,141 @@ int main(int argc, char** argv)
           place(r, k);
       }
     }
-    std::cout << bag_path << ": " << all.size() << " messages over " << (all.getEndTime() - all.getBeginTime()).toSec()
-              << " s; " << bad_scans << " scans without finite angles skipped\n";
+    if (bad_scans > 0)
+      std::cout << "  " << bad_scans << " scans without finite angles skipped\n";
     if (images_refused > 0)
       std::cerr << "  " << images_refused << " images skipped\n";
-    for (std::size_t k = 0; k < config.plugins.size(); ++k)
+    for (std::size_t k = 0; k < config_.plugins.size(); ++k)
     {
       const Counts& c = counts[k];
       if (c.used + c.bad + c.no_transform + c.refused == 0)
         continue;
-      std::cout << "  " << config.plugins[k].name << ": " << c.used << " readings used, " << c.bad
+      std::cout << "  " << config_.plugins[k].name << ": " << c.used << " readings used, " << c.bad
                 << " bad (NaN, negative, out of limits), " << c.no_transform << " without a transform to '"
-                << config.locale_frame << "'";
+                << config_.locale_frame << "'";
       if (c.refused > 0)
         std::cout << ", " << c.refused << " refused (a pose or range not finite)";
       std::cout << "\n";
     }
-    const std::vector<locale_core::SensorGrid> out = grids.grids(/*only_used=*/true);
-    if (out.empty())
-      throw std::runtime_error("no reading could be placed: nothing written");
-    for (const std::string& path : locale_core::saveLocaleMaps(out_dir, name, out))
-      std::cout << "wrote " << path << "\n";
+    return builder.grids(/*only_used=*/true);
+  }
+
+  /// The robot's path: base_frame in the configuration's locale_frame, every `step` s of the bag.
+  locale_import::Trajectory trajectory(const std::string& base_frame, double step)
+  {
+    rosbag::View all(bag_);
+    locale_import::Trajectory out;
+    for (ros::Time t = all.getBeginTime(); t <= all.getEndTime(); t += ros::Duration(step))
+    {
+      try
+      {
+        const auto transform = tf_.lookupTransform(config_.locale_frame, base_frame, t).transform;
+        out.emplace_back(t.toSec(), locale_mapping::toPose2D(transform));
+      }
+      catch (const tf2::TransformException&)
+      {
+      }
+    }
+    return out;
+  }
+
+private:
+  rosbag::Bag& bag_;
+  const locale_mapping::MapperConfig& config_;
+  std::string ns_;
+  tf2::BufferCore& tf_;
+  std::vector<locale_core::SensorGridSpec> specs_;
+  std::map<std::string, int> plugin_of_;                 // resolved topic as recorded -> plugin index
+  std::map<std::string, std::string> image_topic_of_;    // e.g. <ns>/image_raw/compressed -> <ns>/image_raw
+};
+}  // namespace
+
+int main(int argc, char** argv)
+{
+  if (locale_core::answeredHelp(argc, argv, kUsage))
+    return 0;
+  if (argc < 4)
+  {
+    std::cerr << kUsage;
+    return 2;
+  }
+  const std::string bag_path = argv[1], out_dir = argv[2];
+  std::string config_path = ros::package::getPath("locale_mapping") + "/config/rome_sensors.yaml", ns = "/";
+  std::string name, locales_path, base_frame = "base_link";
+  double min_visit = 20.0;
+  try
+  {
+    int i = 3;
+    if (std::string(argv[3]).rfind("--", 0) != 0)
+      name = argv[i++];
+    for (; i < argc; i += 2)
+    {
+      const std::string option = argv[i];
+      if (i + 1 >= argc)
+        throw std::invalid_argument(option + " needs a value\n" + kUsage);
+      const std::string value = argv[i + 1];
+      if (option == "--config")
+        config_path = value;
+      else if (option == "--namespace")
+        ns = value;
+      else if (option == "--locales")
+        locales_path = value;
+      else if (option == "--base-frame")
+        base_frame = value;
+      else if (option == "--min-visit")
+        min_visit = locale_core::optionNumber(option, value);
+      else
+        throw std::invalid_argument("unknown option " + option + "\n" + kUsage);
+    }
+    if (name.empty() == locales_path.empty())
+      throw std::invalid_argument(std::string("give a map set NAME or --locales, not ") +
+                                  (name.empty() ? "neither" : "both") + "\n" + kUsage);
+    if (!(min_visit > 0.0))
+      throw std::invalid_argument("--min-visit must be > 0 s");
+    if (!name.empty())
+      locale_core::validateMapName(name, "map set name");
+    const locale_mapping::MapperConfig config = locale_mapping::loadMapperConfig(config_path);
+    std::vector<locale_import::LocaleRegion> regions;
+    if (!locales_path.empty())
+    {
+      std::ifstream in(locales_path);
+      if (!in)
+        throw std::runtime_error("cannot read the locales file " + locales_path);
+      regions = locale_import::readLocaleRegions(in, locales_path);
+    }
+
+    rosbag::Bag bag(bag_path, rosbag::bagmode::Read);
+    rosbag::View all(bag);
+    tf2::BufferCore tf((all.getEndTime() - all.getBeginTime()) + ros::Duration(10.0));
+    readTransforms(bag, &tf);
+    std::cout << bag_path << ": " << all.size() << " messages over " << (all.getEndTime() - all.getBeginTime()).toSec()
+              << " s\n";
+    Replay replay(bag, config, ns, tf);
+
+    if (!name.empty())
+    {
+      const std::vector<locale_core::SensorGrid> out = replay.grids(std::nullopt, std::nullopt, std::nullopt,
+                                                                    config.geometry);
+      if (out.empty())
+        throw std::runtime_error("no reading could be placed: nothing written");
+      for (const std::string& path : locale_core::saveLocaleMaps(out_dir, name, out))
+        std::cout << "wrote " << path << "\n";
+      return 0;
+    }
+    // A dataset: the robot's path through the locales (base_frame in locale_frame), each visit replayed
+    // in its locale's frame.
+    const locale_import::Trajectory path = replay.trajectory(base_frame, 0.1);
+    if (path.empty())
+      throw std::runtime_error("no transform " + config.locale_frame + " -> " + base_frame +
+                               " in the bag: the robot's path is not known (--base-frame?)");
+    std::vector<std::string> sensors;
+    for (const auto& p : config.plugins)
+      sensors.push_back(p.name);
+    locale_import::writeVisitDataset(path, regions, min_visit, out_dir, sensors,
+                                     [&replay](double start, double end, const locale_core::Pose2D& frame,
+                                               const locale_core::GridGeometry& geometry) {
+                                       return replay.grids(ros::Time(start), ros::Time(end), frame, geometry);
+                                     });
   }
   catch (const std::exception& e)
   {

@@ -7,9 +7,12 @@
  */
 #include <istream>
 #include <string>
+#include <functional>
 #include <vector>
 
+#include "locale_core/dataset_index.h"
 #include "locale_core/himm_grid.h"
+#include "locale_core/locale_map_io.h"
 #include "locale_world/geometry.h"
 #include "locale_import/scan_replay.h"
 
@@ -57,5 +60,23 @@ struct Visit
 /// counts for both, and each visit is mapped in its own locale's frame).
 std::vector<Visit> findVisits(const Trajectory& trajectory, const std::vector<LocaleRegion>& regions,
                               double min_duration);
+
+/// The maps of one stretch [start, end] (s) of a recording, in `frame` (a pose of the recording's frame)
+/// with `geometry`: what a log replay or a bag replay gives. Empty: nothing to map.
+using WindowMapper = std::function<std::vector<locale_core::SensorGrid>(
+    double start, double end, const Pose2D& frame, const locale_core::GridGeometry& geometry)>;
+
+/**
+ * @brief A dataset of a recording's visits: every visit (findVisits) mapped by `map_window` in its locale's
+ * frame (a room's grid from (-10, -2), 18 m into the room, as the simulator's datasets), saved as
+ * `<out_dir>/<locale id>/<id>_visitN`, and `<out_dir>/index.csv` (written last, atomically) with the cells
+ * sensed by each of `sensors`. Prints a line per visit. Returns the rows.
+ * @throws std::runtime_error when no visit maps anything (no index is written then).
+ */
+std::vector<locale_core::DatasetIndexRow> writeVisitDataset(const Trajectory& trajectory,
+                                                            const std::vector<LocaleRegion>& regions, double min_visit,
+                                                            const std::string& out_dir,
+                                                            const std::vector<std::string>& sensors,
+                                                            const WindowMapper& map_window);
 
 }  // namespace locale_import
