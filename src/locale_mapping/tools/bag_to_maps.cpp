@@ -367,15 +367,10 @@ int main(int argc, char** argv)
   double min_visit = 20.0;
   try
   {
-    int i = 3;
-    if (std::string(argv[3]).rfind("--", 0) != 0)
-      name = argv[i++];
-    for (; i < argc; i += 2)
+    const locale_core::NameAndOptions line = locale_core::nameAndOptions(argc, argv, 3);
+    name = line.name;
+    for (const auto& [option, value] : line.options)
     {
-      const std::string option = argv[i];
-      if (i + 1 >= argc)
-        throw std::invalid_argument(option + " needs a value\n" + kUsage);
-      const std::string value = argv[i + 1];
       if (option == "--config")
         config_path = value;
       else if (option == "--namespace")

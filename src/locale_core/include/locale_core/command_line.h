@@ -9,6 +9,8 @@
 #include <cstring>
 #include <stdexcept>
 #include <string>
+#include <utility>
+#include <vector>
 
 namespace locale_core
 {
@@ -21,6 +23,29 @@ inline double optionNumber(const std::string& option, const std::string& text)
   if (end == text.c_str() || *end != '\0')
     throw std::invalid_argument(option + ": '" + text + "' is not a number");
   return value;
+}
+
+/// A command line of the form `... [NAME] --option value ...` from argv[first] on: NAME when the first
+/// argument is not an option ("" else), then the options and their values in order.
+struct NameAndOptions
+{
+  std::string name;
+  std::vector<std::pair<std::string, std::string>> options;
+};
+/// @throws std::invalid_argument "OPTION needs a value" for an option that ends the line.
+inline NameAndOptions nameAndOptions(int argc, char** argv, int first)
+{
+  NameAndOptions out;
+  int i = first;
+  if (i < argc && std::string(argv[i]).rfind("--", 0) != 0)
+    out.name = argv[i++];
+  for (; i < argc; i += 2)
+  {
+    if (i + 1 >= argc)
+      throw std::invalid_argument(std::string(argv[i]) + " needs a value");
+    out.options.emplace_back(argv[i], argv[i + 1]);
+  }
+  return out;
 }
 
 /// Whether an argument asks for help (`--help` or `-h`); if so `usage` is printed on stdout, and the tool
