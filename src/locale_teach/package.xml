@@ -19,4 +19,5 @@
   <exec_depend>locale_msgs</exec_depend>
   <exec_depend>locale_mapping</exec_depend>
   <exec_depend>locale_manager</exec_depend>
+  <exec_depend>locale_delivery</exec_depend>
 </package>

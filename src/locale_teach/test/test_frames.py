@@ -6,8 +6,10 @@ import sys
 import unittest
 
 sys.path.insert(0, os.path.join(os.path.dirname(os.path.realpath(__file__)), "..", "src"))
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.realpath(__file__)), "..", "..", "locale_delivery", "src"))
 
-from locale_teach.frames import compose, locale_frame_facing, mapping_frame, nearest, next_map_set, wrap  # noqa: E402
+from locale_delivery.geometry import compose, wrap  # noqa: E402
+from locale_teach.frames import locale_frame_facing, mapping_frame, nearest, next_map_set  # noqa: E402
 
 
 class Frames(unittest.TestCase):

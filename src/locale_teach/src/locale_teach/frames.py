@@ -1,19 +1,12 @@
 """The geometry of teaching a locale, free of ROS: a locale's frame from where the robot stands (or the arrow
-placed in rviz), the frame the mapper maps it in, the name of its next map set."""
+placed in rviz), the frame the mapper maps it in, the name of its next map set. Poses are the delivery
+planner's (x, y, yaw) tuples (locale_delivery.geometry)."""
 
 import math
 import os
 import re
 
-
-def compose(a, b):
-    """Pose a (x, y, theta) composed with pose b given in a's frame."""
-    c, s = math.cos(a[2]), math.sin(a[2])
-    return (a[0] + c * b[0] - s * b[1], a[1] + s * b[0] + c * b[1], wrap(a[2] + b[2]))
-
-
-def wrap(angle):
-    return math.atan2(math.sin(angle), math.cos(angle))
+from locale_delivery.geometry import compose, wrap
 
 
 def locale_frame_facing(pose):

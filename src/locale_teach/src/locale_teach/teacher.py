@@ -18,11 +18,8 @@ from locale_msgs.srv import (AddLocale, EditLocale, QueryLocale, SaveLocaleMaps,
                              TeachLocale, TeachLocaleResponse)
 from std_srvs.srv import SetBool, Trigger
 
-from locale_teach.frames import compose, locale_frame_facing, mapping_frame, nearest, next_map_set
-
-
-def yaw_of(q):
-    return math.atan2(2.0 * (q.w * q.z + q.x * q.y), 1.0 - 2.0 * (q.y * q.y + q.z * q.z))
+from locale_delivery.geometry import compose, yaw_of
+from locale_teach.frames import locale_frame_facing, mapping_frame, nearest, next_map_set
 
 
 def pose_of(transform):
