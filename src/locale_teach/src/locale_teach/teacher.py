@@ -134,6 +134,8 @@ class LocaleTeacher:
         known = self.call(self.manager + "/query_locale", QueryLocale, req.id)
         if known.success and known.locale.type != locale_type:
             raise Failure("%s is a %s, this was started as a %s" % (req.id, known.locale.type, locale_type))
+        if not known.success and locale_type == "room" and not req.entered_through:
+            raise Failure("a new room needs the door it is entered through (entered_through)")
         database = rospy.get_param(self.manager + "/database")
         save_directory = rospy.get_param(self.mapper + "/save_directory",
                                          os.path.join(os.environ.get("ROS_HOME", os.path.expanduser("~/.ros")),
@@ -165,8 +167,6 @@ class LocaleTeacher:
         node = LocaleNode(id=req.id, name=req.name or req.id, type=locale_type, frame_x=frame[0], frame_y=frame[1],
                           frame_yaw=frame[2], patterns=[map_set])
         if locale_type == "room":
-            if not req.entered_through:
-                raise Failure("a new room needs the door it is entered through (entered_through)")
             node.entered_through = req.entered_through
         r = self.call(self.manager + "/add_locale", AddLocale, node)
         if not r.success or locale_type != "door":
