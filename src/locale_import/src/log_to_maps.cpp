@@ -286,10 +286,7 @@ int main(int argc, char** argv)
     std::vector<locale_import::LocaleRegion> regions;
     if (!locales.empty())
     {
-      std::ifstream in(locales);
-      if (!in)
-        throw std::runtime_error("cannot read the locales " + locales);
-      regions = locale_import::readLocaleRegions(in, locales);
+      regions = locale_import::loadLocaleRegions(locales);
     }
     else if (!world.empty())
       regions = locale_import::regionsOfWorld(world);

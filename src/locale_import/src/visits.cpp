@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <fstream>
 #include <iostream>
 #include <map>
 #include <stdexcept>
@@ -104,6 +105,14 @@ std::vector<LocaleRegion> regionsOfImages(const std::string& plan_path, const st
   options.origin_x = origin_x;
   options.origin_y = origin_y;
   return regionsOf(locale_world::loadWorldFromImages(plan_path, labels_path, options));
+}
+
+std::vector<LocaleRegion> loadLocaleRegions(const std::string& path)
+{
+  std::ifstream in(path);
+  if (!in)
+    throw std::runtime_error("cannot read the locales file " + path);
+  return readLocaleRegions(in, path);
 }
 
 std::vector<LocaleRegion> aligned(const std::vector<LocaleRegion>& regions, const Pose2D& align)

@@ -7,7 +7,6 @@
 #include <algorithm>
 #include <cmath>
 #include <filesystem>
-#include <fstream>
 #include <iostream>
 #include <map>
 #include <string>
@@ -64,10 +63,7 @@ std::map<std::string, Trained> datasetLocales(const fs::path& dataset, const fs:
 /// related by the shortest tree over their positions.
 locale_topology::LocaleDatabase fromLocalesFile(const std::string& path)
 {
-  std::ifstream in(path);
-  if (!in)
-    throw std::runtime_error("cannot read the locales file " + path);
-  const std::vector<locale_import::LocaleRegion> regions = locale_import::readLocaleRegions(in, path);
+  const std::vector<locale_import::LocaleRegion> regions = locale_import::loadLocaleRegions(path);
   locale_topology::LocaleDatabase db;
   const std::string file = fs::path(path).filename().string();
   db.name = file.substr(0, file.find('.'));  // building.locales.yaml: "building"

@@ -16,7 +16,6 @@
 #include <tf2/exceptions.h>
 #include <tf2_msgs/TFMessage.h>
 
-#include <fstream>
 #include <iostream>
 #include <map>
 #include <memory>
@@ -392,14 +391,8 @@ int main(int argc, char** argv)
     if (!name.empty())
       locale_core::validateMapName(name, "map set name");
     const locale_mapping::MapperConfig config = locale_mapping::loadMapperConfig(config_path);
-    std::vector<locale_import::LocaleRegion> regions;
-    if (!locales_path.empty())
-    {
-      std::ifstream in(locales_path);
-      if (!in)
-        throw std::runtime_error("cannot read the locales file " + locales_path);
-      regions = locale_import::readLocaleRegions(in, locales_path);
-    }
+    const std::vector<locale_import::LocaleRegion> regions =
+        locales_path.empty() ? std::vector<locale_import::LocaleRegion>() : locale_import::loadLocaleRegions(locales_path);
 
     rosbag::Bag bag(bag_path, rosbag::bagmode::Read);
     rosbag::View all(bag);

@@ -33,6 +33,8 @@ struct LocaleRegion
  * @throws std::runtime_error naming the entry and field that is missing or wrong.
  */
 std::vector<LocaleRegion> readLocaleRegions(std::istream& in, const std::string& what);
+/// The same from a file. @throws std::runtime_error naming the file when it cannot be read, or as above.
+std::vector<LocaleRegion> loadLocaleRegions(const std::string& path);
 
 /// The regions moved into the log's frame, given where their own frame lies in it (`align`): their
 /// polygons, centres and locale frames are composed with it.
