@@ -362,13 +362,9 @@ void LocaleLocalizer::onInitialPose(const ros::MessageEvent<const geometry_msgs:
     if (frame != frame_id_)  // the latest transform: rviz stamps its estimate with the current time
     {
       const auto t = tf_buffer_.lookupTransform(frame_id_, frame, ros::Time(0), ros::Duration(0.5));
-      const tf2::Transform to_building(tf2::Quaternion(t.transform.rotation.x, t.transform.rotation.y,
-                                                       t.transform.rotation.z, t.transform.rotation.w),
-                                       tf2::Vector3(t.transform.translation.x, t.transform.translation.y,
-                                                    t.transform.translation.z));
-      const tf2::Vector3 p = to_building * tf2::Vector3(x, y, msg->pose.pose.position.z);
-      x = p.x();
-      y = p.y();
+      const locale_core::Pose2D p = locale_mapping::toPose2D(t.transform).compose(locale_core::Pose2D{ x, y, 0.0 });
+      x = p.x;
+      y = p.y;
     }
     const double var = (msg->pose.covariance[0] + msg->pose.covariance[7]) / 2.0;
     const double sigma = std::max(pose_sigma_m_, std::isfinite(var) && var > 0.0 ? std::sqrt(var) : 0.0);
