@@ -15,4 +15,5 @@
   <exec_depend>roslib</exec_depend>
   <exec_depend>python3-rospkg</exec_depend>
   <exec_depend>sensor_msgs</exec_depend>
+  <exec_depend>geometry_msgs</exec_depend>
 </package>

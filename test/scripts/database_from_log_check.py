@@ -17,6 +17,7 @@ import unittest
 import yaml
 
 from locale_test_support import tool
+from locale_test_support.transforms import planar_transform
 
 LOCALES = """locales:
   - {id: room_a, name: Room A, type: room, frame: [0, 2, 1.5707963], polygon: [[-2, 2], [2, 2], [2, 6], [-2, 6]]}
@@ -54,16 +55,11 @@ def write_bag(path):
     """The drive as a bag: odom -> base_link at each scan (and between), the laser on base_link, LaserScan."""
     import rosbag
     import rospy
-    from geometry_msgs.msg import TransformStamped
     from sensor_msgs.msg import LaserScan
     from tf2_msgs.msg import TFMessage
 
     def transform(stamp, parent, child, x, y, yaw):
-        t = TransformStamped()
-        t.header.stamp, t.header.frame_id, t.child_frame_id = stamp, parent, child
-        t.transform.translation.x, t.transform.translation.y = x, y
-        t.transform.rotation.z, t.transform.rotation.w = math.sin(yaw / 2), math.cos(yaw / 2)
-        return t
+        return planar_transform(parent, child, x, y, yaw, stamp=stamp)
 
     ranges = box_ranges()
     with rosbag.Bag(path, "w") as bag:

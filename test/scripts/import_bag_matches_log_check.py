@@ -19,7 +19,6 @@ import unittest
 import rosbag
 import rospy
 import rostest
-from geometry_msgs.msg import TransformStamped
 from locale_msgs.msg import MapperStatus
 from locale_msgs.srv import SaveLocaleMaps
 from nav_msgs.msg import Odometry
@@ -28,6 +27,7 @@ from sensor_msgs.msg import CameraInfo, CompressedImage, LaserScan
 from tf2_msgs.msg import TFMessage
 
 from locale_test_support import tool, wait_until
+from locale_test_support.transforms import planar_transform
 from locale_test_support.camera_images import FOCAL, HEIGHT, WIDTH, stripes_image
 
 ROOT = os.path.abspath(os.path.join(os.path.dirname(os.path.realpath(__file__)), "..", ".."))
@@ -57,11 +57,7 @@ def box_range(x, y, heading):
 
 
 def transform(stamp, parent, child, pose):
-    t = TransformStamped()
-    t.header.stamp, t.header.frame_id, t.child_frame_id = stamp, parent, child
-    t.transform.translation.x, t.transform.translation.y = pose[0], pose[1]
-    t.transform.rotation.z, t.transform.rotation.w = math.sin(pose[2] / 2), math.cos(pose[2] / 2)
-    return t
+    return planar_transform(parent, child, *pose, stamp=stamp)
 
 
 def drive():

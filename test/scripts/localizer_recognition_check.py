@@ -19,25 +19,16 @@ import rostest
 import tf2_ros
 import yaml
 from diagnostic_msgs.msg import DiagnosticArray, DiagnosticStatus
-from geometry_msgs.msg import PoseWithCovarianceStamped, TransformStamped
+from geometry_msgs.msg import PoseWithCovarianceStamped
 from locale_msgs.msg import LocaleBelief
 from locale_msgs.srv import EditLocale, RecogniseLocale
 from std_srvs.srv import Trigger
 
 from locale_test_support import start_node, stop_node, wait_until
+from locale_test_support.transforms import planar_transform as static
 from localization_test_support import build_dataset, trained_database
 
 NODE = "/locale_localizer"
-
-
-def static(parent, child, x, y, yaw=0.0):
-    import math
-    t = TransformStamped()
-    t.header.stamp = rospy.Time.now()
-    t.header.frame_id, t.child_frame_id = parent, child
-    t.transform.translation.x, t.transform.translation.y = x, y
-    t.transform.rotation.z, t.transform.rotation.w = math.sin(yaw / 2), math.cos(yaw / 2)
-    return t
 
 
 class LocalizerRecognition(unittest.TestCase):

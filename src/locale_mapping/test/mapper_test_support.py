@@ -4,12 +4,12 @@ import math
 
 import rospy
 import tf2_ros
-from geometry_msgs.msg import TransformStamped
 from locale_msgs.msg import BumperState, MapperStatus
 from nav_msgs.msg import OccupancyGrid
 from sensor_msgs.msg import Range
 
 from locale_test_support import wait_until
+from locale_test_support.transforms import planar_transform as transform  # noqa: F401 (the tests import it from here)
 
 MAPPER = "/himm_mapper"
 GRID_WIDTH = 100
@@ -18,15 +18,6 @@ GRID_WIDTH = 100
 def occupancy(certainty):
     """The documented mapping: CV 0 -> -1, CV 1..15 -> round((CV - 1) * 100 / 14)."""
     return -1 if certainty == 0 else int(math.floor((certainty - 1) * 100.0 / 14.0 + 0.5))
-
-
-def transform(parent, child, x, y, yaw):
-    t = TransformStamped()
-    t.header.frame_id, t.child_frame_id = parent, child
-    t.header.stamp = rospy.Time.now()
-    t.transform.translation.x, t.transform.translation.y = x, y
-    t.transform.rotation.z, t.transform.rotation.w = math.sin(yaw / 2), math.cos(yaw / 2)
-    return t
 
 
 class TestRobot:
