@@ -1,28 +1,50 @@
 #!/usr/bin/python3
-"""rostest: two doorways and a room of the simulated building taught live through the locale teacher, which
-gets no world: the robot stands in each doorway facing into the room (or the frame is placed as in rviz),
-`start`, a drive through the doorway and along the corridor (or through the room), `teach`; twice each. The
-database the manager saved has the two doors with their frames as the robot stood, the room entered through
-its door, two map sets each and the corridor between the doors; a localizer started on it recognises a
-third drive of each; a teach before a start, a bad type, a pose placed nowhere and a new room without its
-door are refused by name."""
+"""rostest: the simulated building taught live through the locale teacher, which gets no world, then a
+delivery to a taught room. An operator (this test, steering on ground truth as a person would by eye) drives
+each locale and calls `start` and `teach`: the doorways of EB 335 and EB 340 twice each, once with the frame
+from the robot standing in the doorway and once placed as in rviz, each drive the delivery planner's door
+pattern (1.6 m along the corridor before the doorway, 1.8 m in, out, 1.6 m on); the two rooms through their
+doors. A localizer started after the first locale follows the manager and retrains on each one after. The
+database the manager saved is checked (frames, the rooms' doors and routes, map sets, the corridor between
+the doors); then the delivery planner, started on it, delivers to EB 340 from the corridor west of both
+doors, not knowing where it is: it must recognise EB 335's doorway first, drive on to EB 340's, repeat the
+room's taught route and report success with the robot truly inside. A teach before a start, a bad type, a
+pose placed nowhere and a new room without its door are refused by name."""
 
 import math
 import os
 import shutil
+import threading
 import unittest
 
+import actionlib
 import rospy
 import rostest
 import yaml
 from geometry_msgs.msg import PoseStamped, Twist
-from locale_msgs.srv import RecogniseLocale, SetPose, StartTeaching, TeachLocale
-from std_srvs.srv import SetBool
+from locale_msgs.msg import DeliverAction, DeliverGoal, LocaleBelief
+from locale_msgs.srv import SetPose, StartTeaching, TeachLocale
+from nav_msgs.msg import Odometry
 
+from locale_delivery.geometry import inside_polygon, wrap, yaw_of
 from locale_test_support import start_node, stop_node, wait_until
 
-# The default world's doorways on the corridor's north side: their frames (x, y, theta = 0: y into the room).
-DOORS = {"door_d330": (12.45, 2.4), "door_d340": (25.35, 2.4)}
+CORRIDOR_Y = 1.2  # the corridor's centre line (its walls at y = 0 and 2.4)
+# The doorways' midpoints and the side their room is on (+1 north, -1 south of the corridor).
+DOORS = {"door_d335": ((21.85, 0.0), -1), "door_d340": ((25.35, 2.4), 1)}
+# The rooms: their door, polygon (for the delivery's ground-truth check) and the operator's drive through
+# them from the doorway (world points, clear of the furniture by at least the robot's radius).
+ROOMS = {
+    "room_eb335": ("door_d335", [(20.8, -4.0), (25.8, -4.0), (25.8, 0.0), (20.8, 0.0)],
+                   [(21.85, -1.4), (24.6, -1.4), (24.6, -3.2), (23.4, -3.2), (23.4, -1.4), (21.85, -1.4), (21.85, -0.2)]),
+    "room_eb340": ("door_d340", [(19.4, 2.4), (31.4, 2.4), (31.4, 9.4), (19.4, 9.4)],
+                   [(25.35, 3.9), (30.65, 3.9), (30.65, 7.6), (22.3, 7.6), (30.65, 7.6), (30.65, 3.9), (25.35, 3.9),
+                    (25.35, 2.6)]),
+}
+# Two drives of a doorway lie 0.03-0.04 apart (match distance), the planner's later drive 0.04-0.06 from
+# them, the other doorway 0.35-0.4: what is learned from two drives rejects the planner's own maps.
+MIN_REJECTION_DISTANCE = 0.1
+NAMES = {"door_d335": "EB 335 door", "door_d340": "EB 340 door", "room_eb335": "EB 335", "room_eb340": "EB 340"}
 
 
 class TeachBuilding(unittest.TestCase):
@@ -36,52 +58,122 @@ class TeachBuilding(unittest.TestCase):
         cls.set_pose = rospy.ServiceProxy("/rome_simulator/set_pose", SetPose)
         cls.start = rospy.ServiceProxy("/locale_teacher/start", StartTeaching)
         cls.teach = rospy.ServiceProxy("/locale_teacher/teach", TeachLocale)
-        cls.scanning = rospy.ServiceProxy("/himm_mapper/set_scanning", SetBool)
         cls.cmd = rospy.Publisher("/cmd_vel", Twist, queue_size=1)
         cls.place = rospy.Publisher("/locale_teacher/place_frame", PoseStamped, queue_size=1, latch=True)
+        cls.lock = threading.Lock()
+        cls.truth = None
+        rospy.Subscriber("/ground_truth", Odometry, cls.on_truth, queue_size=1)
+        cls.localizer = None
 
     @classmethod
     def tearDownClass(cls):
+        if cls.localizer is not None:
+            stop_node(cls.localizer)
         shutil.rmtree(cls.dir, ignore_errors=True)
 
-    def move(self, v, w, seconds):
-        rate, end = rospy.Rate(20), rospy.Time.now() + rospy.Duration(seconds)
-        cmd = Twist()
-        cmd.linear.x, cmd.angular.z = v, w
-        while rospy.Time.now() < end and not rospy.is_shutdown():
+    @classmethod
+    def on_truth(cls, msg):
+        with cls.lock:
+            cls.truth = (msg.pose.pose.position.x, msg.pose.pose.position.y, yaw_of(msg.pose.pose.orientation))
+
+    # ---- the operator's driving, by eye (ground truth) --------------------------------------------------------
+    def pose(self):
+        with self.lock:
+            return self.truth
+
+    def turn_to(self, yaw):
+        rate, cmd = rospy.Rate(20), Twist()
+        while not rospy.is_shutdown():
+            error = wrap(yaw - self.pose()[2])
+            if abs(error) < 0.03:
+                break
+            cmd.angular.z = max(-0.8, min(0.8, 2.0 * error))
             self.cmd.publish(cmd)
             rate.sleep()
         self.cmd.publish(Twist())
 
-    def in_doorway(self, door):
-        x, y = DOORS[door]
-        self.assertTrue(self.set_pose(x=x, y=y, yaw=math.pi / 2).success)
+    def go_to(self, x, y, speed=0.3):
+        rate, cmd = rospy.Rate(20), Twist()
+        here = self.pose()
+        self.turn_to(math.atan2(y - here[1], x - here[0]))
+        end = rospy.Time.now() + rospy.Duration(3.0 * math.hypot(x - here[0], y - here[1]) / speed + 10.0)
+        while not rospy.is_shutdown():
+            here = self.pose()
+            dx, dy = x - here[0], y - here[1]
+            along = dx * math.cos(here[2]) + dy * math.sin(here[2])
+            if along < 0.03:
+                break
+            self.assertLess(rospy.Time.now(), end, "the operator's drive to (%.2f, %.2f) got stuck at %s" % (x, y, here))
+            error = wrap(math.atan2(dy, dx) - here[2])
+            cmd.linear.x = min(speed, 0.8 * along + 0.05) * max(0.0, math.cos(error))
+            cmd.angular.z = max(-0.8, min(0.8, 2.0 * error))
+            self.cmd.publish(cmd)
+            rate.sleep()
+        self.cmd.publish(Twist())
+
+    def stand(self, x, y, yaw):
+        self.assertTrue(self.set_pose(x=x, y=y, yaw=yaw).success)
+        wait_until(lambda: self.pose() is not None and math.hypot(self.pose()[0] - x, self.pose()[1] - y) < 0.01, 5.0)
         rospy.sleep(0.5)
 
-    def drive_the_doorway(self):
-        """In 1 m, about, out to the corridor's middle, 1.5 m each way along it, back."""
-        turn = 0.8
-        self.move(0.25, 0.0, 4.0)
-        self.move(0.0, turn, math.pi / turn)
-        self.move(0.25, 0.0, 8.8)
-        self.move(0.0, turn, math.pi / 2 / turn)
-        self.move(0.25, 0.0, 6.0)
-        self.move(0.0, turn, math.pi / turn)
-        self.move(0.25, 0.0, 12.0)
-        self.move(0.0, turn, math.pi / turn)
-        self.move(0.25, 0.0, 6.0)
+    def start_locale(self, kind, door, placed):
+        """The operator stands in `door`'s doorway facing into the room and starts, or (placed) places the
+        frame there as in rviz from where the robot stands."""
+        (x, y), side = DOORS[door]
+        if placed:
+            msg = PoseStamped()
+            msg.header.frame_id, msg.header.stamp = "world", rospy.Time.now()
+            msg.pose.position.x, msg.pose.position.y = x, y
+            msg.pose.orientation.z, msg.pose.orientation.w = side * math.sqrt(0.5), math.sqrt(0.5)  # into the room
+            self.place.publish(msg)
+            rospy.sleep(0.5)
+        else:
+            self.stand(x, y, side * math.pi / 2)
+        r = self.start(type=kind, frame_source="placed" if placed else "robot")
+        self.assertTrue(r.success, r.message)
+        want_yaw = 0.0 if side > 0 else math.pi
+        self.assertAlmostEqual(r.frame[0], x, delta=0.05)
+        self.assertAlmostEqual(r.frame[1], y, delta=0.05)
+        self.assertAlmostEqual(wrap(r.frame[2] - want_yaw), 0.0, delta=0.05)
 
-    def drive_the_room(self):
-        """EB 330 from its doorway: 1.5 m in, east along the room between the wall and the benches, back."""
-        turn = 0.8
-        self.move(0.25, 0.0, 6.0)
-        self.move(0.0, -turn, math.pi / 2 / turn)
-        self.move(0.25, 0.0, 18.0)
-        self.move(0.0, turn, math.pi / turn)
-        self.move(0.25, 0.0, 18.0)
+    def drive_door_pattern(self, door, line, depth):
+        """Eastward along the corridor `line` m off its centre (towards the room): 1.6 m before the doorway,
+        in to `depth`, out, 1.6 m past it (from the doorway, out to the corridor first). An operator never
+        drives a locale twice the same way: the taught drives differ as a robot's visits do."""
+        (x, y), side = DOORS[door]
+        along = CORRIDOR_Y + side * line
+        here = self.pose()
+        if math.hypot(here[0] - x, here[1] - y) < 0.5:
+            self.go_to(x, along)
+        self.go_to(x - 1.6, along)
+        self.go_to(x - 0.3, y - side * 1.1)
+        self.go_to(x, y - side * 0.7)
+        self.go_to(x, y + side * depth)
+        self.go_to(x, y - side * 0.7)
+        self.go_to(x, along)
+        self.go_to(x + 1.6, along)
 
+    def teach_door(self, door, visit):
+        (x, _), _ = DOORS[door]
+        self.stand(x - 3.0, CORRIDOR_Y, 0.0)
+        self.start_locale("door", door, placed=(visit == 1))
+        self.drive_door_pattern(door, line=(0.0, -0.25, 0.2)[visit], depth=(1.8, 2.1, 1.5)[visit])
+        return self.teach(id=door, name=NAMES[door])
+
+    def teach_room(self, room, new):
+        door, _, drive = ROOMS[room]
+        self.start_locale("room", door, placed=False)
+        for x, y in drive:
+            self.go_to(x, y)
+        if new:
+            r = self.teach(id=room, name=NAMES[room])
+            self.assertFalse(r.success, "a new room without its door")
+            self.assertIn("entered_through", r.message)
+        return self.teach(id=room, name=NAMES[room], entered_through=door if new else "")
+
+    # ---- the tests ------------------------------------------------------------------------------------------
     def test_1_refusals(self):
-        r = self.teach(id="door_d330")
+        r = self.teach(id="door_d340")
         self.assertFalse(r.success)
         self.assertIn("nothing started", r.message)
         r = self.start(type="hall", frame_source="robot")
@@ -91,85 +183,77 @@ class TeachBuilding(unittest.TestCase):
         self.assertFalse(r.success)
         self.assertIn("nothing placed", r.message)
 
-    def test_2_teach_then_recognise(self):
+    def test_2_teach_then_deliver(self):
+        started = rospy.Time.now()
         for visit in range(2):
             for door in DOORS:
-                self.in_doorway(door)
-                if door == "door_d340" and visit == 1:  # the frame placed as in rviz, the robot elsewhere in the doorway
-                    placed = PoseStamped()
-                    placed.header.frame_id, placed.header.stamp = "world", rospy.Time.now()
-                    placed.pose.position.x, placed.pose.position.y = DOORS[door]
-                    placed.pose.orientation.z = placed.pose.orientation.w = math.sqrt(0.5)  # facing +y, into the room
-                    self.place.publish(placed)
-                    rospy.sleep(0.5)
-                    r = self.start(type="door", frame_source="placed")
-                else:
-                    r = self.start(type="door", frame_source="robot")
-                self.assertTrue(r.success, r.message)
-                self.assertAlmostEqual(r.frame[0], DOORS[door][0], delta=0.05)
-                self.assertAlmostEqual(r.frame[1], DOORS[door][1], delta=0.05)
-                self.assertAlmostEqual(math.remainder(r.frame[2], 2 * math.pi), 0.0, delta=0.05)
-                self.drive_the_doorway()
-                r = self.teach(id=door, name=door.replace("door_d", "EB ") + " door")
+                r = self.teach_door(door, visit)
                 self.assertTrue(r.success, r.message)
                 self.assertEqual(r.patterns, visit + 1)
-            self.in_doorway("door_d330")
-            r = self.start(type="room", frame_source="robot")
-            self.assertTrue(r.success, r.message)
-            self.drive_the_room()
-            if visit == 0:
-                r = self.teach(id="room_eb330", name="EB 330")
-                self.assertFalse(r.success, "a new room without its door")
-                self.assertIn("entered_through", r.message)
-            r = self.teach(id="room_eb330", name="EB 330", entered_through="door_d330")
-            self.assertTrue(r.success, r.message)
-            self.assertEqual(r.patterns, visit + 1)
+                if self.localizer is None:
+                    # The database exists now: the localizer starts on it and follows the manager from here on.
+                    self.__class__.localizer = start_node(
+                        "locale_localization", "locale_localizer", "locale_localizer",
+                        {"database": os.path.join(self.dir, "building.yaml"), "frame_id": "world",
+                         "sensors": ["sonar"], "recognise_when_mapped": False,
+                         "min_rejection_distance": MIN_REJECTION_DISTANCE})
+        for room, visits in (("room_eb340", 1), ("room_eb335", 2)):
+            for visit in range(visits):
+                r = self.teach_room(room, new=(visit == 0))
+                self.assertTrue(r.success, r.message)
+                self.assertEqual(r.patterns, visit + 1)
+        rospy.loginfo("teach: 4 doorway and 3 room drives taught in %.0f s of simulated time",
+                      (rospy.Time.now() - started).to_sec())
+
         with open(os.path.join(self.dir, "building.yaml")) as f:
             db = yaml.safe_load(f)
-        doors = {l["id"]: l for l in db["locales"] if l["type"] == "door"}
-        self.assertEqual(set(doors), set(DOORS))
-        room = next(l for l in db["locales"] if l["id"] == "room_eb330")
-        self.assertEqual(room["entered_through"], "door_d330")
-        self.assertEqual(len(room["patterns"]), 2)
-        for door, (x, y) in DOORS.items():
-            self.assertEqual(len(doors[door]["patterns"]), 2)
-            self.assertAlmostEqual(doors[door]["frame"][0], x, delta=0.05)
-            self.assertAlmostEqual(doors[door]["frame"][1], y, delta=0.05)
-            for p in doors[door]["patterns"]:
+        locales = {l["id"]: l for l in db["locales"]}
+        self.assertEqual(set(locales), set(DOORS) | set(ROOMS))
+        for door, ((x, y), side) in DOORS.items():
+            self.assertEqual(locales[door]["type"], "door")
+            self.assertEqual(len(locales[door]["patterns"]), 2)
+            self.assertAlmostEqual(locales[door]["frame"][0], x, delta=0.05)
+            self.assertAlmostEqual(locales[door]["frame"][1], y, delta=0.05)
+            for p in locales[door]["patterns"]:
                 self.assertTrue(os.path.isfile(os.path.join(self.dir, p + ".yaml")), p)
+        for room, (door, _, drive) in ROOMS.items():
+            self.assertEqual(locales[room]["entered_through"], door)
+            # The route kept is the first drive's, in the door's frame: its farthest corner is the drive's.
+            route = locales[room]["route"]
+            (x, y), side = DOORS[door]
+            far = max(drive, key=lambda p: math.hypot(p[0] - x, p[1] - y))
+            far_local = (side * (far[0] - x), side * (far[1] - y))
+            self.assertLess(min(math.hypot(p[0] - far_local[0], p[1] - far_local[1]) for p in route), 0.25, route)
         self.assertEqual([({r["from"], r["to"]}, r["kind"]) for r in db["relations"]],
                          [(set(DOORS), "corridor")], "the second door related to the first")
+        # The localizer retrained on each locale taught after it started.
+        beliefs = []
+        subscriber = rospy.Subscriber("/locale_localizer/belief", LocaleBelief, beliefs.append, queue_size=1)
+        self.assertTrue(wait_until(lambda: beliefs and set(beliefs[-1].locale_ids) == set(locales), 30.0),
+                        "the localizer's belief is over %s" % (beliefs[-1].locale_ids if beliefs else "nothing"))
+        subscriber.unregister()
 
-        # A localizer trained on what was taught recognises a third drive of each doorway.
-        localizer = start_node("locale_localization", "locale_localizer", "locale_localizer",
-                               {"database": os.path.join(self.dir, "building.yaml"), "frame_id": "world",
-                                "sensors": ["sonar"], "recognise_when_mapped": False})
+        # The delivery: from the corridor west of both doors, lost.
+        planner = start_node("locale_delivery", "delivery_planner", "delivery_planner", {})
         try:
-            rospy.wait_for_service("/locale_localizer/recognise", timeout=60.0)
-            recognise = rospy.ServiceProxy("/locale_localizer/recognise", RecogniseLocale)
-            for door in DOORS:
-                self.in_doorway(door)
-                self.assertTrue(self.start(type="door", frame_source="robot").success)
-                self.drive_the_doorway()
-                self.assertTrue(self.scanning(False).success)
-                rospy.sleep(1.5)  # the mapper inserts what it buffered and publishes the grids
-                r = recognise(type_hint="door")
-                self.assertTrue(r.success, r.message)
-                rospy.loginfo("teach: a third drive of %s recognised as %s (nearest %s at %.3f)", door,
-                              r.belief.most_likely, r.nearest, r.nearest_distance)
-                self.assertEqual(r.nearest, door)
-            self.in_doorway("door_d330")
-            self.assertTrue(self.start(type="room", frame_source="robot").success)
-            self.drive_the_room()
-            self.assertTrue(self.scanning(False).success)
-            rospy.sleep(1.5)
-            r = recognise(type_hint="room")
-            self.assertTrue(r.success, r.message)
-            rospy.loginfo("teach: a third drive of room_eb330: nearest %s at %.3f, unknown %s", r.nearest,
-                          r.nearest_distance, r.belief.unknown)
-            self.assertEqual(r.nearest, "room_eb330")
+            client = actionlib.SimpleActionClient("/delivery_planner/deliver", DeliverAction)
+            self.assertTrue(client.wait_for_server(rospy.Duration(60.0)))
+            wait_until(lambda: client.action_client.pub_goal.get_num_connections() > 0, 30.0, period=0.1)
+            self.stand(18.0, CORRIDOR_Y, 0.0)
+            client.send_goal(DeliverGoal(room="EB 340", relocalize=True))
+            self.assertTrue(client.wait_for_result(rospy.Duration(1200.0)), "no result for EB 340")
+            result = client.get_result()
+            where = self.pose()
+            rospy.loginfo("teach: the delivery to EB 340: %s; recognised %s (nearest %s); truly at (%.2f, %.2f)",
+                          result.message, result.recognised, result.nearest, where[0], where[1])
+            self.assertTrue(result.delivered, result.message)
+            self.assertTrue(inside_polygon(ROOMS["room_eb340"][1], where[0], where[1]),
+                            "reported delivered to EB 340 but the robot is at %s" % (where,))
+            self.assertEqual(result.recognised[0], "door_d335", "the first doorway on the way")
+            self.assertIn("door_d340", result.recognised)
+            self.assertEqual(result.recognised[-1], "room_eb340")
         finally:
-            stop_node(localizer)
+            stop_node(planner)
 
 
 if __name__ == "__main__":

@@ -11,6 +11,9 @@
   <arg name="planner" default="false"/>
   <!-- The localizer's coarse pose on locale_localizer/pose (for a metric localizer to start from). -->
   <arg name="publish_pose" default="false"/>
+  <!-- No map nearer than this to a training pattern is rejected as unknown (0: the rule learned from the
+       training maps alone); a building taught with a few visits of each locale needs one (README). -->
+  <arg name="min_rejection_distance" default="0.0"/>
   <!-- The planner's inputs and output: the robot's names (patterns with the transducer's {k}, a bumper's {name}). -->
   <arg name="odom_topic" default="odom"/>
   <arg name="cmd_vel_topic" default="cmd_vel"/>
@@ -31,6 +34,7 @@
     <param name="mapper" value="$(arg mapper)"/>
     <param name="recognise_when_mapped" value="$(eval not planner)"/>
     <param name="publish_pose" value="$(arg publish_pose)"/>
+    <param name="min_rejection_distance" value="$(arg min_rejection_distance)"/>
   </node>
   <node if="$(arg planner)" pkg="locale_delivery" type="delivery_planner" name="delivery_planner" output="screen">
     <param name="mapper" value="$(arg mapper)"/>

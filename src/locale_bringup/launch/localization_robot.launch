@@ -29,6 +29,8 @@
   <arg name="teach" default="false"/>
   <!-- The coarse pose on locale_localizer/pose, e.g. to relocalise amcl (remap it to amcl's initialpose). -->
   <arg name="publish_pose" default="false"/>
+  <!-- No map nearer than this to a training pattern is rejected as unknown (0: the learned rule alone). -->
+  <arg name="min_rejection_distance" default="0.0"/>
   <!-- The frame the grids are fixed in while a locale is mapped (see locale_mapping's README): the
        planner's and the teacher's mapping frame when either runs, else odom (mapping by hand). -->
   <arg name="locale_frame" default="$(eval 'delivery_locale' if planner or teach else 'odom')"/>
@@ -45,6 +47,7 @@
     <arg name="base_frame" value="$(arg base_frame)"/>
     <arg name="planner" value="$(arg planner)"/>
     <arg name="publish_pose" value="$(arg publish_pose)"/>
+    <arg name="min_rejection_distance" value="$(arg min_rejection_distance)"/>
     <arg name="odom_topic" value="$(arg odom_topic)"/>
     <arg name="cmd_vel_topic" value="$(arg cmd_vel_topic)"/>
     <arg name="sonar_topic" value="$(arg sonar_topic)"/>

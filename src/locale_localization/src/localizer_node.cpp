@@ -33,6 +33,7 @@ LocaleLocalizer::LocaleLocalizer(ros::NodeHandle& nh, ros::NodeHandle& pnh) : tf
   RecogniserOptions options;
   pnh.param("temperature", options.temperature, options.temperature);
   pnh.param("rejection_quantile", options.rejection_quantile, options.rejection_quantile);
+  pnh.param("min_rejection_distance", options.min_rejection_distance, options.min_rejection_distance);
   locale_topology::MotionModel motion;
   pnh.param("sigma_m", motion.sigma_m, motion.sigma_m);
   pnh.param("adjacency_share", motion.adjacency_share, motion.adjacency_share);
@@ -300,14 +301,16 @@ void LocaleLocalizer::onReconfigure(LocalizerConfig& config, uint32_t)
     if (!(config.pose_sigma_m > 0.0))
       throw std::invalid_argument("pose_sigma_m must be > 0 m");
     filter_->setMotionModel(motion);  // checks before anything changes
-    recogniser_->setDecision(config.temperature, config.rejection_quantile);
+    recogniser_->setDecision(config.temperature, config.rejection_quantile, config.min_rejection_distance);
     motion_ = motion;
     options_.temperature = config.temperature;
     options_.rejection_quantile = config.rejection_quantile;
+    options_.min_rejection_distance = config.min_rejection_distance;
     pose_sigma_m_ = config.pose_sigma_m;
-    ROS_INFO("locale_localizer: temperature %.3f, rejection quantile %.2f (distance %.3f), sigma %.2f m, adjacency "
-             "%.2f, floor %.3f, pose sigma %.2f m",
-             config.temperature, config.rejection_quantile, recogniser_->defaultThreshold(), config.sigma_m,
+    ROS_INFO("locale_localizer: temperature %.3f, rejection quantile %.2f (distance %.3f, none rejected within "
+             "%.3f), sigma %.2f m, adjacency %.2f, floor %.3f, pose sigma %.2f m",
+             config.temperature, config.rejection_quantile, recogniser_->defaultThreshold(),
+             config.min_rejection_distance, config.sigma_m,
              config.adjacency_share, config.uniform_floor, config.pose_sigma_m);
   }
   catch (const std::invalid_argument& e)
@@ -316,6 +319,7 @@ void LocaleLocalizer::onReconfigure(LocalizerConfig& config, uint32_t)
     filter_->setMotionModel(motion_);
     config.temperature = options_.temperature;
     config.rejection_quantile = options_.rejection_quantile;
+    config.min_rejection_distance = options_.min_rejection_distance;
     config.sigma_m = motion_.sigma_m;
     config.adjacency_share = motion_.adjacency_share;
     config.uniform_floor = motion_.uniform_floor;

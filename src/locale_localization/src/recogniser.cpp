@@ -16,9 +16,11 @@ LocaleRecogniser::LocaleRecogniser(const locale_topology::LocaleDatabase& db, co
   : db_(db), options_(options)
 {
   if (!(options.temperature > 0.0) || !(options.other_type_likelihood > 0.0 && options.other_type_likelihood <= 1.0) ||
-      !(options.rejection_quantile >= 0.0 && options.rejection_quantile <= 1.0))
-    throw std::invalid_argument("recogniser: temperature > 0, other_type_likelihood within (0, 1] and "
-                                "rejection_quantile within [0, 1] are required");
+      !(options.rejection_quantile >= 0.0 && options.rejection_quantile <= 1.0) ||
+      !(options.min_rejection_distance >= 0.0 && std::isfinite(options.min_rejection_distance)))
+    throw std::invalid_argument("recogniser: temperature > 0, other_type_likelihood within (0, 1], "
+                                "rejection_quantile within [0, 1] and a finite min_rejection_distance >= 0 are "
+                                "required");
   if (options.door_match.sensors != options.room_match.sensors ||
       options.door_match.align_sensor != options.room_match.align_sensor)
     throw std::invalid_argument("recogniser: door and room matching must compare the same sensors and align by "
@@ -65,12 +67,15 @@ double LocaleRecogniser::thresholdAt(double quantile) const
   }
 }
 
-void LocaleRecogniser::setDecision(double temperature, double rejection_quantile)
+void LocaleRecogniser::setDecision(double temperature, double rejection_quantile, double min_rejection_distance)
 {
-  if (!(temperature > 0.0) || !std::isfinite(temperature) || !(rejection_quantile >= 0.0 && rejection_quantile <= 1.0))
-    throw std::invalid_argument("recogniser: temperature > 0 and rejection_quantile within [0, 1] are required");
+  if (!(temperature > 0.0) || !std::isfinite(temperature) || !(rejection_quantile >= 0.0 && rejection_quantile <= 1.0) ||
+      !(min_rejection_distance >= 0.0 && std::isfinite(min_rejection_distance)))
+    throw std::invalid_argument("recogniser: temperature > 0, rejection_quantile within [0, 1] and a finite "
+                                "min_rejection_distance >= 0 are required");
   options_.temperature = temperature;
   options_.rejection_quantile = rejection_quantile;
+  options_.min_rejection_distance = min_rejection_distance;
   default_threshold_ = thresholdAt(rejection_quantile);
 }
 
@@ -126,7 +131,7 @@ Recognition LocaleRecogniser::recognise(const std::map<std::string, locale_core:
   }
   out.nearest = static_cast<int>(nearest - out.distance.begin());
   const double learned = db_.locales()[out.nearest].rejection_distance;
-  out.threshold = learned > 0.0 ? learned : default_threshold_;
+  out.threshold = std::max(learned > 0.0 ? learned : default_threshold_, options_.min_rejection_distance);
   out.unknown = out.threshold > 0.0 && *nearest > out.threshold;
   if (out.unknown)
   {

@@ -193,14 +193,36 @@ TEST(LocaleRecogniser, TheDecisionCanBeTunedWithoutReloading)
   const double at_95 = recogniser.defaultThreshold();
   const auto query = box(33, 31, 40, 25, 8);
   const double door_b_at_05 = recogniser.recognise(query, "").likelihood[f.db.indexOf("door_b")];
-  recogniser.setDecision(0.5, 0.0);
+  recogniser.setDecision(0.5, 0.0, 0.0);
   EXPECT_LE(recogniser.defaultThreshold(), at_95) << "the smallest same-locale distance";
   EXPECT_DOUBLE_EQ(recogniser.options().temperature, 0.5);
   EXPECT_GT(recogniser.recognise(query, "").likelihood[f.db.indexOf("door_b")], door_b_at_05)
       << "a warmer likelihood is flatter";
-  recogniser.setDecision(0.05, 0.95);
+  recogniser.setDecision(0.05, 0.95, 0.0);
   EXPECT_DOUBLE_EQ(recogniser.defaultThreshold(), at_95);
-  EXPECT_THROW(recogniser.setDecision(0.0, 0.5), std::invalid_argument);
-  EXPECT_THROW(recogniser.setDecision(0.05, 1.5), std::invalid_argument);
+  EXPECT_THROW(recogniser.setDecision(0.0, 0.5, 0.0), std::invalid_argument);
+  EXPECT_THROW(recogniser.setDecision(0.05, 1.5, 0.0), std::invalid_argument);
+  EXPECT_THROW(recogniser.setDecision(0.05, 0.95, -0.1), std::invalid_argument);
+  EXPECT_THROW(recogniser.setDecision(0.05, 0.95, std::nan("")), std::invalid_argument);
   EXPECT_DOUBLE_EQ(recogniser.defaultThreshold(), at_95) << "a refused change changes nothing";
+}
+
+TEST(LocaleRecogniser, NoMapWithinTheRejectionFloorIsRejected)
+{
+  const Fixture f;
+  LocaleRecogniser recogniser(f.db, f.dir);
+  const auto never_seen = box(20, 45, 60, 12, 50);
+  const Recognition learned = recogniser.recognise(never_seen, "");
+  ASSERT_TRUE(learned.unknown);
+  const double nearest = learned.distance[learned.nearest];
+  recogniser.setDecision(0.05, 0.95, nearest + 0.01);
+  const Recognition floored = recogniser.recognise(never_seen, "");
+  EXPECT_FALSE(floored.unknown) << "within the floor";
+  EXPECT_DOUBLE_EQ(floored.threshold, nearest + 0.01);
+  EXPECT_EQ(floored.nearest, learned.nearest);
+  recogniser.setDecision(0.05, 0.95, 0.0);
+  EXPECT_TRUE(recogniser.recognise(never_seen, "").unknown) << "the learned rule alone again";
+  RecogniserOptions bad;
+  bad.min_rejection_distance = -1.0;
+  EXPECT_THROW(LocaleRecogniser(f.db, f.dir, bad), std::invalid_argument);
 }

@@ -31,6 +31,10 @@ struct RecogniserOptions
   /// Rejection: when a locale has no learned rejection distance, this quantile of the training patterns'
   /// distances to their nearest same-locale pattern is the threshold (the lab's rule).
   double rejection_quantile = 0.95;
+  /// No map nearer than this to a locale's pattern is rejected (match distance; 0: the learned rule alone). A
+  /// building taught with a few visits of each locale learns a tight rejection distance from them: a robot's
+  /// own later visit, along another path, lies farther.
+  double min_rejection_distance = 0.0;
 };
 
 struct Recognition
@@ -62,11 +66,12 @@ public:
   /// The threshold of a locale without a learned rejection distance (0 with fewer than two patterns of a locale).
   double defaultThreshold() const { return default_threshold_; }
   /**
-   * @brief A new temperature and rejection quantile (a user tuning them live) without reloading the
-   * patterns: the default threshold is the new quantile of the same training distances.
-   * @throws std::invalid_argument for a temperature that is not > 0 or a quantile outside [0, 1]; nothing changes then.
+   * @brief A new temperature, rejection quantile and rejection floor (a user tuning them live) without
+   * reloading the patterns: the default threshold is the new quantile of the same training distances.
+   * @throws std::invalid_argument for a temperature that is not > 0, a quantile outside [0, 1] or a floor
+   * that is negative or not finite; nothing changes then.
    */
-  void setDecision(double temperature, double rejection_quantile);
+  void setDecision(double temperature, double rejection_quantile, double min_rejection_distance);
   const RecogniserOptions& options() const { return options_; }
 
 private:

@@ -6,7 +6,8 @@ import math
 import os
 import re
 
-from locale_delivery.geometry import compose, wrap
+from locale_delivery.geometry import compose, local_point, wrap
+from locale_delivery.room import route_corners
 
 
 def locale_frame_facing(pose):
@@ -37,3 +38,23 @@ def nearest(frame, others):
     if not others:
         return None
     return min(others, key=lambda i: math.hypot(others[i][0] - frame[0], others[i][1] - frame[1]))
+
+
+class RouteRecorder:
+    """The path driven while a locale is taught, in the locale's frame: what a delivery planner repeats to map
+    the room again the way it was taught (LocaleNode route_x, route_y). Poses come in the building frame; a
+    point is kept once the robot has moved `spacing` m from the last one kept."""
+
+    def __init__(self, frame, spacing=0.2):
+        self.frame, self.spacing, self.points = frame, spacing, []
+
+    def add(self, pose):
+        x, y = local_point(self.frame, pose[0], pose[1])
+        if not (math.isfinite(x) and math.isfinite(y)):
+            return
+        if not self.points or math.hypot(x - self.points[-1][0], y - self.points[-1][1]) >= self.spacing:
+            self.points.append((x, y))
+
+    def route(self):
+        """The route's corners (straight stretches as one leg each), start first."""
+        return route_corners(list(self.points))  # a copy: the recorder's timer may be adding one

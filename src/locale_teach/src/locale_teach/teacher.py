@@ -19,7 +19,7 @@ from locale_msgs.srv import (AddLocale, EditLocale, QueryLocale, SaveLocaleMaps,
 from std_srvs.srv import SetBool, Trigger
 
 from locale_delivery.geometry import compose, yaw_of
-from locale_teach.frames import locale_frame_facing, mapping_frame, nearest, next_map_set
+from locale_teach.frames import RouteRecorder, locale_frame_facing, mapping_frame, nearest, next_map_set
 
 
 def pose_of(transform):
@@ -47,9 +47,11 @@ class LocaleTeacher:
         self.lock = threading.Lock()
         self.placed = None    # the last pose placed in rviz (PoseStamped)
         self.started = None   # (type, frame in the building frame) of the locale being taught
+        self.recorder = None  # the path driven since, in that frame
         rospy.Subscriber("~place_frame", PoseStamped, self.on_placed, queue_size=1)
         rospy.Service("~start", StartTeaching, self.on_start)
         rospy.Service("~teach", TeachLocale, self.on_teach)
+        rospy.Timer(rospy.Duration(0.2), self.record_route)
         rospy.loginfo("[locale_teacher] ready: ~start, ~teach (mapper %s, manager %s, building frame %s)",
                       self.mapper, self.manager, self.building_frame)
 
@@ -58,6 +60,18 @@ class LocaleTeacher:
             self.placed = msg
         rospy.loginfo("[locale_teacher] frame placed at (%.2f, %.2f) in %s", msg.pose.position.x,
                       msg.pose.position.y, msg.header.frame_id)
+
+    def record_route(self, _):
+        with self.lock:
+            recorder = self.recorder
+        if recorder is None:
+            return
+        try:
+            pose = pose_of(self.buffer.lookup_transform(self.building_frame, self.base_frame, rospy.Time(0)))
+        except tf2_ros.TransformException as e:
+            rospy.logwarn_throttle(10.0, "[locale_teacher] the route misses a point: %s" % e)
+            return
+        recorder.add(pose)
 
     def lookup(self, parent, child):
         try:
@@ -110,6 +124,7 @@ class LocaleTeacher:
         self.call(self.mapper + "/set_scanning", SetBool, True)
         with self.lock:
             self.started = (req.type, frame)
+            self.recorder = RouteRecorder(frame)
         message = "teaching a %s with its frame at (%.2f, %.2f, %.0f deg) in %s: explore it, then ~teach" % (
             req.type, frame[0], frame[1], math.degrees(frame[2]), self.building_frame)
         rospy.loginfo("[locale_teacher] %s", message)
@@ -125,10 +140,11 @@ class LocaleTeacher:
 
     def teach(self, req):
         with self.lock:
-            started = self.started
+            started, recorder = self.started, self.recorder
         if started is None:
             raise Failure("nothing started: call ~start in the locale's doorway first")
         locale_type, frame = started
+        route = recorder.route()
         if not req.id:
             raise Failure("a locale needs an id")
         known = self.call(self.manager + "/query_locale", QueryLocale, req.id)
@@ -153,19 +169,20 @@ class LocaleTeacher:
             r = self.call(self.manager + "/edit_locale", EditLocale, EditLocale._request_class(
                 id=req.id, action="retrain", patterns=patterns, rejection_distance=known.locale.rejection_distance))
         else:
-            r = self.add(req, locale_type, frame, map_set)
+            r = self.add(req, locale_type, frame, map_set, route)
         if not r.success:
             raise Failure("the manager refused: %s" % r.message)
         with self.lock:
-            self.started = None
+            self.started = self.recorder = None
         message = "%s %s with map set %s (%d now)" % ("retrained" if known.success else "added", req.id, map_set,
                                                      len(patterns))
         rospy.loginfo("[locale_teacher] %s", message)
         return TeachLocaleResponse(success=True, message=message, map_set=map_set, patterns=len(patterns))
 
-    def add(self, req, locale_type, frame, map_set):
+    def add(self, req, locale_type, frame, map_set, route):
         node = LocaleNode(id=req.id, name=req.name or req.id, type=locale_type, frame_x=frame[0], frame_y=frame[1],
-                          frame_yaw=frame[2], patterns=[map_set])
+                          frame_yaw=frame[2], patterns=[map_set], route_x=[p[0] for p in route],
+                          route_y=[p[1] for p in route])
         if locale_type == "room":
             node.entered_through = req.entered_through
         r = self.call(self.manager + "/add_locale", AddLocale, node)
