@@ -95,7 +95,8 @@ class InstallSpace(unittest.TestCase):
     def test_2b_the_robots_names_reach_the_planner(self):
         r = self.installed("roslaunch --dump-params locale_bringup localization_robot.launch database:=%s "
                            "sonar_topic:=/pioneer/sonar{k}/range sonar_frame:=sonar{k}_link odom_topic:=/pioneer/odom "
-                           "base_frame:=base_footprint" % self.database)
+                           "base_frame:=base_footprint bumper_topic:=/pioneer/bumper_{name} laser_topic:=/pioneer/scan "
+                           "min_rejection_distance:=0.1" % self.database)
         self.assertEqual(r.returncode, 0, r.stdout + r.stderr)
         params = yaml.safe_load(r.stdout)
         self.assertEqual(params["/delivery_planner/sonar_topic"], "/pioneer/sonar{k}/range")
@@ -103,6 +104,12 @@ class InstallSpace(unittest.TestCase):
         self.assertEqual(params["/delivery_planner/odom_topic"], "/pioneer/odom")
         self.assertEqual(params["/delivery_planner/base_frame"], "base_footprint")
         self.assertEqual(params["/locale_localizer/base_frame"], "base_footprint")
+        # The mapper hears the same robot: its configuration's topics renamed by the same patterns.
+        self.assertEqual(params["/himm_mapper/sonar/topic_pattern"], "/pioneer/sonar{k}/range")
+        self.assertEqual(params["/himm_mapper/bumper/topic_pattern"], "/pioneer/bumper_{name}")
+        self.assertEqual(params["/himm_mapper/laser/topic_pattern"], "/pioneer/scan")
+        self.assertEqual(params["/himm_mapper/vision/odom_topic"], "/pioneer/odom")
+        self.assertEqual(params["/locale_localizer/min_rejection_distance"], 0.1)
 
     def test_3_the_simulated_building_runs_from_the_install_space(self):
         launch = subprocess.Popen(

@@ -1,7 +1,7 @@
 <launch>
   <!-- Coarse-level localization and delivery on a real robot: the same nodes as localization_sim.launch
        without the simulator. The robot's driver publishes odom -> base_link, the sensor frames and sensor_msgs/Range
-       topics: name them below for the planner and in mapper_config for the mapper. The building frame is
+       topics: name them below (for the mapper and the planner alike). The building frame is
        whatever frame the database's locale frames were recorded in (default map: another localizer, or a
        static transform, must provide map -> odom; this stack never publishes it). -->
   <arg name="database"/>
@@ -16,8 +16,9 @@
   <arg name="rviz_fixed_frame" default="$(arg building_frame)"/>
   <!-- The delivery planner: odometry, a ring of range sensors, IR detectors and bumpers in, cmd_vel out. -->
   <arg name="planner" default="true"/>
-  <!-- The robot's topic and mount-frame names for the planner (patterns: {k} the transducer's index, {name} a
-       bumper's); the mapper's topics are in mapper_config (its plugins' topics and odom_topic). -->
+  <!-- The robot's topic and mount-frame names (patterns: {k} the transducer's index, {name} a bumper's): the
+       planner's, and the mapper's in place of mapper_config's (its plugins' topics renamed, the vision
+       plugin's odom_topic), so that both hear the same robot. -->
   <arg name="odom_topic" default="odom"/>
   <arg name="cmd_vel_topic" default="cmd_vel"/>
   <arg name="sonar_topic" default="sonar/{k}"/>
@@ -25,6 +26,10 @@
   <arg name="bumper_topic" default="bumper/{name}"/>
   <arg name="sonar_frame" default="sonar_{k}"/>
   <arg name="ir_frame" default="ir_{k}"/>
+  <!-- The mapper's laser and cameras (empty: as mapper_config lists them); camera_topics a YAML list,
+       e.g. "[cam_left/image_raw, cam_right/image_raw]". -->
+  <arg name="laser_topic" default=""/>
+  <arg name="camera_topics" default=""/>
   <!-- The locale teacher (locale_teach): teach the building live, `teach start door` ... `teach done ID`. -->
   <arg name="teach" default="false"/>
   <!-- The coarse pose on locale_localizer/pose, e.g. to relocalise amcl (remap it to amcl's initialpose). -->
@@ -39,6 +44,12 @@
     <arg name="save_directory" value="$(arg out_dir)"/>
     <arg name="config" value="$(arg mapper_config)"/>
     <arg name="locale_frame" value="$(arg locale_frame)"/>
+    <arg name="sonar_topic" value="$(arg sonar_topic)"/>
+    <arg name="ir_topic" value="$(arg ir_topic)"/>
+    <arg name="bumper_topic" value="$(arg bumper_topic)"/>
+    <arg name="laser_topic" value="$(arg laser_topic)"/>
+    <arg name="camera_topics" value="$(arg camera_topics)"/>
+    <arg name="odom_topic" value="$(arg odom_topic)"/>
   </include>
   <include file="$(find locale_bringup)/launch/localization_nodes.launch">
     <arg name="database" value="$(arg database)"/>

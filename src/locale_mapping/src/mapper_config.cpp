@@ -67,6 +67,29 @@ private:
   std::string where_, path_;
 };
 
+/// The topics renamed by `pattern`: `{k}` is a topic's index in the list, `{name}` the last part of its
+/// name; a pattern with neither renames a list of one topic.
+std::vector<std::string> renamed(const std::vector<std::string>& topics, const std::string& pattern, const Keys& keys)
+{
+  const bool by_index = pattern.find("{k}") != std::string::npos;
+  const bool by_name = pattern.find("{name}") != std::string::npos;
+  if (pattern.empty() || pattern.back() == '/' || (!by_index && !by_name && topics.size() != 1))
+    keys.fail("topic_pattern", "must name a topic, with {k} (the index) or {name} (the last part of the listed "
+                               "name) when more than one topic is listed, got '" + pattern + "'");
+  std::vector<std::string> out;
+  for (size_t i = 0; i < topics.size(); ++i)
+  {
+    const std::string& topic = topics[i];
+    std::string t = pattern;
+    for (const auto& [field, value] : { std::pair<std::string, std::string>{ "{k}", std::to_string(i) },
+                                        { "{name}", topic.substr(topic.find_last_of('/') + 1) } })
+      for (size_t at = t.find(field); at != std::string::npos; at = t.find(field, at + value.size()))
+        t.replace(at, field.size(), value);
+    out.push_back(t);
+  }
+  return out;
+}
+
 locale_core::SensorModelKind modelOf(const std::string& type)
 {
   if (type == kInfraredPlugin)
@@ -86,6 +109,8 @@ PluginConfig readPlugin(const YAML::Node& root, const std::string& where, const 
   p.topics = keys.list("topics");
   if (p.topics.empty())
     keys.fail("topics", "must be a non-empty list of topic names");
+  if (keys.has("topic_pattern"))
+    p.topics = renamed(p.topics, keys.text("topic_pattern", ""), keys);
   p.grid.name = name;
   p.grid.model = modelOf(type);
   p.grid.rules = mapper.rules;

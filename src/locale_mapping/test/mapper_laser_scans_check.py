@@ -23,7 +23,7 @@ class MapperLaserScans(unittest.TestCase):
         cls.grid, cls.status = None, None
         rospy.Subscriber(MAPPER + "/laser/grid", OccupancyGrid, lambda m: setattr(cls, "grid", m))
         rospy.Subscriber(MAPPER + "/status", MapperStatus, lambda m: setattr(cls, "status", m))
-        cls.scans = rospy.Publisher("/scan", LaserScan, queue_size=10)
+        cls.scans = rospy.Publisher("/front_laser/scan", LaserScan, queue_size=10)  # the launch renames scan
         # The robot at (0.1, 0.1) of odom (cell 50, 50), the scanner at its centre facing +x.
         cls.static_tf = tf2_ros.StaticTransformBroadcaster()
         cls.static_tf.sendTransform([transform("odom", "base_link", 0.1, 0.1, 0.0),

@@ -95,3 +95,26 @@ TEST(MapperConfig, ProblemsNameTheKey)
             std::string::npos);
   EXPECT_THROW(loadMapperConfig("/nonexistent/mapper.yaml"), std::invalid_argument);
 }
+
+TEST(MapperConfig, ATopicPatternRenamesTheListedTopics)
+{
+  const MapperConfig c = readMapperConfig(YAML::Load(R"(
+plugins:
+  - {name: sonar, type: locale_mapping::SonarPlugin}
+  - {name: bumper, type: locale_mapping::BumperPlugin}
+  - {name: laser, type: locale_mapping::LaserPlugin}
+sonar: {topics: [sonar/0, sonar/1, sonar/2], topic_pattern: "/robot/range_{k}"}
+bumper: {topics: [bumper/front, bumper/back], topic_pattern: "base/{name}_bumper"}
+laser: {topics: [scan], topic_pattern: front_laser/scan}
+)"), "parameter /m/");
+  EXPECT_EQ(c.plugins[0].topics, (std::vector<std::string>{ "/robot/range_0", "/robot/range_1", "/robot/range_2" }));
+  EXPECT_EQ(c.plugins[1].topics, (std::vector<std::string>{ "base/front_bumper", "base/back_bumper" }));
+  EXPECT_EQ(c.plugins[2].topics, (std::vector<std::string>{ "front_laser/scan" }));
+  const std::string two = R"(
+plugins: [{name: sonar, type: locale_mapping::SonarPlugin}]
+sonar: {topics: [sonar/0, sonar/1], topic_pattern: )";
+  EXPECT_NE(refusal(two + "sonar}").find("parameter /m/sonar/topic_pattern must name a topic, with {k}"), std::string::npos)
+      << "two topics, one name";
+  EXPECT_NE(refusal(two + "\"sonar/\"}").find("sonar/topic_pattern"), std::string::npos);
+  EXPECT_NE(refusal(two + "[a, b]}").find("sonar/topic_pattern must be a string"), std::string::npos);
+}

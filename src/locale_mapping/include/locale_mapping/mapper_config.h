@@ -26,7 +26,9 @@ constexpr char kVisionPlugin[] = "locale_mapping::VisionPlugin";
 struct PluginConfig
 {
   std::string name, type;
-  std::vector<std::string> topics;  ///< `<name>/topics`: required, not empty
+  /// `<name>/topics`: required, not empty; renamed by `<name>/topic_pattern` when given (`{k}` the index,
+  /// `{name}` the last part of the listed name: a robot's driver names its transducers its own way).
+  std::vector<std::string> topics;
   /// How its readings build its grid: the model the type implies, the HIMM rules, and `range_limit`,
   /// `no_return_clear` (sonar, laser), `line_length`, `detection_increment`, `no_detection_decrement` (IR)
   /// or `contact_increment` (bumpers).
