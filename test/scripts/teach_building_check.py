@@ -14,6 +14,7 @@ pose placed nowhere and a new room without its door are refused by name."""
 import math
 import os
 import shutil
+import subprocess
 import threading
 import unittest
 
@@ -27,7 +28,7 @@ from locale_msgs.srv import SetPose, StartTeaching, TeachLocale
 from nav_msgs.msg import Odometry
 
 from locale_delivery.geometry import inside_polygon, wrap, yaw_of
-from locale_test_support import start_node, stop_node, wait_until
+from locale_test_support import start_node, stop_node, tool, wait_until
 
 CORRIDOR_Y = 1.2  # the corridor's centre line (its walls at y = 0 and 2.4)
 # The doorways' midpoints and the side their room is on (+1 north, -1 south of the corridor).
@@ -160,6 +161,24 @@ class TeachBuilding(unittest.TestCase):
         self.drive_door_pattern(door, line=(0.0, -0.25, 0.2)[visit], depth=(1.8, 2.1, 1.5)[visit])
         return self.teach(id=door, name=NAMES[door])
 
+    def teach_command(self, *args):
+        """The `teach` command as the README's how-to types it: (exit status, what it printed)."""
+        r = subprocess.run([tool("locale_teach", "teach")] + list(args), stdout=subprocess.PIPE,
+                           stderr=subprocess.STDOUT, text=True, timeout=60)
+        return r.returncode, r.stdout
+
+    def teach_room_by_command(self, room):
+        """A known room taught again from a terminal: `teach start room` in its doorway, explore, `teach done`."""
+        door, _, drive = ROOMS[room]
+        (x, y), side = DOORS[door]
+        self.stand(x, y, side * math.pi / 2)
+        status, out = self.teach_command("start", "room")
+        self.assertEqual(status, 0, out)
+        self.assertIn("teaching a room with its frame at (%.2f, %.2f" % (x, y), out)
+        for px, py in drive:
+            self.go_to(px, py)
+        return self.teach_command("done", room)
+
     def teach_room(self, room, new):
         door, _, drive = ROOMS[room]
         self.start_locale("room", door, placed=False)
@@ -197,11 +216,13 @@ class TeachBuilding(unittest.TestCase):
                         {"database": os.path.join(self.dir, "building.yaml"), "frame_id": "world",
                          "sensors": ["sonar"], "recognise_when_mapped": False,
                          "min_rejection_distance": MIN_REJECTION_DISTANCE})
-        for room, visits in (("room_eb340", 1), ("room_eb335", 2)):
-            for visit in range(visits):
-                r = self.teach_room(room, new=(visit == 0))
-                self.assertTrue(r.success, r.message)
-                self.assertEqual(r.patterns, visit + 1)
+        for room in ("room_eb340", "room_eb335"):
+            r = self.teach_room(room, new=True)
+            self.assertTrue(r.success, r.message)
+            self.assertEqual(r.patterns, 1)
+        status, out = self.teach_room_by_command("room_eb335")
+        self.assertEqual(status, 0, out)
+        self.assertIn("retrained room_eb335 with map set maps/room_eb335_taught02 (2 now)", out)
         rospy.loginfo("teach: 4 doorway and 3 room drives taught in %.0f s of simulated time",
                       (rospy.Time.now() - started).to_sec())
 
@@ -218,6 +239,7 @@ class TeachBuilding(unittest.TestCase):
                 self.assertTrue(os.path.isfile(os.path.join(self.dir, p + ".yaml")), p)
         for room, (door, _, drive) in ROOMS.items():
             self.assertEqual(locales[room]["entered_through"], door)
+            self.assertEqual(len(locales[room]["patterns"]), 2 if room == "room_eb335" else 1)
             # The route kept is the first drive's, in the door's frame: its farthest corner is the drive's.
             route = locales[room]["route"]
             (x, y), side = DOORS[door]
