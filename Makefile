@@ -29,9 +29,10 @@ build: deps
 tests: build
 	@cd $(WS) && catkin_make -j$(JOBS) tests $(CMAKE_ARGS)
 
-# ctest runs every gtest, rostest and Python test and ends with its summary line.
+# ctest runs every gtest, rostest and Python test and ends with its summary line: two at a time, the
+# rostests (RUN_SERIAL) each alone.
 test: tests
-	@$(IN_WS) cd build && ctest --output-on-failure --timeout 600
+	@$(IN_WS) cd build && ctest -j$(JOBS) --output-on-failure --timeout 600
 
 # The whole experiment on the default world: the thesis dataset, then the lab's report and headline table.
 demo: build

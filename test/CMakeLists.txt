@@ -6,17 +6,14 @@ catkin_package()
 
 if(CATKIN_ENABLE_TESTING)
   find_package(rostest REQUIRED)
-  add_rostest(sim_doorway_mapping.test)
-  add_rostest(sim_node_matches_dataset.test)
-  add_rostest(sim_teleop.test)
-  add_rostest(sim_laser_mapping.test)
-  add_rostest(sim_bad_config.test)
-  add_rostest(import_bag_matches_log.test)
-  add_rostest(locale_manager.test)
-  add_rostest(localizer_recognition.test)
-  add_rostest(sim_kidnapped_robot.test)
-  add_rostest(delivery_three_rooms.test)
-  add_rostest(teach_building.test)
+  # The rostests drive the simulator at a multiple of real time: each runs alone (RUN_SERIAL) when ctest
+  # runs the other tests two at a time (make test: ctest -j2).
+  foreach(t sim_doorway_mapping sim_node_matches_dataset sim_teleop sim_laser_mapping sim_bad_config
+            import_bag_matches_log locale_manager localizer_recognition sim_kidnapped_robot delivery_three_rooms
+            teach_building)
+    add_rostest(${t}.test)
+    set_tests_properties(_ctest_locale_integration_tests_rostest_${t}.test PROPERTIES RUN_SERIAL TRUE)
+  endforeach()
   # Every package.xml key resolves on Debian 12 and every imported Python module is declared; no master.
   add_test(NAME rosdep_keys
            COMMAND ${CATKIN_ENV} /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/scripts/rosdep_keys_check.py -v)

@@ -67,5 +67,7 @@ if(CATKIN_ENABLE_TESTING)
   find_package(rostest REQUIRED)
   foreach(t grid_values bad_readings services bad_config vision_images laser_scans)
     add_rostest(test/mapper_${t}.test)
+    # Timed against a master and tf: alone when ctest runs other tests two at a time (make test).
+    set_tests_properties(_ctest_locale_mapping_rostest_test_mapper_${t}.test PROPERTIES RUN_SERIAL TRUE)
   endforeach()
 endif()
