@@ -2,6 +2,7 @@
 
 #include <mrpt/core/Clock.h>
 #include <mrpt/io/CFileGZInputStream.h>
+#include <mrpt/io/CMemoryStream.h>
 #include <mrpt/obs/CActionCollection.h>
 #include <mrpt/obs/CActionRobotMovement2D.h>
 #include <mrpt/obs/CObservation2DRangeScan.h>
@@ -10,7 +11,10 @@
 #include <mrpt/obs/CSensoryFrame.h>
 #include <mrpt/serialization/CArchive.h>
 
+#include <algorithm>
 #include <cmath>
+#include <cstdint>
+#include <cstring>
 #include <fstream>
 #include <optional>
 #include <stdexcept>
@@ -68,17 +72,84 @@ void readObservation(const mrpt::obs::CObservation& obs, std::vector<Event>* eve
   }
   events->push_back(std::move(e));
 }
+/// The whole rawlog, decompressed (a rawlog may be gzipped or not).
+std::vector<uint8_t> readAll(const std::string& path)
+{
+  mrpt::io::CFileGZInputStream file;
+  if (!file.open(path))
+    throw std::runtime_error("cannot open the rawlog " + path);
+  std::vector<uint8_t> bytes;
+  uint8_t chunk[1 << 16];
+  for (size_t n; (n = file.Read(chunk, sizeof chunk)) > 0;)
+    bytes.insert(bytes.end(), chunk, chunk + n);
+  return bytes;
+}
+
+struct OversizedScan
+{
+  size_t offset = 0;  ///< where the scan's record starts in the decompressed bytes
+  uint64_t beams = 0, bytes_after = 0;
+};
+
+/// The first 2-D range scan that claims more beams than the bytes after its beam count could hold. MRPT
+/// sizes a scan to its count before reading it, so a corrupt count (4 billion beams) is a 17 GB allocation:
+/// the scan is found in the bytes before MRPT reads it. The layout is MRPT's CObservation2DRangeScan,
+/// versions 6 and 7: aperture (float), rightToLeft (bool), maxRange (float), the sensor pose (a CPose3D
+/// of version 3, x y z and a 3 x 3 rotation, 12 doubles), the beam count (uint32), then 4 + 1 bytes a beam.
+/// A scan laid out otherwise is left to MRPT.
+std::optional<OversizedScan> findOversizedScan(const std::vector<uint8_t>& bytes)
+{
+  static const std::string scan_class = "mrpt::obs::CObservation2DRangeScan";
+  static const std::string pose_class = "mrpt::poses::CPose3D";
+  constexpr uint8_t kEndFlag = 0x88;  // MRPT's end of an object
+  const auto at = [&](size_t i, const std::string& name) {
+    return i + 1 + name.size() <= bytes.size() && bytes[i] == (0x80 | name.size()) &&
+           std::memcmp(&bytes[i + 1], name.data(), name.size()) == 0;
+  };
+  const auto found = std::search(bytes.begin(), bytes.end(), scan_class.begin(), scan_class.end());
+  for (auto it = found; it != bytes.end();
+       it = std::search(it + 1, bytes.end(), scan_class.begin(), scan_class.end()))
+  {
+    const size_t name = static_cast<size_t>(it - bytes.begin());
+    if (name == 0 || !at(name - 1, scan_class))
+      continue;
+    const size_t version = name + scan_class.size();
+    if (version >= bytes.size() || (bytes[version] != 6 && bytes[version] != 7))
+      continue;
+    const size_t pose = version + 1 + 4 + 1 + 4;
+    if (!at(pose, pose_class) || pose + 1 + pose_class.size() >= bytes.size() ||
+        bytes[pose + 1 + pose_class.size()] != 3)
+      continue;
+    const size_t end_flag = pose + 1 + pose_class.size() + 1 + 12 * sizeof(double);
+    if (end_flag + 5 > bytes.size() || bytes[end_flag] != kEndFlag)
+      continue;
+    uint32_t beams = 0;
+    std::memcpy(&beams, &bytes[end_flag + 1], sizeof beams);  // MRPT writes little-endian
+    const uint64_t after = bytes.size() - (end_flag + 5);
+    if (uint64_t{ beams } * 5 > after)
+      return OversizedScan{ name - 1, beams, after };
+  }
+  return std::nullopt;
+}
 }  // namespace
 
 Rawlog readRawlog(const std::string& path)
 {
   if (!std::ifstream(path))
     throw std::runtime_error("cannot read the rawlog " + path);
-  mrpt::io::CFileGZInputStream file;
-  if (!file.open(path))
-    throw std::runtime_error("cannot open the rawlog " + path);
+  std::vector<uint8_t> bytes = readAll(path);
+  // MRPT reads the records before a scan with an impossible beam count; the one holding it ends there.
+  const std::optional<OversizedScan> oversized = findOversizedScan(bytes);
+  mrpt::io::CMemoryStream file;
+  file.assignMemoryNotOwn(bytes.data(), oversized ? oversized->offset : bytes.size());
   auto archive = mrpt::serialization::archiveFrom(file);
   Rawlog out;
+  const auto stopped_at_the_scan = [&] {
+    out.problem = "record " + std::to_string(out.records + 1) + ": a 2-D range scan claims " +
+                  std::to_string(oversized->beams) + " beams, more than the " + std::to_string(oversized->bytes_after) +
+                  " bytes after it hold (reading stopped; the " + std::to_string(out.records) +
+                  " records before it are kept)";
+  };
   for (;;)
   {
     mrpt::serialization::CSerializable::Ptr object;
@@ -88,10 +159,17 @@ Rawlog readRawlog(const std::string& path)
     }
     catch (const mrpt::serialization::CExceptionEOF&)
     {
+      if (oversized)
+        stopped_at_the_scan();
       break;  // the end of the file, between two records
     }
     catch (const std::exception& e)  // cut off inside a record, or a class MRPT does not know
     {
+      if (oversized)
+      {
+        stopped_at_the_scan();
+        break;
+      }
       const std::string what = e.what();
       const std::size_t message = what.find("Message:");
       std::string first = what.substr(message == std::string::npos ? 0 : message + 8);

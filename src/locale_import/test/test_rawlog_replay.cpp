@@ -253,3 +253,21 @@ TEST(RawlogReplay, ANonFiniteSensorPoseIsRefusedNotTracedForEver)
   EXPECT_GT(r.refused, 0u) << "the NaN scan's beams";
   EXPECT_GT(r.laser.countSensed(), 100) << "the other scans are mapped";
 }
+
+TEST(RawlogReplay, AScanClaimingMoreBeamsThanTheFileHoldsStopsReadingByName)
+{
+  // The same drive with one scan's beam count made 0xFF0000B5: MRPT would size the scan to 17 GB before
+  // reading it (the regression fixture of a fuzzed input). The records before it are kept.
+  const Rawlog log = readRawlog(std::string(LOCALE_IMPORT_TEST_DATA) + "/huge_scan_length.rawlog");
+  EXPECT_NE(log.problem.find("a 2-D range scan claims 4278190261 beams, more than the"), std::string::npos)
+      << log.problem;
+  EXPECT_NE(log.problem.find("record " + std::to_string(log.records + 1) + ":"), std::string::npos) << log.problem;
+  EXPECT_GT(log.records, 10u);
+  RawlogReplayOptions options;
+  options.frame = Pose2D{ 0, 0, 0 };
+  EXPECT_GT(replayRawlog(log, options).laser.countSensed(), 100) << "the scans before it are mapped";
+  // An intact drive reads whole.
+  const Rawlog intact = readRawlog(std::string(LOCALE_IMPORT_TEST_DATA) + "/nan_sensor_pose.rawlog");
+  EXPECT_EQ(intact.problem, "");
+  EXPECT_GT(intact.records, log.records);
+}
