@@ -1,4 +1,5 @@
 #include <algorithm>
+#include <cmath>
 #include <filesystem>
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
@@ -67,8 +68,13 @@ std::vector<Surface> boundaryWalls(const cv::Mat& occupied, const ImageWorldOpti
 World loadWorldFromImages(const std::string& occupancy_path, const std::string& label_path,
                           const ImageWorldOptions& o)
 {
-  if (!(o.resolution > 0.0))
-    throw std::invalid_argument("image world: resolution must be > 0");
+  // A pixel of a floor plan is a millimetre to ten metres: beyond, a corrupt or mistyped value (inf, 1e308,
+  // 1e-300) whose walls would be non-finite points.
+  if (!(o.resolution >= 1e-3 && o.resolution <= 10.0))
+    throw std::invalid_argument("image world: resolution must be within 0.001..10 m a pixel, got " +
+                                std::to_string(o.resolution));
+  if (!std::isfinite(o.origin_x) || !std::isfinite(o.origin_y) || !(o.wall_height > 0.0 && o.wall_height <= 100.0))
+    throw std::invalid_argument("image world: the origin must be finite and the wall height within (0, 100] m");
   const cv::Mat plan = readGrey(occupancy_path, "occupancy");
   const cv::Mat occupied = plan < o.occupied_below;
   std::vector<Surface> surfaces = boundaryWalls(occupied, o);

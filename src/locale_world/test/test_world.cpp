@@ -1,5 +1,7 @@
 #include <gtest/gtest.h>
 
+#include <limits>
+
 #include <cmath>
 #include <filesystem>
 #include <string>
@@ -237,4 +239,23 @@ TEST(ImageWorld, WallsRoomsAndDoorwaysFromOccupancyAndLabelImages)
   std::filesystem::remove(plan_path);
   std::filesystem::remove(label_path);
   EXPECT_THROW(loadWorldFromImages("/nonexistent.png", "", ImageWorldOptions()), std::runtime_error);
+  // Absurd numbers are refused before the image is read (a fuzzed --resolution inf wrote .inf walls).
+  for (double resolution : { std::numeric_limits<double>::infinity(), 1e308, 1e-300, 0.0, -0.05,
+                             std::numeric_limits<double>::quiet_NaN() })
+  {
+    ImageWorldOptions bad;
+    bad.resolution = resolution;
+    try
+    {
+      loadWorldFromImages("/nonexistent.png", "", bad);
+      ADD_FAILURE() << "resolution " << resolution << " accepted";
+    }
+    catch (const std::invalid_argument& e)
+    {
+      EXPECT_NE(std::string(e.what()).find("resolution must be within 0.001..10 m"), std::string::npos) << e.what();
+    }
+  }
+  ImageWorldOptions bad_origin;
+  bad_origin.origin_x = std::numeric_limits<double>::infinity();
+  EXPECT_THROW(loadWorldFromImages("/nonexistent.png", "", bad_origin), std::invalid_argument);
 }
