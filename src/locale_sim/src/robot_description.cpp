@@ -108,19 +108,33 @@ RobotDescription loadRobotDescription(const std::string& path)
   {
     throw std::runtime_error(path + ": not valid YAML: " + e.what());
   }
+  if (!root.IsMap())
+    throw std::runtime_error(path + ": the robot description must be a map of sections (base, sonar, ...)");
   RobotDescription r;
   std::string where;
+  // A section given as anything but a map of keys is refused by name, not by yaml-cpp's "operator[] call
+  // on a scalar".
+  auto section = [&](const char* key) {
+    const YAML::Node n = root[key];
+    if (n && !n.IsMap())
+      throw std::runtime_error(path + ": " + key + " must be a map of keys");
+    return n;
+  };
   auto num = [&](const YAML::Node& n, const char* key, double& value, double scale = 1.0) {
     if (n && n[key])
     {
+      double read = 0.0;
       try
       {
-        value = n[key].as<double>() * scale;
+        read = n[key].as<double>();
       }
       catch (const YAML::Exception&)
       {
         throw std::runtime_error(path + ": " + where + "." + key + " must be a number");
       }
+      if (!std::isfinite(read))
+        throw std::runtime_error(path + ": " + where + "." + key + " must be a finite number, got " + n[key].Scalar());
+      value = read * scale;
     }
   };
   auto integer = [&](const YAML::Node& n, const char* key, int& value) {
@@ -137,9 +151,13 @@ RobotDescription loadRobotDescription(const std::string& path)
     }
   };
   if (root["name"])
+  {
+    if (!root["name"].IsScalar())
+      throw std::runtime_error(path + ": name must be a string");
     r.name = root["name"].as<std::string>();
+  }
   where = "base";
-  const YAML::Node b = root["base"];
+  const YAML::Node b = section("base");
   num(b, "radius", r.base.radius);
   num(b, "wheel_base", r.base.wheel_base);
   num(b, "max_speed", r.base.max_speed);
@@ -147,7 +165,7 @@ RobotDescription loadRobotDescription(const std::string& path)
   num(b, "max_accel", r.base.max_accel);
   num(b, "max_turn_accel", r.base.max_turn_accel);
   where = "odometry";
-  const YAML::Node o = root["odometry"];
+  const YAML::Node o = section("odometry");
   num(o, "encoder_noise", r.odometry.encoder_noise);
   num(o, "slip_probability", r.odometry.slip_probability);
   num(o, "slip_fraction", r.odometry.slip_fraction);
@@ -155,7 +173,7 @@ RobotDescription loadRobotDescription(const std::string& path)
   num(o, "right_scale_error", r.odometry.right_scale_error);
   num(o, "wheel_base_error", r.odometry.wheel_base_error);
   where = "sonar";
-  const YAML::Node s = root["sonar"];
+  const YAML::Node s = section("sonar");
   integer(s, "count", r.sonar.count);
   num(s, "ring_radius", r.sonar.ring_radius);
   num(s, "height", r.sonar.height);
@@ -171,7 +189,7 @@ RobotDescription loadRobotDescription(const std::string& path)
   integer(s, "firing_groups", r.sonar.firing_groups);
   num(s, "group_period", r.sonar.group_period);
   where = "infrared";
-  const YAML::Node i = root["infrared"];
+  const YAML::Node i = section("infrared");
   integer(i, "count", r.infrared.count);
   num(i, "ring_radius", r.infrared.ring_radius);
   num(i, "height", r.infrared.height);
@@ -182,7 +200,7 @@ RobotDescription loadRobotDescription(const std::string& path)
   num(i, "false_detection", r.infrared.false_detection);
   num(i, "missed_detection", r.infrared.missed_detection);
   where = "bumpers";
-  const YAML::Node bu = root["bumpers"];
+  const YAML::Node bu = section("bumpers");
   num(bu, "height", r.bumpers.height);
   num(bu, "contact_distance", r.bumpers.contact_distance);
   num(bu, "period", r.bumpers.period);
@@ -190,11 +208,18 @@ RobotDescription loadRobotDescription(const std::string& path)
   {
     r.bumpers.bumpers.clear();
     for (const auto& n : bu["list"])
-      r.bumpers.bumpers.push_back(BumperDescription{ n["name"].as<std::string>(), n["angle_deg"].as<double>() * kDeg,
-                                                     n["arc_deg"] ? n["arc_deg"].as<double>() * kDeg : M_PI / 2 });
+    {
+      double angle = 0.0, arc = 90.0;
+      where = "bumpers.list[" + std::to_string(r.bumpers.bumpers.size()) + "]";
+      if (!n.IsMap() || !n["name"] || !n["name"].IsScalar() || !n["angle_deg"])
+        throw std::runtime_error(path + ": " + where + " must be a map with name and angle_deg (and arc_deg)");
+      num(n, "angle_deg", angle);
+      num(n, "arc_deg", arc);
+      r.bumpers.bumpers.push_back(BumperDescription{ n["name"].as<std::string>(), angle * kDeg, arc * kDeg });
+    }
   }
   where = "cameras";
-  const YAML::Node c = root["cameras"];
+  const YAML::Node c = section("cameras");
   integer(c, "width", r.cameras.width);
   integer(c, "height", r.cameras.height);
   num(c, "fov_deg", r.cameras.fov, kDeg);
@@ -206,11 +231,19 @@ RobotDescription loadRobotDescription(const std::string& path)
   {
     r.cameras.cameras.clear();
     for (const auto& n : c["list"])
-      r.cameras.cameras.push_back(CameraDescription{
-          n["name"].as<std::string>(), { n["x"].as<double>(), n["y"].as<double>(), n["yaw_deg"].as<double>() * kDeg } });
+    {
+      double x = 0.0, y = 0.0, yaw = 0.0;
+      where = "cameras.list[" + std::to_string(r.cameras.cameras.size()) + "]";
+      if (!n.IsMap() || !n["name"] || !n["name"].IsScalar() || !n["x"] || !n["y"] || !n["yaw_deg"])
+        throw std::runtime_error(path + ": " + where + " must be a map with name, x, y and yaw_deg");
+      num(n, "x", x);
+      num(n, "y", y);
+      num(n, "yaw_deg", yaw);
+      r.cameras.cameras.push_back(CameraDescription{ n["name"].as<std::string>(), { x, y, yaw * kDeg } });
+    }
   }
   where = "laser";
-  const YAML::Node l = root["laser"];
+  const YAML::Node l = section("laser");
   integer(l, "beams", r.laser.beams);
   num(l, "fov_deg", r.laser.fov, kDeg);
   num(l, "x", r.laser.mount.x);

@@ -1,6 +1,8 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <fstream>
+#include <iterator>
 #include <numeric>
 
 #include "locale_sim/simulator.h"
@@ -144,6 +146,44 @@ TEST(RobotDescription, RomeFileMatchesTheDefaults)
   EXPECT_NEAR(file.sonar.cone, code.sonar.cone, 1e-12);
   EXPECT_NEAR(file.cameras.fov, 55.0 * M_PI / 180.0, 1e-12);
   EXPECT_THROW(loadRobotDescription("/nonexistent/robot.yaml"), std::runtime_error);
+}
+
+TEST(RobotDescription, ABrokenFileIsRefusedNamingTheFileAndKey)
+{
+  // Mutations of rome.yaml as a fuzzer makes them: each refusal names the file and the key.
+  std::ifstream in(std::string(LOCALE_SIM_CONFIG) + "/rome.yaml");
+  const std::string rome((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  const auto refusal = [&](const std::string& from, const std::string& to) {
+    std::string text = rome;
+    const size_t at = text.find(from);
+    EXPECT_NE(at, std::string::npos) << from;
+    text.replace(at, from.size(), to);
+    const std::string path = ::testing::TempDir() + "/robot_mutated.yaml";
+    std::ofstream(path) << text;
+    try
+    {
+      loadRobotDescription(path);
+    }
+    catch (const std::runtime_error& e)
+    {
+      EXPECT_EQ(std::string(e.what()).rfind(path + ": ", 0), 0u) << e.what();
+      return std::string(e.what());
+    }
+    return std::string("accepted");
+  };
+  EXPECT_NE(refusal("base: {", "base: 5\nxbase: {").find("base must be a map of keys"), std::string::npos);
+  EXPECT_NE(refusal("radius: 0.3", "radius: .inf").find("base.radius must be a finite number, got .inf"),
+            std::string::npos);
+  EXPECT_NE(refusal("radius: 0.3", "radius: .nan").find("base.radius must be a finite number"), std::string::npos);
+  EXPECT_NE(refusal("radius: 0.3", "radius: abc").find("base.radius must be a number"), std::string::npos);
+  EXPECT_NE(refusal("name: rome", "name: [a, b]").find("name must be a string"), std::string::npos);
+  EXPECT_NE(refusal("name: rome", "- 1\n- 2\n#").find("must be a map of sections"), std::string::npos);
+  EXPECT_NE(refusal("{name: left, angle_deg: 90, arc_deg: 90}", "{name: left}").find(
+                "bumpers.list[1] must be a map with name and angle_deg"),
+            std::string::npos);
+  EXPECT_NE(refusal("{name: right, x: 0.0, y: -0.2, yaw_deg: -90}", "{name: right, x: 0.0, y: .inf, yaw_deg: -90}")
+                .find("cameras.list[1].y must be a finite number"),
+            std::string::npos);
 }
 
 TEST(Simulator, SwitchesNarrowTheSonarScanAndMuteSensors)
