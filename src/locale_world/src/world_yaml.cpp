@@ -45,6 +45,8 @@ T need(const YAML::Node& node, const char* key, const Context& ctx, const std::s
   return get<T>(node, key, T(), ctx, where);
 }
 
+constexpr double kMaxCoordinate = 1e6;  // m
+
 /// A sequence of `count` numbers; refused with `shape` if it is not one of that length, with `not_numbers`
 /// if an element is not a number.
 std::vector<double> numbers(const YAML::Node& node, size_t count, const Context& ctx, const std::string& where,
@@ -62,6 +64,10 @@ std::vector<double> numbers(const YAML::Node& node, size_t count, const Context&
   {
     ctx.fail(where, not_numbers);
   }
+  // A building lies within a few kilometres of its origin: .inf, .nan or 1e308 is a broken file.
+  for (double v : values)
+    if (!(std::abs(v) <= kMaxCoordinate))
+      ctx.fail(where, std::string(not_numbers) + " within +-1e6 m (got " + std::to_string(v) + ")");
   return values;
 }
 

@@ -151,6 +151,12 @@ TEST(WorldYaml, ErrorsNameTheFileAndTheItem)
   EXPECT_NE(message("format_version: 1\nsurfaces: [{id: w, points: [[0, 0], [1, 0]], bands: [[0, 1, dark]]}]\n")
                 .find("surface 'w': a band must hold three numbers"),
             std::string::npos);
+  // Non-finite or absurd coordinates (fuzzed copies of the default world were accepted with them).
+  for (const char* value : { ".inf", ".nan", "-1e308" })
+    EXPECT_NE(message(std::string("format_version: 1\ndoorways: [{id: d, a: [") + value + ", 0], b: [1, 0]}]\n")
+                  .find("a point must hold two numbers within +-1e6 m"),
+              std::string::npos)
+        << value;
   EXPECT_THROW(loadWorld("/nonexistent/world.yaml"), std::runtime_error);
 }
 

@@ -45,6 +45,11 @@ class WorldFileTest(unittest.TestCase):
         path = self.write("format_version: 1\nrooms: [{id: a, name: A, polygon: [[0, 0], [1]]}]\n")
         with self.assertRaisesRegex(WorldFileError, r"rooms\[0\]\.polygon"):
             load_world(path)
+        for value in (".inf", ".nan", "1e308"):  # fuzzed copies of the default world were accepted with them
+            path = self.write("format_version: 1\nrooms: [{id: a, name: A, polygon: [[0, 0], [%s, 0], [1, 1]]}]\n"
+                              % value)
+            with self.assertRaisesRegex(WorldFileError, r"rooms\[0\]\.polygon: a point must hold two finite"):
+                load_world(path)
         path = self.write("format_version: [1\n")
         with self.assertRaisesRegex(WorldFileError, "not YAML"):
             load_world(path)

@@ -44,10 +44,17 @@ class World:
                 if opens_into.get(d, r.id) == r.id}
 
 
+MAX_COORDINATE = 1e6  # m: a building lies within a few kilometres of its origin (as the C++ loader)
+
+
 def _points(value, where):
     if not isinstance(value, list) or not all(isinstance(p, list) and len(p) == 2 for p in value):
         raise ValueError("%s must be a list of [x, y]" % where)
-    return [(float(x), float(y)) for x, y in value]
+    points = [(float(x), float(y)) for x, y in value]
+    for p in points:
+        if not all(abs(c) <= MAX_COORDINATE for c in p):  # also false for NaN
+            raise ValueError("%s: a point must hold two finite numbers within +-1e6 m, got %r" % (where, list(p)))
+    return points
 
 
 def load_world(path):
