@@ -96,7 +96,10 @@ struct OversizedScan
 /// the scan is found in the bytes before MRPT reads it. The layout is MRPT's CObservation2DRangeScan,
 /// versions 6 and 7: aperture (float), rightToLeft (bool), maxRange (float), the sensor pose (a CPose3D
 /// of version 3, x y z and a 3 x 3 rotation, 12 doubles), the beam count (uint32), then 4 + 1 bytes a beam.
-/// A scan laid out otherwise is left to MRPT.
+/// A scan laid out otherwise is left to MRPT, and so is a count up to kMaxHarmlessBeams: a file cut short
+/// inside such a scan costs MRPT a small allocation, then it reports the cut itself.
+constexpr uint32_t kMaxHarmlessBeams = 1 << 16;  // far more than any planar laser's scan
+
 std::optional<OversizedScan> findOversizedScan(const std::vector<uint8_t>& bytes)
 {
   static const std::string scan_class = "mrpt::obs::CObservation2DRangeScan";
@@ -126,7 +129,7 @@ std::optional<OversizedScan> findOversizedScan(const std::vector<uint8_t>& bytes
     uint32_t beams = 0;
     std::memcpy(&beams, &bytes[end_flag + 1], sizeof beams);  // MRPT writes little-endian
     const uint64_t after = bytes.size() - (end_flag + 5);
-    if (uint64_t{ beams } * 5 > after)
+    if (beams > kMaxHarmlessBeams && uint64_t{ beams } * 5 > after)
       return OversizedScan{ name - 1, beams, after };
   }
   return std::nullopt;
