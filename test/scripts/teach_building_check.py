@@ -116,6 +116,11 @@ class TeachBuilding(unittest.TestCase):
         wait_until(lambda: self.pose() is not None and math.hypot(self.pose()[0] - x, self.pose()[1] - y) < 0.01, 5.0)
         rospy.sleep(0.5)
 
+    def stand_in_doorway(self, door):
+        """The robot set in `door`'s doorway, facing into the room."""
+        (x, y), side = DOORS[door]
+        self.stand(x, y, side * math.pi / 2)
+
     def start_locale(self, kind, door, placed):
         """The operator stands in `door`'s doorway facing into the room and starts, or (placed) places the
         frame there as in rviz from where the robot stands."""
@@ -128,7 +133,7 @@ class TeachBuilding(unittest.TestCase):
             self.place.publish(msg)
             rospy.sleep(0.5)
         else:
-            self.stand(x, y, side * math.pi / 2)
+            self.stand_in_doorway(door)
         r = self.start(type=kind, frame_source="placed" if placed else "robot")
         self.assertTrue(r.success, r.message)
         want_yaw = 0.0 if side > 0 else math.pi
@@ -169,8 +174,8 @@ class TeachBuilding(unittest.TestCase):
     def teach_room_by_command(self, room):
         """A known room taught again from a terminal: `teach start room` in its doorway, explore, `teach done`."""
         door, _, drive = ROOMS[room]
-        (x, y), side = DOORS[door]
-        self.stand(x, y, side * math.pi / 2)
+        (x, y), _ = DOORS[door]
+        self.stand_in_doorway(door)
         status, out = self.teach_command("start", "room")
         self.assertEqual(status, 0, out)
         self.assertIn("teaching a room with its frame at (%.2f, %.2f" % (x, y), out)
@@ -178,16 +183,16 @@ class TeachBuilding(unittest.TestCase):
             self.go_to(px, py)
         return self.teach_command("done", room)
 
-    def teach_room(self, room, new):
+    def teach_new_room(self, room):
+        """A room taught the first time: refused without its door, then added entered through it."""
         door, _, drive = ROOMS[room]
         self.start_locale("room", door, placed=False)
         for x, y in drive:
             self.go_to(x, y)
-        if new:
-            r = self.teach(id=room, name=NAMES[room])
-            self.assertFalse(r.success, "a new room without its door")
-            self.assertIn("entered_through", r.message)
-        return self.teach(id=room, name=NAMES[room], entered_through=door if new else "")
+        r = self.teach(id=room, name=NAMES[room])
+        self.assertFalse(r.success, "a new room without its door")
+        self.assertIn("entered_through", r.message)
+        return self.teach(id=room, name=NAMES[room], entered_through=door)
 
     # ---- the tests ------------------------------------------------------------------------------------------
     def test_1_refusals(self):
@@ -216,7 +221,7 @@ class TeachBuilding(unittest.TestCase):
                          "sensors": ["sonar"], "recognise_when_mapped": False,
                          "min_rejection_distance": MIN_REJECTION_DISTANCE})
         for room in ("room_eb340", "room_eb335"):
-            r = self.teach_room(room, new=True)
+            r = self.teach_new_room(room)
             self.assertTrue(r.success, r.message)
             self.assertEqual(r.patterns, 1)
         status, out = self.teach_room_by_command("room_eb335")

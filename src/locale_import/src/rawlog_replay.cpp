@@ -109,9 +109,10 @@ std::optional<OversizedScan> findOversizedScan(const std::vector<uint8_t>& bytes
     return i + 1 + name.size() <= bytes.size() && bytes[i] == (0x80 | name.size()) &&
            std::memcmp(&bytes[i + 1], name.data(), name.size()) == 0;
   };
-  const auto found = std::search(bytes.begin(), bytes.end(), scan_class.begin(), scan_class.end());
-  for (auto it = found; it != bytes.end();
-       it = std::search(it + 1, bytes.end(), scan_class.begin(), scan_class.end()))
+  const auto next = [&](std::vector<uint8_t>::const_iterator from) {
+    return std::search(from, bytes.end(), scan_class.begin(), scan_class.end());
+  };
+  for (auto it = next(bytes.begin()); it != bytes.end(); it = next(it + 1))
   {
     const size_t name = static_cast<size_t>(it - bytes.begin());
     if (name == 0 || !at(name - 1, scan_class))

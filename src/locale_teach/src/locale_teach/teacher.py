@@ -46,8 +46,8 @@ class LocaleTeacher:
         self.static = tf2_ros.StaticTransformBroadcaster()
         self.lock = threading.Lock()
         self.placed = None    # the last pose placed in rviz (PoseStamped)
-        self.started = None   # (type, frame in the building frame) of the locale being taught
-        self.recorder = None  # the path driven since, in that frame
+        # (type, RouteRecorder) of the locale being taught: its frame (building frame) and the path driven since
+        self.started = None
         rospy.Subscriber("~place_frame", PoseStamped, self.on_placed, queue_size=1)
         rospy.Service("~start", StartTeaching, self.on_start)
         rospy.Service("~teach", TeachLocale, self.on_teach)
@@ -63,19 +63,18 @@ class LocaleTeacher:
 
     def record_route(self, _):
         with self.lock:
-            recorder = self.recorder
-        if recorder is None:
+            started = self.started
+        if started is None:
             return
+        _, recorder = started
         try:
-            pose = pose_of(self.buffer.lookup_transform(self.building_frame, self.base_frame, rospy.Time(0)))
-        except tf2_ros.TransformException as e:
+            recorder.add(self.lookup(self.building_frame, self.base_frame, timeout=0.0))  # the timer never waits
+        except Failure as e:
             rospy.logwarn_throttle(10.0, "[locale_teacher] the route misses a point: %s" % e)
-            return
-        recorder.add(pose)
 
-    def lookup(self, parent, child):
+    def lookup(self, parent, child, timeout=1.0):
         try:
-            return pose_of(self.buffer.lookup_transform(parent, child, rospy.Time(0), rospy.Duration(1.0)))
+            return pose_of(self.buffer.lookup_transform(parent, child, rospy.Time(0), rospy.Duration(timeout)))
         except tf2_ros.TransformException as e:
             raise Failure("no transform %s -> %s: %s" % (parent, child, e))
 
@@ -123,8 +122,7 @@ class LocaleTeacher:
         self.call(self.mapper + "/reset", Trigger)
         self.call(self.mapper + "/set_scanning", SetBool, True)
         with self.lock:
-            self.started = (req.type, frame)
-            self.recorder = RouteRecorder(frame)
+            self.started = (req.type, RouteRecorder(frame))
         message = "teaching a %s with its frame at (%.2f, %.2f, %.0f deg) in %s: explore it, then ~teach" % (
             req.type, frame[0], frame[1], math.degrees(frame[2]), self.building_frame)
         rospy.loginfo("[locale_teacher] %s", message)
@@ -140,11 +138,11 @@ class LocaleTeacher:
 
     def teach(self, req):
         with self.lock:
-            started, recorder = self.started, self.recorder
+            started = self.started
         if started is None:
             raise Failure("nothing started: call ~start in the locale's doorway first")
-        locale_type, frame = started
-        route = recorder.route()
+        locale_type, recorder = started
+        frame, route = recorder.frame, recorder.route()
         if not req.id:
             raise Failure("a locale needs an id")
         known = self.call(self.manager + "/query_locale", QueryLocale, req.id)
@@ -173,7 +171,7 @@ class LocaleTeacher:
         if not r.success:
             raise Failure("the manager refused: %s" % r.message)
         with self.lock:
-            self.started = self.recorder = None
+            self.started = None
         message = "%s %s with map set %s (%d now)" % ("retrained" if known.success else "added", req.id, map_set,
                                                      len(patterns))
         rospy.loginfo("[locale_teacher] %s", message)
