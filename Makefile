@@ -74,6 +74,10 @@ locales: dataset
 # directories (DATASET="a b") are several buildings in one experiment, without the default world.
 DATASET   ?= $(OUT)/dataset
 BOOTSTRAP ?= 200
+# The lab runs from the workspace: paths given relative to this directory made absolute.
+override OUT     := $(abspath $(OUT))
+override WORLD   := $(abspath $(WORLD))
+override DATASET := $(abspath $(DATASET))
 report: build
 	@for d in $(DATASET); do if [ ! -f $$d/index.csv ]; then echo "report: no dataset at $$d (make dataset, or DATASET=dir)"; exit 2; fi; done
 	@$(IN_WS) $(WS)/devel/lib/locale_lab/locale_lab --dataset $(DATASET) --out $(OUT) \
@@ -120,7 +124,7 @@ bench-delivery: locales
 FLOORPLAN_RUNS ?= 10
 floorplans: build
 	@if [ -z "$(FLOORPLANS)" ]; then echo "floorplans: give the folder, FLOORPLANS=dir"; exit 2; fi
-	@$(IN_WS) /usr/bin/python3 $(CURDIR)/scripts/run_floorplans.py $(FLOORPLANS) \
+	@$(IN_WS) /usr/bin/python3 $(CURDIR)/scripts/run_floorplans.py $(abspath $(FLOORPLANS)) \
 	  $(OUT)/floorplans$(if $(FLOORPLAN_REAL_LIKE),_real_like) \
 	  --runs $(FLOORPLAN_RUNS) --jobs $(JOBS) --seed $(SEED) --bootstrap $(BOOTSTRAP) \
 	  $(if $(FLOORPLAN_REAL_LIKE),,--report $(OUT)/report.md) \

@@ -14,6 +14,9 @@
   <!-- No map nearer than this to a training pattern is rejected as unknown (0: the rule learned from the
        training maps alone); a building taught with a few visits of each locale needs one (README). -->
   <arg name="min_rejection_distance" default="0.0"/>
+  <!-- m into the room the planner's room maps are centred (the database's layout: 8 the thesis's, a grid
+       reaching 18 m in; 0 centred on the doorway, as a laser robot's rooms are best taught). -->
+  <arg name="room_grid_shift" default="8.0"/>
   <!-- The planner's inputs and output: the robot's names (patterns with the transducer's {k}, a bumper's {name}). -->
   <arg name="odom_topic" default="odom"/>
   <arg name="cmd_vel_topic" default="cmd_vel"/>
@@ -46,6 +49,7 @@
     <param name="bumper_topic" value="$(arg bumper_topic)"/>
     <param name="sonar_frame" value="$(arg sonar_frame)"/>
     <param name="ir_frame" value="$(arg ir_frame)"/>
+    <param name="room_grid_shift" value="$(arg room_grid_shift)"/>
     <remap from="cmd_vel" to="$(arg cmd_vel_topic)"/>
   </node>
 </launch>

@@ -36,6 +36,11 @@
   <arg name="publish_pose" default="false"/>
   <!-- No map nearer than this to a training pattern is rejected as unknown (0: the learned rule alone). -->
   <arg name="min_rejection_distance" default="0.0"/>
+  <!-- m into a room its grid is centred when the teacher and the planner map it: 8 (a grid reaching 18 m
+       in, the thesis's layout and the simulated ROME's) or 0 for a robot with a long-range laser (the grid
+       centred on the doorway holds the view across the corridor, where look-alike rooms differ). Teach and
+       deliver with the same value. -->
+  <arg name="room_grid_shift" default="8.0"/>
   <!-- The frame the grids are fixed in while a locale is mapped (see locale_mapping's README): the
        planner's and the teacher's mapping frame when either runs, else odom (mapping by hand). -->
   <arg name="locale_frame" default="$(eval 'delivery_locale' if planner or teach else 'odom')"/>
@@ -59,6 +64,7 @@
     <arg name="planner" value="$(arg planner)"/>
     <arg name="publish_pose" value="$(arg publish_pose)"/>
     <arg name="min_rejection_distance" value="$(arg min_rejection_distance)"/>
+    <arg name="room_grid_shift" value="$(arg room_grid_shift)"/>
     <arg name="odom_topic" value="$(arg odom_topic)"/>
     <arg name="cmd_vel_topic" value="$(arg cmd_vel_topic)"/>
     <arg name="sonar_topic" value="$(arg sonar_topic)"/>
@@ -71,6 +77,7 @@
     <param name="building_frame" value="$(arg building_frame)"/>
     <param name="odom_frame" value="$(arg odom_frame)"/>
     <param name="base_frame" value="$(arg base_frame)"/>
+    <param name="room_grid_shift" value="$(arg room_grid_shift)"/>
   </node>
   <node if="$(arg rviz)" pkg="rviz" type="rviz" name="rviz" args="-d $(find locale_bringup)/rviz/localization.rviz -f $(arg rviz_fixed_frame)"/>
 </launch>

@@ -150,8 +150,12 @@ class ParametersTest(unittest.TestCase):
         self.assertEqual(p.speed, 0.4)
         self.assertEqual(p.fix_depths, [1.1, 0.6])
         self.assertTrue(p.repeat_route)
+        self.assertEqual((p.room_grid_shift, p.room_loop_reach), (8.0, 9.0))
+        centred = PlannerParameters(lambda name, default: 0.0 if name == "room_grid_shift" else default)
+        self.assertEqual(centred.room_grid_shift, 0.0)  # a laser robot's rooms, centred on their doorways
         for name, value in (("speed", -1.0), ("room_time", math.inf), ("wall_fix", "yes"), ("min_belief", 1.5),
-                            ("fix_depths", [0.2]), ("sonar_count", 10), ("max_doors", 0), ("keep_off", True)):
+                            ("fix_depths", [0.2]), ("sonar_count", 10), ("max_doors", 0), ("keep_off", True),
+                            ("room_grid_shift", -1.0), ("room_grid_shift", math.nan), ("room_loop_reach", 0.0)):
             with self.assertRaisesRegex(ValueError, "~" + name):
                 PlannerParameters(lambda n, default, name=name, value=value: value if n == name else default)
 

@@ -203,6 +203,9 @@ void applyRealLike(DatasetOptions* options)
   options->exploration.door_visit = VisitStyle::kPass;
   options->exploration.frame_from_path = true;
   options->people = 3;
+  // A laser sees through the doorway across the corridor, where look-alike rooms differ: the room's
+  // grid centred on its doorway, as a doorway's (rooms reach 10 m in).
+  options->room_grid.origin_y = options->door_grid.origin_y;
 }
 
 void DatasetOptions::validate(const RobotDescription& robot) const

@@ -247,6 +247,7 @@ TEST(RealLikeDataset, RecordsTheLaserMapOnly)
   EXPECT_EQ(options.exploration.room_visit, VisitStyle::kPartial);
   EXPECT_EQ(options.exploration.door_visit, VisitStyle::kPass);
   EXPECT_TRUE(options.exploration.frame_from_path);
+  EXPECT_DOUBLE_EQ(options.room_grid.origin_y, options.door_grid.origin_y) << "a room's grid centred on its doorway";
   options.people = 2;
   for (const char* id : { "room_eb330", "door_d330" })
   {
@@ -255,6 +256,17 @@ TEST(RealLikeDataset, RecordsTheLaserMapOnly)
     ASSERT_EQ(grids.size(), 1u) << id;
     EXPECT_EQ(grids[0].sensor, "laser");
     EXPECT_GT(record.cells[0].second, 1000) << id << ": a laser sees the room and, through the door, the corridor";
+    // The corridor's far side (2.4 m before EB 330's doorway) and EB 325 through the doorway across it.
+    const locale_core::HimmGrid& grid = grids[0].grid;
+    int across = 0;
+    for (int y = 0; y < grid.height(); ++y)
+      for (int x = 0; x < grid.width(); ++x)
+      {
+        double cx = 0.0, cy = 0.0;
+        grid.cellCentre(locale_core::CellIndex{ x, y }, &cx, &cy);
+        across += cy < -2.6 && grid.at(x, y) > 0;
+      }
+    EXPECT_GT(across, 20) << id << ": cells sensed across the corridor";
   }
   options.sensors = { "sonar", "lidar" };
   try

@@ -9,7 +9,7 @@ NUMBERS = {
     "door_depth": 1.8,        # m into the room on a door's pattern
     "approach": 1.6,          # m along the corridor before and after a doorway on a door's pattern
     "door_width": 0.9,        # m between the jambs
-    "room_grid_shift": 8.0,   # m: a room is mapped in its door's frame shifted this far in (the training grid)
+    "room_loop_reach": 9.0,   # m into the room a scanned loop's points may lie
     "settle": 1.5,            # s standing still to listen to the sonar ring
     "room_margin": 1.0,       # m short of what a beam sees, for a scanned loop's points
     "room_open_depth": 2.2,   # m: a scanned loop reaching less deep follows the walls instead
@@ -54,6 +54,12 @@ class PlannerParameters:
             setattr(self, name, value)
         for name, default in NAMES.items():
             setattr(self, name, get(name, default))
+        # m: a room is mapped in its door's frame shifted this far in (the training grids' layout; 0: the
+        # room's grid centred on its doorway, as a laser robot's are taught).
+        self.room_grid_shift = get("room_grid_shift", 8.0)
+        if not (isinstance(self.room_grid_shift, (int, float)) and not isinstance(self.room_grid_shift, bool) and
+                0 <= self.room_grid_shift <= 10):
+            raise ValueError("~room_grid_shift must be a number of metres in [0, 10], got %r" % (self.room_grid_shift,))
         self.min_belief = get("min_belief", 0.5)
         if not (isinstance(self.min_belief, (int, float)) and 0 < self.min_belief <= 1):
             raise ValueError("~min_belief must be in (0, 1], got %r" % (self.min_belief,))

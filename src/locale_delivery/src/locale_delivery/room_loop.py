@@ -212,7 +212,7 @@ def explore_room(robot, door, room_id, route, drift):
         ranges = robot.sonar_ranges(p.settle)
         n = len(robot.sensors.mounts)
         corners = loop_points([ranges[k] for k in range(n)], [robot.sensors.mounts[k][2] for k in range(n)],
-                              p.room_margin, p.room_grid_shift + 1.0)
+                              p.room_margin, p.room_loop_reach)
         robot.info("room loop (door frame): %s", ", ".join("(%.1f, %.1f)" % c for c in corners) or "none")
         if max((y for _, y in corners), default=0.0) < p.room_open_depth:
             # Furniture in front of the door (a bench row): straight legs would map a strip by the door.

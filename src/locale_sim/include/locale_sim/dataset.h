@@ -57,7 +57,8 @@ struct DatasetOptions
 /**
  * @brief The real-like preset, as a robot of the real logs sees a building: only the laser map, rooms
  * visited in part, doorways passed straight through both ways, map frames from the robot's path, three
- * people walking by. The robot must have a laser (config/rome_front_laser.yaml).
+ * people walking by, a room's grid centred on its doorway like a doorway's (the corridor and what is seen
+ * across it in the map). The robot must have a laser (config/rome_front_laser.yaml).
  */
 void applyRealLike(DatasetOptions* options);
 
