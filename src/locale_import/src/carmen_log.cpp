@@ -32,6 +32,14 @@ public:
       throw std::invalid_argument(std::string(what) + " '" + f + "' is not a number");
     return value;
   }
+  /// A number that must be finite: a pose, an angle, a time (a range may be infinite: no return).
+  double finite(const char* what)
+  {
+    const double value = number(what);
+    if (!std::isfinite(value))
+      throw std::invalid_argument(std::string(what) + " " + std::to_string(value) + " is not finite");
+    return value;
+  }
   std::size_t count(const char* what)
   {
     const double value = number(what);
@@ -42,9 +50,9 @@ public:
   Pose2D pose(const char* what)
   {
     Pose2D p;
-    p.x = number(what);
-    p.y = number(what);
-    p.theta = number(what);
+    p.x = finite(what);
+    p.y = finite(what);
+    p.theta = finite(what);
     return p;
   }
   std::vector<float> ranges(std::size_t n)
@@ -61,7 +69,7 @@ public:
       throw std::invalid_argument("truncated: no 'timestamp host logger_timestamp' after field " +
                                   std::to_string(at_));
     at_ = fields_.size() - 3;
-    return number("timestamp");
+    return finite("timestamp");
   }
   /// Throws unless exactly `n` fields are left (a count that does not match its values).
   void expectLeft(std::size_t n, const std::string& what) const
@@ -105,10 +113,10 @@ CarmenScan newLaser(Fields& f, bool with_poses)
   CarmenScan s;
   s.kind = f.tag();
   f.number("laser_type");
-  s.start_angle = f.number("start_angle");
-  const double fov = f.number("field_of_view");
-  s.angular_resolution = f.number("angular_resolution");
-  s.max_range = f.number("maximum_range");
+  s.start_angle = f.finite("start_angle");
+  const double fov = f.finite("field_of_view");
+  s.angular_resolution = f.finite("angular_resolution");
+  s.max_range = f.finite("maximum_range");
   f.number("accuracy");
   f.number("remission_mode");
   const std::size_t n = f.count("num_readings");

@@ -94,6 +94,26 @@ TEST(CarmenLog, MalformedLinesAreSkippedWithTheirNumberAndTheRestIsRead)
   EXPECT_NE(log.problems[2].find("truncated"), std::string::npos) << log.problems[2];
 }
 
+TEST(CarmenLog, NonFinitePosesAnglesAndTimesAreRefusedNamingTheField)
+{
+  std::istringstream in(
+      "FLASER 3 1.0 2.0 3.0 1.1 2.1 0.51 1.0 2.0 inf 100.05 host 100.06\n"
+      "ODOM 1.0 2.0 -inf 0.3 0.0 0.0 100.0 host 100.01\n"
+      "ROBOTLASER1 0 -1.5708 3.1416 inf 30.0 0.01 0 2 1 2 0 0 0 0 0 0 0 0 0 0 0 0 100.0 host 100.0\n"
+      "FLASER 3 1.0 inf 3.0 1.1 2.1 0.51 1.0 2.0 0.5 1e400 host 100.06\n"
+      "FLASER 3 1.0 inf 3.0 1.1 2.1 0.51 1.0 2.0 0.5 100.05 host 100.06\n");  // an infinite range: no return
+  const CarmenLog log = readCarmenLog(in);
+  EXPECT_EQ(log.skipped, 4u);
+  ASSERT_EQ(log.problems.size(), 4u);
+  EXPECT_NE(log.problems[0].find("line 1: FLASER: odometry pose inf is not finite"), std::string::npos)
+      << log.problems[0];
+  EXPECT_NE(log.problems[1].find("line 2: ODOM: pose -inf is not finite"), std::string::npos) << log.problems[1];
+  EXPECT_NE(log.problems[2].find("angular_resolution inf"), std::string::npos) << log.problems[2];
+  EXPECT_NE(log.problems[3].find("timestamp inf"), std::string::npos) << log.problems[3];
+  ASSERT_EQ(log.scans.size(), 1u);
+  EXPECT_TRUE(std::isinf(log.scans[0].ranges[1]));
+}
+
 TEST(CarmenLog, OnlyTheFirstProblemsAreKeptButAllAreCounted)
 {
   std::ostringstream text;
