@@ -10,7 +10,7 @@ CMAKE_ARGS := -DCMAKE_BUILD_TYPE=Release -DPYTHON_EXECUTABLE=/usr/bin/python3
 # devel/setup.bash is not `set -u` safe; source it in a plain shell.
 IN_WS     := cd $(WS) && source devel/setup.bash &&
 
-.PHONY: all deps build tests test demo demo-mapping dataset features locales report real-like bench bench-delivery floorplans clean
+.PHONY: all deps build tests test demo demo-mapping dataset features locales report real-like bench bench-delivery floorplans fuzz reliability clean
 
 all: build
 
@@ -131,5 +131,21 @@ floorplans: build
 	  $(if $(FLOORPLAN_ROWS),--rows $(abspath $(FLOORPLAN_ROWS))) $(if $(FLOORPLAN_FRESH),--fresh) \
 	  $(if $(FLOORPLAN_REAL_LIKE),--real-like)
 
+# Every loader fuzzed (libFuzzer, clang-14, AddressSanitizer and UndefinedBehaviorSanitizer): the workspace
+# configured once more in its own build and devel directories (build_fuzz, devel_fuzz, -DLOCALE_SANITIZE=ON
+# -DLOCALE_FUZZ=ON), then each loader's target FUZZ_SECONDS on a corpus seeded from the repository's
+# fixtures: out/fuzz/summary.md (inputs tried, crashes, hangs per loader), findings in out/fuzz/artifacts/.
+FUZZ_SECONDS ?= 60
+FUZZ_CMAKE_ARGS := -DCMAKE_BUILD_TYPE=RelWithDebInfo -DPYTHON_EXECUTABLE=/usr/bin/python3 \
+  -DCMAKE_C_COMPILER=clang-14 -DCMAKE_CXX_COMPILER=clang++-14 -DLOCALE_SANITIZE=ON -DLOCALE_FUZZ=ON \
+  -DCATKIN_ENABLE_TESTING=OFF -DCATKIN_DEVEL_PREFIX=$(WS)/devel_fuzz
+fuzz: deps
+	@bash scripts/install_deps.sh --fuzz
+	@cd $(WS) && catkin_make --build build_fuzz -j$(JOBS) $(FUZZ_CMAKE_ARGS) fuzz_targets
+	@rm -rf $(OUT)/fuzz && bash src/locale_fuzz/scripts/run_fuzz.sh $(WS)/devel_fuzz/lib/locale_fuzz $(OUT)/fuzz $(FUZZ_SECONDS)
+
+# Reliability in numbers: the fuzzing of every loader so far.
+reliability: fuzz
+
 clean:
-	rm -rf $(WS)/build $(WS)/devel $(OUT)
+	rm -rf $(WS)/build $(WS)/devel $(WS)/build_fuzz $(WS)/devel_fuzz $(OUT)

@@ -33,6 +33,9 @@ PACKAGES=(
   xvfb xauth x11-apps imagemagick libgl1-mesa-dri xterm
 )
 
+# make fuzz: clang and libFuzzer as well.
+if [ "${1:-}" = "--fuzz" ]; then PACKAGES=(clang-14 libfuzzer-14-dev); fi
+
 missing=()
 for p in "${PACKAGES[@]}"; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")

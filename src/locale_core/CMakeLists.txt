@@ -3,11 +3,8 @@ project(locale_core)
 
 # The core stays free of roscpp: catkin only exports it to the other packages.
 find_package(catkin REQUIRED)
-find_package(Eigen3 REQUIRED)
-find_package(OpenCV 4 REQUIRED COMPONENTS core imgcodecs)
-find_package(yaml-cpp REQUIRED)
-find_package(mrpt-maps REQUIRED)
-find_package(mrpt-obs REQUIRED)
+# What packages built against it find (OpenCV, Eigen, MRPT, yaml-cpp) and the LOCALE_SANITIZE option.
+include(cmake/locale_core-extras.cmake)
 
 catkin_package(
   INCLUDE_DIRS include

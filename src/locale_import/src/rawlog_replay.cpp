@@ -72,33 +72,45 @@ void readObservation(const mrpt::obs::CObservation& obs, std::vector<Event>* eve
   }
   events->push_back(std::move(e));
 }
-/// The whole rawlog, decompressed (a rawlog may be gzipped or not).
-std::vector<uint8_t> readAll(const std::string& path)
+/// The whole rawlog, decompressed (a rawlog may be gzipped or not). Corrupt compressed data ends it
+/// there, `*corrupt` set: what was decompressed before is kept.
+std::vector<uint8_t> readAll(const std::string& path, bool* corrupt)
 {
   mrpt::io::CFileGZInputStream file;
   if (!file.open(path))
     throw std::runtime_error("cannot open the rawlog " + path);
   std::vector<uint8_t> bytes;
-  uint8_t chunk[1 << 16];
+  uint8_t chunk[1 << 12];  // small: a read that meets corrupt data returns nothing of what it inflated
+  *corrupt = false;
   for (size_t n; (n = file.Read(chunk, sizeof chunk)) > 0;)
+  {
+    if (n > sizeof chunk)  // zlib's -1: a corrupt stream
+    {
+      *corrupt = true;
+      break;
+    }
     bytes.insert(bytes.end(), chunk, chunk + n);
+  }
   return bytes;
 }
 
 struct OversizedScan
 {
   size_t offset = 0;  ///< where the scan's record starts in the decompressed bytes
-  uint64_t beams = 0, bytes_after = 0;
+  std::string field;  ///< "beams" or "bytes of sensor label"
+  uint64_t claimed = 0, bytes_after = 0;
 };
 
-/// The first 2-D range scan that claims more beams than the bytes after its beam count could hold. MRPT
-/// sizes a scan to its count before reading it, so a corrupt count (4 billion beams) is a 17 GB allocation:
-/// the scan is found in the bytes before MRPT reads it. The layout is MRPT's CObservation2DRangeScan,
-/// versions 6 and 7: aperture (float), rightToLeft (bool), maxRange (float), the sensor pose (a CPose3D
-/// of version 3, x y z and a 3 x 3 rotation, 12 doubles), the beam count (uint32), then 4 + 1 bytes a beam.
-/// A scan laid out otherwise is left to MRPT, and so is a count up to kMaxHarmlessBeams: a file cut short
-/// inside such a scan costs MRPT a small allocation, then it reports the cut itself.
-constexpr uint32_t kMaxHarmlessBeams = 1 << 16;  // far more than any planar laser's scan
+/// The first 2-D range scan that claims more beams, or a longer sensor label, than the bytes after the
+/// count could hold. MRPT sizes a scan (or a string) to its count before reading it, so a corrupt count (4
+/// billion beams) is a 17 GB allocation, a corrupt label length up to 4 GB: the scan is found in the bytes
+/// before MRPT reads it. The layout is MRPT's CObservation2DRangeScan, versions 6 and 7: aperture (float),
+/// rightToLeft (bool), maxRange (float), the sensor pose (a CPose3D of version 3, x y z and a 3 x 3
+/// rotation, 12 doubles), the beam count (uint32), 4 + 1 bytes a beam, stdError (float), the timestamp
+/// (uint64), beamAperture (float), then the label's length (uint32) and its bytes. A scan laid out
+/// otherwise is left to MRPT, and so is a count up to kMaxHarmlessCount: a file cut short inside such a
+/// scan costs MRPT a small allocation, then it reports the cut itself.
+constexpr uint32_t kMaxHarmlessCount = 1 << 16;  // far more beams than any planar laser's scan
 
 std::optional<OversizedScan> findOversizedScan(const std::vector<uint8_t>& bytes)
 {
@@ -130,8 +142,16 @@ std::optional<OversizedScan> findOversizedScan(const std::vector<uint8_t>& bytes
     uint32_t beams = 0;
     std::memcpy(&beams, &bytes[end_flag + 1], sizeof beams);  // MRPT writes little-endian
     const uint64_t after = bytes.size() - (end_flag + 5);
-    if (beams > kMaxHarmlessBeams && uint64_t{ beams } * 5 > after)
-      return OversizedScan{ name - 1, beams, after };
+    if (beams > kMaxHarmlessCount && uint64_t{ beams } * 5 > after)
+      return OversizedScan{ name - 1, "beams", beams, after };
+    const uint64_t label = end_flag + 5 + uint64_t{ beams } * 5 + 4 + 8 + 4;
+    if (label + 4 > bytes.size())
+      continue;  // cut short: MRPT says so
+    uint32_t length = 0;
+    std::memcpy(&length, &bytes[label], sizeof length);
+    const uint64_t after_label = bytes.size() - (label + 4);
+    if (length > kMaxHarmlessCount && length > after_label)
+      return OversizedScan{ name - 1, "bytes of sensor label", length, after_label };
   }
   return std::nullopt;
 }
@@ -141,7 +161,8 @@ Rawlog readRawlog(const std::string& path)
 {
   if (!std::ifstream(path))
     throw std::runtime_error("cannot read the rawlog " + path);
-  std::vector<uint8_t> bytes = readAll(path);
+  bool corrupt = false;
+  std::vector<uint8_t> bytes = readAll(path, &corrupt);
   // MRPT reads the records before a scan with an impossible beam count; the one holding it ends there.
   const std::optional<OversizedScan> oversized = findOversizedScan(bytes);
   mrpt::io::CMemoryStream file;
@@ -150,7 +171,8 @@ Rawlog readRawlog(const std::string& path)
   Rawlog out;
   const auto stopped_at_the_scan = [&] {
     out.problem = "record " + std::to_string(out.records + 1) + ": a 2-D range scan claims " +
-                  std::to_string(oversized->beams) + " beams, more than the " + std::to_string(oversized->bytes_after) +
+                  std::to_string(oversized->claimed) + " " + oversized->field + ", more than the " +
+                  std::to_string(oversized->bytes_after) +
                   " bytes after it hold (reading stopped; the " + std::to_string(out.records) +
                   " records before it are kept)";
   };
@@ -204,6 +226,10 @@ Rawlog readRawlog(const std::string& path)
     else
       out.events.emplace_back();  // kOther
   }
+  if (corrupt)
+    out.problem = "the compressed data is corrupt after " + std::to_string(bytes.size()) +
+                  " decompressed bytes (reading stopped; the " + std::to_string(out.records) +
+                  " records before it are kept)";
   return out;
 }
 

@@ -271,3 +271,17 @@ TEST(RawlogReplay, AScanClaimingMoreBeamsThanTheFileHoldsStopsReadingByName)
   EXPECT_EQ(intact.problem, "");
   EXPECT_GT(intact.records, log.records);
 }
+
+// Found by fuzzing (make fuzz): a scan whose sensor label claims 1.95 GB (MRPT would allocate it before
+// reading), and gzip data corrupt part way (zlib's -1 was taken for a length: out of bounds).
+TEST(RawlogReplay, ASensorLabelLongerThanTheFileAndCorruptCompressedDataStopTheReading)
+{
+  const Rawlog label = readRawlog(std::string(LOCALE_IMPORT_TEST_DATA) + "/huge_sensor_label.rawlog");
+  EXPECT_NE(label.problem.find("record 2: a 2-D range scan claims 1952544370 bytes of sensor label, more than the"),
+            std::string::npos)
+      << label.problem;
+  EXPECT_EQ(label.records, 1u);
+  const Rawlog corrupt = readRawlog(std::string(LOCALE_IMPORT_TEST_DATA) + "/corrupt_gzip.rawlog");
+  EXPECT_NE(corrupt.problem.find("the compressed data is corrupt after"), std::string::npos) << corrupt.problem;
+  EXPECT_GT(corrupt.records, 20u) << "what was inflated before the corruption is kept";
+}
