@@ -135,14 +135,16 @@ floorplans: build
 # configured once more in its own build and devel directories (build_fuzz, devel_fuzz, -DLOCALE_SANITIZE=ON
 # -DLOCALE_FUZZ=ON), then each loader's target FUZZ_SECONDS on a corpus seeded from the repository's
 # fixtures: out/fuzz/summary.md (inputs tried, crashes, hangs per loader), findings in out/fuzz/artifacts/.
+# FUZZ_LOADERS="rawlog carmen": only those.
 FUZZ_SECONDS ?= 60
+FUZZ_LOADERS ?=
 FUZZ_CMAKE_ARGS := -DCMAKE_BUILD_TYPE=RelWithDebInfo -DPYTHON_EXECUTABLE=/usr/bin/python3 \
   -DCMAKE_C_COMPILER=clang-14 -DCMAKE_CXX_COMPILER=clang++-14 -DLOCALE_SANITIZE=ON -DLOCALE_FUZZ=ON \
   -DCATKIN_ENABLE_TESTING=OFF -DCATKIN_DEVEL_PREFIX=$(WS)/devel_fuzz
 fuzz: deps
 	@bash scripts/install_deps.sh --fuzz
 	@cd $(WS) && catkin_make --build build_fuzz -j$(JOBS) $(FUZZ_CMAKE_ARGS) fuzz_targets
-	@rm -rf $(OUT)/fuzz && bash src/locale_fuzz/scripts/run_fuzz.sh $(WS)/devel_fuzz/lib/locale_fuzz $(OUT)/fuzz $(FUZZ_SECONDS)
+	@rm -rf $(OUT)/fuzz && FUZZ_LOADERS="$(FUZZ_LOADERS)" bash src/locale_fuzz/scripts/run_fuzz.sh $(WS)/devel_fuzz/lib/locale_fuzz $(OUT)/fuzz $(FUZZ_SECONDS)
 
 # Reliability in numbers: the fuzzing of every loader so far.
 reliability: fuzz

@@ -77,6 +77,8 @@ YAML::Node loadYaml(const std::string& path)
 template <class T>
 T required(const YAML::Node& node, const char* key, const std::string& source)
 {
+  if (!node.IsMap())  // operator[] on a scalar or a list throws without naming the file
+    throw std::runtime_error(source + ": expected a mapping with key '" + key + "'");
   if (!node[key])
     throw std::runtime_error(source + ": missing key '" + key + "'");
   try
@@ -215,7 +217,7 @@ std::vector<SensorGrid> loadLocaleMaps(const std::string& directory, const std::
   const std::string image_path =
       (fs::path(directory) / required<std::string>(manifest, "multi_frame_image", manifest_path)).string();
   if (!fs::exists(image_path))
-    throw std::runtime_error(image_path + ": no such file");
+    throw std::runtime_error(manifest_path + ": its multi_frame_image " + image_path + ": no such file");
   std::vector<cv::Mat> images;
   bool read_ok = false;
   try
@@ -229,14 +231,15 @@ std::vector<SensorGrid> loadLocaleMaps(const std::string& directory, const std::
   if (!read_ok)
     throw std::runtime_error(image_path + ": not a readable multi-frame image");
   if (images.size() != frames.size())
-    throw std::runtime_error(image_path + ": holds " + std::to_string(images.size()) + " frames, manifest lists " +
+    throw std::runtime_error(image_path + ": holds " + std::to_string(images.size()) + " frames, " + manifest_path +
+                             " lists " +
                              std::to_string(frames.size()));
 
   std::vector<SensorGrid> grids;
   for (size_t k = 0; k < frames.size(); ++k)
   {
     const std::string sensor = required<std::string>(frames[k], "sensor", manifest_path);
-    const std::string source = image_path + " frame " + std::to_string(k) + " (" + sensor + ")";
+    const std::string source = image_path + " frame " + std::to_string(k) + " (" + sensor + ", as " + manifest_path + " has it)";
     grids.push_back(SensorGrid{ sensor, fromImage(images[k], geometry, source, [&](uint8_t p) {
                                   return pixelToCertaintyChecked(p, source);
                                 }) });

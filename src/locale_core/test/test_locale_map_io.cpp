@@ -136,6 +136,25 @@ TEST(LocaleMapIo, CorruptOrMissingFilesNameTheFile)
     bad << "format_version: [unclosed";
   }
   EXPECT_THROW(loadLocaleMaps(dir.str(), "broken"), std::runtime_error);
+  // Found by fuzzing (make fuzz): a manifest that is a scalar or a list got yaml-cpp's message alone.
+  for (const char* body : { "just a scalar", "[1, 2]" })
+  {
+    {
+      std::ofstream bad(dir.path() / "scalar.yaml", std::ios::trunc);
+      bad << body;
+    }
+    try
+    {
+      loadLocaleMaps(dir.str(), "scalar");
+      FAIL() << "a manifest that is not a mapping must not load";
+    }
+    catch (const std::runtime_error& e)
+    {
+      EXPECT_NE(std::string(e.what()).find("scalar.yaml: expected a mapping with key 'format_version'"),
+                std::string::npos)
+          << e.what();
+    }
+  }
 }
 
 TEST(LocaleMapIo, RejectsBadNamesAndMixedGeometry)

@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# run_fuzz.sh BIN_DIR OUT SECONDS: every loader's libFuzzer target for SECONDS on a corpus seeded from the
+# run_fuzz.sh BIN_DIR OUT SECONDS: each loader's libFuzzer target (all, or those FUZZ_LOADERS names) for SECONDS on a corpus seeded from the
 # repository's own fixtures; per loader the inputs tried, the crashes (sanitizer reports, out-of-memory)
 # and hangs (an input taking over 10 s) found, and the refusals that did not name the file. Findings are
 # kept under OUT/artifacts/<loader>/; OUT/summary.md and OUT/summary.json list the counts.
@@ -27,7 +27,7 @@ seeds() {
   esac
 }
 
-LOADERS="world robot dataset_index map_manifest map_image database mapper_config carmen trajectory rawlog"
+LOADERS=${FUZZ_LOADERS:-"world robot dataset_index map_manifest map_image database mapper_config carmen trajectory rawlog"}
 echo "| loader | inputs tried | crashes | hangs | refusals not naming the file | seconds |" > "$OUT/summary.md"
 echo "| --- | --- | --- | --- | --- | --- |" >> "$OUT/summary.md"
 json="["
