@@ -105,7 +105,7 @@ real-like: build
 	@$(IN_WS) $(WS)/devel/lib/locale_lab/locale_lab --dataset $(OUT)/real_like_dataset --out $(OUT)/real_like \
 	  --world $(WORLD) --bootstrap $(BOOTSTRAP) --seed $(SEED) $(REAL_LIKE_LAB)
 
-bench: locales real-like
+bench: locales real-like fuzz
 	@mkdir -p $(OUT)
 	@$(IN_WS) bash $(CURDIR)/scripts/run_bench.sh $(OUT)/bench.json
 

@@ -25,6 +25,14 @@ here=$(cd "$(dirname "$0")/.." && pwd)
 # The lab's report on the real-like dataset (`make real-like`, which the Makefile's bench target runs first).
 /usr/bin/python3 "$(libexec locale_lab lab_results_bench.py)" "$here/out/real_like/results.json" --prefix real_like |
   tee -a "$lines"
+# Every loader fuzzed (`make fuzz`, which the Makefile's bench target runs first): one line a loader.
+/usr/bin/python3 - "$here/out/fuzz/summary.json" <<'EOF' | tee -a "$lines"
+import json, sys
+for r in json.load(open(sys.argv[1])):
+    print(json.dumps({"bench": "fuzz_" + r["loader"], "inputs": r["inputs"], "crashes": r["crashes"],
+                      "hangs": r["hangs"], "seconds": r["seconds"], "ours": round(r["inputs"] / r["seconds"], 1),
+                      "peer": None, "unit": "inputs/s", "ratio": None}))
+EOF
 # A real robot's log, where ../shared has it (else one line saying so): revisited places recognised.
 revisit=$("$(libexec locale_import revisit_bench)" "${SHARED:-$here/../shared}/data/logs/mit-cscail.log" \
   --plot "$(dirname "$out")/revisit_pr.png")

@@ -50,7 +50,7 @@ for loader in $LOADERS; do
   hangs=$(find "$artifacts" -name 'timeout-*' | wc -l)
   unnamed=0; [ ! -f "$refusals" ] || unnamed=$(awk '{s += $1} END {print s + 0}' "$refusals")
   echo "| $loader | ${tried:-0} | $crashes | $hangs | $unnamed | $SECONDS_EACH |" >> "$OUT/summary.md"
-  json+="{\"loader\": \"$loader\", \"inputs\": ${tried:-0}, \"crashes\": $crashes, \"hangs\": $hangs, \"unnamed_refusals\": $unnamed},"
+  json+="{\"loader\": \"$loader\", \"inputs\": ${tried:-0}, \"crashes\": $crashes, \"hangs\": $hangs, \"unnamed_refusals\": $unnamed, \"seconds\": $SECONDS_EACH},"
   echo "fuzz: $loader: ${tried:-0} inputs, $crashes crashes, $hangs hangs, $unnamed refusals not naming the file ($log)"
   [ "$unnamed" = 0 ] || echo "      the first: $(head -1 "$refusals" | cut -d' ' -f2-)"
 done
