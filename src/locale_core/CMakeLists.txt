@@ -58,6 +58,7 @@ if(CATKIN_ENABLE_TESTING)
     test/test_grid_builder.cpp
     test/test_csv.cpp
     test/test_pose2d.cpp
+    test/test_atomic_file.cpp
     WORKING_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR}/test)
   target_link_libraries(locale_core_tests locale_core ${GTEST_MAIN_LIBRARIES})
   target_compile_definitions(locale_core_tests PRIVATE LOCALE_CORE_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/test/data")

@@ -4,6 +4,8 @@
 #include <unistd.h>
 
 #include <atomic>
+#include <cerrno>
+#include <cstring>
 #include <filesystem>
 #include <fstream>
 #include <stdexcept>
@@ -20,8 +22,12 @@ void syncFile(const std::string& path)
   const int fd = ::open(path.c_str(), O_RDONLY);
   if (fd < 0)
     throw std::runtime_error("cannot reopen " + path + " to flush it");
-  ::fsync(fd);
+  // A full disk may only show here, when the file system allocates what was written.
+  const int synced = ::fsync(fd);
+  const int error = errno;
   ::close(fd);
+  if (synced != 0)
+    throw std::runtime_error("cannot flush " + path + " to disk: " + std::strerror(error));
 }
 }  // namespace
 
