@@ -41,6 +41,27 @@ grep '^{"bench"' <<<"$revisit" >> "$lines" || true
 # Needs the trained database of `make locales` (the Makefile's bench target builds it first).
 "$(libexec locale_localization route_bench)" --database "$here/out/eb_floor3.locales.yaml" --routes 50 |
   tee -a "$lines"
+# Recognition along routes in the floor-plan buildings takes hours (make floorplans): taken from the rows
+# the repository keeps (src/locale_import/results/floorplans), made by the same code; says so.
+/usr/bin/python3 - "$here/src/locale_import/results/floorplans" <<'EOF' | tee -a "$lines"
+import glob, json, os, sys
+rows = [json.load(open(f))["row"] for f in sorted(glob.glob(os.path.join(sys.argv[1], "*.json")))]
+routed = {"%s_%s" % (r["building"], r["variant"]): r["route"] for r in rows if "route" in r}
+line = {"bench": "floorplan_route_recognition", "unit": "fraction of recognitions right, lowest over the buildings",
+        "source": "kept rows of make floorplans in src/locale_import/results/floorplans (%d of %d with routes)" % (
+            len(routed), len(rows))}
+if routed:
+    ours = min(x["accuracy_with_priors"] for x in routed.values())
+    peer = min(x["accuracy_without_priors"] for x in routed.values())
+    line.update(ours=ours, peer=peer, ratio=ours / peer if peer else None,
+                peer_name="the same recognitions without the topological priors",
+                buildings={b: {"with_priors": x["accuracy_with_priors"], "without_priors": x["accuracy_without_priors"],
+                               "kidnaps_recovered_within_2": x["kidnaps_recovered_within_2"] / max(1, x["kidnaps"])}
+                           for b, x in routed.items()})
+else:
+    line.update(ours=None, peer=None, ratio=None, note="no kept row has route recognition yet: run make floorplans")
+print(json.dumps(line))
+EOF
 # 50 randomised deliveries in the simulated building (the whole ROS system, ~1 h at 3x real time).
 DELIVERY_RUNS=${DELIVERY_RUNS:-50} "$here/scripts/run_delivery_bench.sh" | grep '^{"bench"' | tee -a "$lines"
 

@@ -3,9 +3,12 @@
 collection (NAME.png, NAME_furnitures.png, NAME_gt_segmentation.png) becomes two worlds, empty and
 furnished (image_to_world: rooms from the ground-truth label image, their doorways where its thin lines
 cut free space); each locale the exploration planner can drive (build_dataset --skip-unexplorable) is
-mapped RUNS times; the lab classifies each building's rooms and doors. Writes OUT/<plan>_<variant>/
-(world, dataset, the lab's report and results.json), OUT/floorplans.json and OUT/floorplans.md: per
-building and overall, the E632 error of rooms and doors for the thesis's pipelines and the best one.
+mapped RUNS times; the lab classifies each building's rooms and doors; the building's locale database
+(build_locale_database: the graph from the world's doorways) is recognised along routes with and
+without the topological priors, and after kidnappings (route_bench). Writes OUT/<plan>_<variant>/
+(world, dataset, the lab's report and results.json, locales.yaml, route.json), OUT/floorplans.json and
+OUT/floorplans.md: per building and overall, the E632 error of rooms and doors for the thesis's
+pipelines and the best one, and the share right along routes.
 
 usage: run_floorplans.py FOLDER OUT [--runs 10] [--jobs 2] [--seed 1] [--bootstrap 200] [--plans a,b]
                          [--report REPORT.md] [--rows DIR] [--fresh]
@@ -38,6 +41,9 @@ ROBOT = os.path.join(ROOT, "src", "locale_sim", "config", "rome.yaml")
 # --real-like: the robot of the real logs (a front laser) and build_dataset's real-like preset.
 REAL_LIKE_ROBOT = os.path.join(ROOT, "src", "locale_sim", "config", "rome_front_laser.yaml")
 PIPELINES = ("thesis_mmd", "thesis_3nn")
+# Recognition along routes (route_bench): routes per building, trained on the first 7 of every 10 runs.
+ROUTES = 50
+ROUTE_TRAIN_RUNS = 7
 
 
 def tool(package, name):
@@ -90,7 +96,7 @@ def write_atomically(path, text):
 # The code a row comes from: the sources of every package the experiment runs and the robot, so that a
 # row made before a fix is built again (documentation and tests are left out).
 CODE_PACKAGES = ("locale_core", "locale_world", "locale_vision", "locale_sim", "locale_features", "locale_classify",
-                 "locale_lab")
+                 "locale_lab", "locale_topology", "locale_localization", "locale_manager", "locale_import")
 CODE_FOLDERS = ("include", "src", "scripts", "tools", "config")
 
 
@@ -180,6 +186,13 @@ def measure_building(folder, here, name, variant, args):
     if run(["/usr/bin/python3", tool("locale_lab", "locale_lab"), "--dataset", dataset, "--out", here, "--world",
             world, "--bootstrap", str(args.bootstrap), "--seed", str(args.seed)], log):
         return dict(row, error="the lab found too little to classify (see %s)" % log)
+    database = os.path.join(here, "locales.yaml")
+    if run([tool("locale_manager", "build_locale_database"), "--world", world, "--dataset", dataset,
+            "--out", database], log):
+        return dict(row, error="build_locale_database failed (see %s)" % log)
+    route = route_recognition(database, here, log, args)
+    if route:
+        row["route"] = route
     with open(os.path.join(here, "results.json")) as f:
         results = json.load(f)
     for t in ("room", "door"):
@@ -192,6 +205,28 @@ def measure_building(folder, here, name, variant, args):
         for p in PIPELINES:
             row[t][p] = r["pipelines"][p]["e632_error"]
     return row
+
+
+def route_recognition(database, here, log, args):
+    """route_bench on the building's database: recognition along routes with and without the priors, and
+    kidnapped-robot recovery; trained on the first ROUTE_TRAIN_RUNS of every 10 runs, tested on the rest.
+    None with fewer than 2 runs (nothing to hold out) or when the bench fails (its message in the log)."""
+    if args.runs < 2:
+        return None
+    command = [tool("locale_localization", "route_bench"), "--database", database, "--routes", str(ROUTES),
+               "--train-runs", str(max(1, ROUTE_TRAIN_RUNS * args.runs // 10)), "--seed", str(args.seed)]
+    with open(log, "a") as err:
+        err.write("$ %s\n" % " ".join(command))
+        err.flush()
+        done = subprocess.run(command, stdout=subprocess.PIPE, stderr=err, universal_newlines=True)
+    if done.returncode:
+        return None
+    r = json.loads(done.stdout)
+    write_atomically(os.path.join(here, "route.json"), done.stdout)
+    return {k: r[k] for k in ("accuracy_with_priors", "accuracy_without_priors", "recognitions", "unknown",
+                              "kidnaps", "kidnaps_recovered", "kidnaps_recovered_within_2",
+                              "mean_locales_to_recover", "most_locales_to_recover", "ms_per_recognition",
+                              "passed_without_map_sets")}
 
 
 def spread(values):
@@ -225,6 +260,22 @@ def markdown(rows, overall, args, summaries):
             cells += ([str(x["classes"]), pct(x["thesis_mmd"]), pct(x["thesis_3nn"]),
                        "%s (%s)" % (pct(x["best_e632"]), x["best"])] if x else ["-", "-", "-", "-"])
         lines.append("| %s | %s | %s | %s |" % (r["building"], r["variant"], alike, " | ".join(cells)))
+    lines += ["", "Recognition along routes (`route_bench`, %d routes a building: a random door to a random room along "
+              "the route the locale graph plans, each locale recognised from a map set of runs 8-10 the recogniser "
+              "did not train on; trained on runs 1-7). `priors`: the belief filter's most likely locale; `alone`: "
+              "the nearest pattern; `kidnapped`: each route's start a kidnapping from the last route's room, of "
+              "those the share whose belief was right again within 2 locales, and the mean locales it took." % ROUTES,
+              "", "| building | variant | recognitions | priors | alone | kidnapped: within 2 | mean locales |",
+              "| --- | --- | --- | --- | --- | --- | --- |"]
+    for r in rows:
+        x = r.get("route")
+        if x:
+            lines.append("| %s | %s | %d | %s | %s | %s | %.2f |" % (
+                r["building"], r["variant"], x["recognitions"], pct(x["accuracy_with_priors"]),
+                pct(x["accuracy_without_priors"]), pct(x["kidnaps_recovered_within_2"] / max(1, x["kidnaps"])),
+                x["mean_locales_to_recover"]))
+        elif "error" not in r:
+            lines.append("| %s | %s | - | - | - | - | - |" % (r["building"], r["variant"]))
     for title, key in (("Overall (mean +- sd, min to max, over the buildings with that locale type)", "all"),
                        ("Over the buildings where fewer than half the rooms have a look-alike", "distinct"),
                        ("Over the buildings where half the rooms or more have a look-alike", "look_alike")):
@@ -236,6 +287,12 @@ def markdown(rows, overall, args, summaries):
                 if s:
                     lines.append("| %s | %s | %d | %s | %s | %s | %s |" % (t, p, s["n"], pct(s["mean"]), pct(s["sd"]),
                                                                           pct(s["min"]), pct(s["max"])))
+        for p, label in (("with_priors", "right, with the priors"), ("without_priors", "right, nearest pattern alone"),
+                         ("recovered_within_2", "kidnapped, right again within 2")):
+            s = overall[key]["route"][p]
+            if s:
+                lines.append("| routes | %s | %d | %s | %s | %s | %s |" % (label, s["n"], pct(s["mean"]), pct(s["sd"]),
+                                                                       pct(s["min"]), pct(s["max"])))
     return "\n".join(lines) + "\n"
 
 
@@ -284,6 +341,12 @@ def main(argv):
               "look_alike": [r for r in rows if mostly_alike(r)]}
     overall = {key: {t: {pl: spread([r[t][pl if pl != "best" else "best_e632"] for r in group if t in r])
                          for pl in PIPELINES + ("best",)} for t in ("room", "door")} for key, group in groups.items()}
+    for key, group in groups.items():
+        routed = [r["route"] for r in group if "route" in r]
+        overall[key]["route"] = {
+            "with_priors": spread([x["accuracy_with_priors"] for x in routed]),
+            "without_priors": spread([x["accuracy_without_priors"] for x in routed]),
+            "recovered_within_2": spread([x["kidnaps_recovered_within_2"] / max(1, x["kidnaps"]) for x in routed])}
     summary = {"runs": args.runs, "seed": args.seed, "bootstrap": args.bootstrap, "real_like": args.real_like,
                "plans": summaries, "buildings": rows,
                "overall": overall, "elapsed_s": round(time.time() - started),

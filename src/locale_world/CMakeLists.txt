@@ -22,7 +22,7 @@ if(NOT CMAKE_BUILD_TYPE)
 endif()
 add_compile_options(-Wall -Wextra)
 
-add_library(locale_world src/world.cpp src/world_yaml.cpp src/world_image.cpp)
+add_library(locale_world src/world.cpp src/world_yaml.cpp src/world_image.cpp src/door_graph.cpp)
 target_include_directories(locale_world PUBLIC include ${catkin_INCLUDE_DIRS} ${OpenCV_INCLUDE_DIRS})
 target_link_libraries(locale_world PUBLIC ${catkin_LIBRARIES} ${OpenCV_LIBS} yaml-cpp)
 

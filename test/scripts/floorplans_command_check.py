@@ -74,6 +74,12 @@ class FloorplansCommand(unittest.TestCase):
                 self.assertEqual(r[t]["classes"] + r[t]["seen_once"], 3 if t == "room" else 2, (r["variant"], t))
                 for e in (r[t]["thesis_mmd"], r[t]["thesis_3nn"], r[t]["best_e632"]):
                     self.assertTrue(0.0 <= e <= 1.0)
+            # Recognised along routes on the graph of the plan's doorways and rooms (run 3 held out).
+            route = r["route"]
+            self.assertGreaterEqual(route["recognitions"], 2 * 50, "a door and its room at least, per route")
+            self.assertEqual(route["kidnaps"], 49)
+            for share in (route["accuracy_with_priors"], route["accuracy_without_priors"]):
+                self.assertTrue(0.0 <= share <= 1.0)
         # Two door lines, each one doorway (one locale) though two rooms list it.
         self.assertEqual(summary["plans"]["three_rooms"], {"doorways": 2, "rooms": 3, "look_alike_rooms": 2})
         self.assertEqual(summary["overall"]["all"]["room"]["best"]["n"], 2)
@@ -81,6 +87,7 @@ class FloorplansCommand(unittest.TestCase):
             table = f.read()
         self.assertIn("| three_rooms | empty | 2 of 3 | 3 |", table)
         self.assertIn("| three_rooms | furnished | 2 of 3 | 3 |", table)
+        self.assertIn("Recognition along routes", table)
         with open(self.report) as f:
             report = f.read()
         self.assertTrue(report.startswith("# The lab's report"), "the report's own text is kept")

@@ -101,9 +101,19 @@ class LocalizerRecognition(unittest.TestCase):
         rospy.loginfo("tour: nearest pattern right %d/10, belief right %d/10", nearest_right, belief_right)
         self.assertGreaterEqual(nearest_right, 8)
         self.assertGreaterEqual(belief_right, 9, "the motion prior helps, it never hurts much")
-        # The last one recognised is EB 360's door: its frame is under odom, 1 m west of the world's.
-        t = self.buffer.lookup_transform("odom", "locale", rospy.Time(0), rospy.Duration(5.0))
+        # The last one recognised is EB 360's door: its frame is under odom, 1 m west of the world's. The
+        # service answers before the listener has the new /tf_static message: wait for it, then compare.
         frame = self.locales["door_d360"]["frame"]
+
+        def locale_at_last_door():
+            try:
+                t = self.buffer.lookup_transform("odom", "locale", rospy.Time(0), rospy.Duration(0.5))
+            except tf2_ros.TransformException:
+                return None
+            return t if abs(t.transform.translation.x - (frame[0] - 1.0)) < 1e-3 else None
+
+        t = wait_until(locale_at_last_door, 5.0, period=0.1) or \
+            self.buffer.lookup_transform("odom", "locale", rospy.Time(0), rospy.Duration(5.0))
         self.assertAlmostEqual(t.transform.translation.x, frame[0] - 1.0, places=3)
         self.assertAlmostEqual(t.transform.translation.y, frame[1], places=3)
         with self.lock:

@@ -1,9 +1,10 @@
 // Builds a locale database from a simulator world, or from a building's locales file (log_to_maps's
 // --locales: a real building, no world), and optionally the dataset that trains it (the simulator's, or
 // log_to_maps's visits of a log). Locales and frames come from the world or the file; the corridor
-// relations from the world's exploration tour (the doors in order along the corridor) or, without a
-// world, the shortest tree over the doors; a file's room is entered through the door at its frame;
-// patterns and each locale's route (how its first training run drove it) from the dataset's index.csv.
+// relations from the world's geometry (locale_world::neighbouringDoors: the doorways next to each other
+// on a region they open onto) or, without a world, the shortest tree over the doors; a file's room is
+// entered through the door at its frame; patterns and each locale's route (how its first training run
+// drove it) from the dataset's index.csv.
 #include <algorithm>
 #include <cmath>
 #include <filesystem>
@@ -15,6 +16,7 @@
 #include "locale_core/command_line.h"
 #include "locale_core/dataset_index.h"
 #include "locale_import/visits.h"
+#include "locale_world/door_graph.h"
 #include "locale_world/world_io.h"
 #include "locale_topology/database_file.h"
 
@@ -24,7 +26,8 @@ namespace
 {
 const char* kUsage =
     "usage: build_locale_database (--world WORLD.yaml | --locales LOCALES.yaml) --out DATABASE.yaml [--dataset DIR]\n"
-    "  --world    a simulator world: its locales and frames, the doors related in order along the corridor\n"
+    "  --world    a simulator world: its locales and frames, doors related to the doors next to them on a\n"
+    "             room or corridor they open onto\n"
     "  --locales  a building's locales file (log_to_maps --locales: id, name, type, frame, polygon): rooms\n"
     "             entered through the door at their frame (within 1 m), doors related by the shortest tree\n"
     "  --dataset  a dataset (index.csv) whose map sets become the locales' training patterns; a locale the\n"
@@ -133,12 +136,22 @@ locale_topology::LocaleDatabase fromWorld(const std::string& path)
     t.entered_through = entered_through;
     db.addLocale(t);
   };
-  for (size_t k = 0; k < doors.size(); ++k)  // the tour along the corridor, west to east
-  {
-    add(*doors[k], "");
-    if (k > 0)
-      db.relate(doors[k - 1]->id, doors[k]->id, locale_topology::RelationKind::kCorridor);
-  }
+  for (const auto* door : doors)  // west to east: a stable order for the database's readers
+    add(*door, "");
+  // Each relation from its western door (the southern of two above each other), listed west to east, so
+  // that a straight corridor's read as a tour along it.
+  auto west_of = [&](const std::string& a, const std::string& b) {
+    const auto &fa = world.locale(a).frame, &fb = world.locale(b).frame;
+    return fa.x != fb.x ? fa.x < fb.x : fa.y < fb.y;
+  };
+  std::vector<std::pair<std::string, std::string>> pairs;
+  for (auto [a, b] : locale_world::neighbouringDoors(world))
+    pairs.push_back(west_of(a, b) ? std::make_pair(a, b) : std::make_pair(b, a));
+  std::sort(pairs.begin(), pairs.end(), [&](const auto& p, const auto& q) {
+    return p.first != q.first ? west_of(p.first, q.first) : west_of(p.second, q.second);
+  });
+  for (const auto& [from, to] : pairs)
+    db.relate(from, to, locale_topology::RelationKind::kCorridor);
   for (const auto& l : world.locales())
     if (l.type == locale_world::LocaleType::kRoom)
       add(l, "door_" + l.doorway);

@@ -1,6 +1,8 @@
 #include <gtest/gtest.h>
 
 #include <limits>
+#include <map>
+#include <set>
 
 #include <cmath>
 #include <filesystem>
@@ -9,6 +11,7 @@
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
 
+#include "locale_world/door_graph.h"
 #include "locale_world/world_io.h"
 #include "world_fixtures.h"
 
@@ -264,4 +267,61 @@ TEST(ImageWorld, WallsRoomsAndDoorwaysFromOccupancyAndLabelImages)
   ImageWorldOptions bad_origin;
   bad_origin.origin_x = std::numeric_limits<double>::infinity();
   EXPECT_THROW(loadWorldFromImages("/nonexistent.png", "", bad_origin), std::invalid_argument);
+}
+
+TEST(DoorGraph, DoorsOfOneRegionJoinTheirNearestNotEveryDoor)
+{
+  // A corridor C (a room here, as in a floor plan) with doorways into A, B and D, and A opening into B.
+  const std::vector<Room> rooms{
+    { "c", "C", { { 0, 0 }, { 12, 0 }, { 12, 2 }, { 0, 2 } }, { "da", "db", "dd" } },
+    { "a", "A", { { 0, 2 }, { 4, 2 }, { 4, 6 }, { 0, 6 } }, { "da", "dab" } },
+    { "b", "B", { { 4, 2 }, { 8, 2 }, { 8, 6 }, { 4, 6 } }, { "db", "dab" } },
+    { "d", "D", { { 8, 2 }, { 12, 2 }, { 12, 6 }, { 8, 6 } }, { "dd" } },
+  };
+  const std::vector<Doorway> doorways{ { "da", { 1, 2 }, { 2, 2 }, "a", true },
+                                       { "db", { 5, 2 }, { 6, 2 }, "b", true },
+                                       { "dd", { 9, 2 }, { 10, 2 }, "d", true },
+                                       { "dab", { 4, 4 }, { 4, 5 }, "a", true } };
+  const World world("rooms into rooms", { fixtures::box("outer", 0, 0, 12, 6) }, rooms, doorways);
+  std::set<std::set<std::string>> got;
+  for (const auto& [a, b] : neighbouringDoors(world))
+    got.insert({ a, b });
+  const std::set<std::set<std::string>> expected{
+    { "door_da", "door_db" }, { "door_db", "door_dd" },  // along C; da-dd passes db
+    { "door_da", "door_dab" }, { "door_db", "door_dab" }  // through A and through B
+  };
+  EXPECT_EQ(got, expected);
+}
+
+TEST(DoorGraph, TheDefaultFloorsCorridorJoinsDoorsToTheirNeighboursAndIsConnected)
+{
+  const World world = loadWorld("../../../maps/eb_floor3.world.yaml");
+  const auto pairs = neighbouringDoors(world);
+  std::map<std::string, std::set<std::string>> next;
+  for (const auto& [a, b] : pairs)
+  {
+    next[a].insert(b);
+    next[b].insert(a);
+  }
+  EXPECT_TRUE(next["door_d312"].count("door_d315")) << "facing each other at the west end";
+  EXPECT_TRUE(next["door_d330"].count("door_d325")) << "facing each other";
+  EXPECT_FALSE(next["door_d312"].count("door_d360")) << "the corridor's two ends";
+  size_t doors = 0;
+  for (const Locale& l : world.locales())
+    if (l.type == LocaleType::kDoor)
+    {
+      ++doors;
+      EXPECT_GE(next[l.id].size(), 1u) << l.id;
+      EXPECT_LE(next[l.id].size(), 4u) << l.id;
+    }
+  std::set<std::string> reached{ "door_d312" };
+  for (std::vector<std::string> open{ "door_d312" }; !open.empty();)
+  {
+    const std::string at = open.back();
+    open.pop_back();
+    for (const std::string& n : next[at])
+      if (reached.insert(n).second)
+        open.push_back(n);
+  }
+  EXPECT_EQ(reached.size(), doors) << "every door reachable along the corridor";
 }
