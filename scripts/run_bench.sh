@@ -62,6 +62,22 @@ else:
     line.update(ours=None, peer=None, ratio=None, note="no kept row has route recognition yet: run make floorplans")
 print(json.dumps(line))
 EOF
+# Recognition that scales: the floor-plan buildings' datasets pooled (those of a make floorplans run in
+# out/floorplans); without them, the lines the repository keeps from its own run, saying so.
+pooled=$(ls -d "$here"/out/floorplans/*/dataset 2>/dev/null || true)
+if [ -n "$pooled" ]; then
+  # shellcheck disable=SC2086
+  "$(libexec locale_localization scale_bench)" $pooled --sizes 200,1000,5000 --queries 200 --candidates 10 |
+    tee -a "$lines"
+else
+  /usr/bin/python3 - "$here/src/locale_localization/results/scale_bench.jsonl" <<'EOF' | tee -a "$lines"
+import json, sys
+for text in open(sys.argv[1]):
+    line = json.loads(text)
+    line["source"] = "kept result in src/locale_localization/results/scale_bench.jsonl (no out/floorplans datasets)"
+    print(json.dumps(line))
+EOF
+fi
 # 50 randomised deliveries in the simulated building (the whole ROS system, ~1 h at 3x real time).
 DELIVERY_RUNS=${DELIVERY_RUNS:-50} "$here/scripts/run_delivery_bench.sh" | grep '^{"bench"' | tee -a "$lines"
 

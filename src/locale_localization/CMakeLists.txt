@@ -5,6 +5,8 @@ set(CATKIN_DEPS roscpp tf2 tf2_ros diagnostic_updater dynamic_reconfigure geomet
     locale_core locale_features locale_topology locale_manager locale_mapping locale_classify)
 find_package(catkin REQUIRED COMPONENTS ${CATKIN_DEPS})
 find_package(OpenCV 4 REQUIRED COMPONENTS core imgproc)
+# The candidate stage's k-d tree: nanoflann, header-only, installed with MRPT (libmrpt-math-dev).
+find_package(nanoflann REQUIRED)
 # The thresholds a user tunes live (dynamic_reconfigure): LocalizerConfig.h.
 generate_dynamic_reconfigure_options(cfg/Localizer.cfg)
 
@@ -18,10 +20,11 @@ endif()
 add_compile_options(-Wall -Wextra)
 
 # The recogniser is ROS-free: it links the cores only.
-add_library(locale_recogniser src/recogniser.cpp)
+add_library(locale_recogniser src/recogniser.cpp src/candidate_index.cpp)
 target_include_directories(locale_recogniser PUBLIC include ${catkin_INCLUDE_DIRS})
 target_link_libraries(locale_recogniser PUBLIC ${locale_features_LIBRARIES} ${locale_topology_LIBRARIES}
                       ${locale_classify_LIBRARIES} ${locale_core_LIBRARIES} ${OpenCV_LIBS})
+target_link_libraries(locale_recogniser PRIVATE nanoflann::nanoflann)
 
 # The node's class and its belief view, and a thin main.
 add_library(locale_localizer_node src/localizer_node.cpp src/belief_view.cpp)
@@ -33,8 +36,12 @@ target_link_libraries(locale_localizer locale_localizer_node)
 # Benchmark (make bench), not a test: recognition along routes with and without the topological priors.
 add_executable(route_bench bench/route_bench.cpp)
 target_link_libraries(route_bench locale_recogniser)
+# Benchmark: time per recognition and accuracy with the candidate stage and exhaustive, databases of
+# growing size pooled from several datasets.
+add_executable(scale_bench bench/scale_bench.cpp)
+target_link_libraries(scale_bench locale_recogniser)
 
-install(TARGETS locale_recogniser locale_localizer_node locale_localizer route_bench
+install(TARGETS locale_recogniser locale_localizer_node locale_localizer route_bench scale_bench
   ARCHIVE DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
   LIBRARY DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
   RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})

@@ -29,5 +29,7 @@
   <depend>locale_manager</depend>
   <depend>locale_mapping</depend>
   <depend>locale_classify</depend>
+  <!-- nanoflann (the candidate stage's k-d tree) comes with MRPT's math headers -->
+  <build_depend>mrpt</build_depend>
   <test_depend>gtest</test_depend>
 </package>

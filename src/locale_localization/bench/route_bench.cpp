@@ -10,6 +10,7 @@
 #include <chrono>
 #include <cmath>
 #include <filesystem>
+#include <fstream>
 #include <iostream>
 #include <map>
 #include <random>
@@ -28,10 +29,15 @@ namespace
 const char* kUsage =
     "usage: route_bench --database DB.yaml [--routes 50] [--train-runs 7] [--seed 1]\n"
     "                   [--max-rotation-deg 20] [--max-shift 20] [--door-overlap 0] [--room-overlap 0]\n"
+    "                   [--temperature 0.05] [--sigma-m 2] [--adjacency-share 0.15] [--uniform-floor 0.02]\n"
+    "                   [--candidates 0] [--trace TRACE.csv]\n"
     "  DB.yaml: a trained database of any world (make locales; build_locale_database --world W\n"
     "           --dataset D); map sets of runs >= train-runs are held out and recognised along routes\n"
     "  the matching as the localizer's parameters of the same names: rotation and shift searched\n"
-    "  each way, doors and rooms compared over what both maps sensed (1) or over the whole grid (0)\n";
+    "  each way, doors and rooms compared over what both maps sensed (1) or over the whole grid (0); the\n"
+    "  likelihood's temperature and the belief filter's motion model, as the localizer's parameters;\n"
+    "  --candidates K: align the query with the K patterns nearest by global descriptor (0: all)\n"
+    "  --trace: one row per recognition (route, locale, nearest pattern, belief before and after)\n";
 
 int usage()
 {
@@ -59,10 +65,11 @@ int main(int argc, char** argv)
 {
   if (locale_core::answeredHelp(argc, argv, kUsage))
     return 0;
-  std::string database;
+  std::string database, trace_path;
   int routes = 50, train_runs = 7;
   unsigned seed = 1;
   locale_localization::RecogniserOptions options;
+  locale_topology::MotionModel motion;
   double max_rotation_deg = options.door_match.max_rotation_deg;
   int max_shift = options.door_match.max_shift_cells;
   for (int i = 1; i + 1 < argc; i += 2)
@@ -84,6 +91,18 @@ int main(int argc, char** argv)
       options.door_match.sensed_overlap_only = std::atoi(argv[i + 1]) != 0;
     else if (a == "--room-overlap")
       options.room_match.sensed_overlap_only = std::atoi(argv[i + 1]) != 0;
+    else if (a == "--temperature")
+      options.temperature = std::atof(argv[i + 1]);
+    else if (a == "--sigma-m")
+      motion.sigma_m = std::atof(argv[i + 1]);
+    else if (a == "--adjacency-share")
+      motion.adjacency_share = std::atof(argv[i + 1]);
+    else if (a == "--uniform-floor")
+      motion.uniform_floor = std::atof(argv[i + 1]);
+    else if (a == "--candidates")
+      options.candidates = std::atoi(argv[i + 1]);
+    else if (a == "--trace")
+      trace_path = argv[i + 1];
     else
       return usage();
   }
@@ -117,7 +136,7 @@ int main(int argc, char** argv)
       throw std::runtime_error(database + ": no locale has a map set of a run < " + std::to_string(train_runs));
     const std::string base = std::filesystem::path(database).parent_path().string();
     const locale_localization::LocaleRecogniser recogniser(trained, base, options);
-    locale_topology::BeliefFilter filter(trained);
+    locale_topology::BeliefFilter filter(trained, motion);
 
     // Routes start at a door and end in a room that can be recognised.
     std::vector<int> doors, rooms;
@@ -130,12 +149,21 @@ int main(int argc, char** argv)
     if (doors.empty() || rooms.empty())
       throw std::runtime_error(database + ": a route needs a door and a room with map sets of runs >= " +
                                std::to_string(train_runs) + " to test on");
+    std::ofstream trace;
+    if (!trace_path.empty())
+    {
+      trace.open(trace_path);
+      if (!trace)
+        throw std::runtime_error(trace_path + ": cannot write the trace");
+      trace << "route,step,locale,nearest,unknown,distance_locale,distance_nearest,prior_locale,prior_most_likely,"
+               "most_likely,belief_locale\n";
+    }
     std::mt19937 rng(seed);
     std::normal_distribution<double> noise(0.0, 1.0);
     int with_right = 0, without_right = 0, recognitions = 0, unknown = 0, unplanned = 0, passed_unknown = 0;
     int nearest_right_any = 0;  // the nearest pattern right, rejected or not
     std::map<locale_topology::LocaleType, std::pair<int, int>> nearest_right;  // per type: right, recognitions
-    locale_topology::BeliefFilter kidnapped(trained);
+    locale_topology::BeliefFilter kidnapped(trained, motion);
     int kidnaps = 0, recovered = 0, recovered_within_2 = 0, recovery_locales = 0, worst_recovery = 0;
     double seconds = 0.0;
     for (int route = 0; route < routes; ++route)
@@ -187,7 +215,16 @@ int main(int argc, char** argv)
         const auto t0 = std::chrono::steady_clock::now();
         const auto r = recogniser.recognise(maps, locale_topology::toString(trained.locales()[truth].type));
         seconds += std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+        const std::vector<double> prior = filter.belief();
+        const int prior_best = filter.mostLikely();
         filter.update(r.likelihood);
+        if (trace)
+        {
+          const auto name = [&](int c) { return c >= 0 ? trained.locales()[c].id : std::string("-"); };
+          trace << route << ',' << recognised_on_route << ',' << id << ',' << name(r.nearest) << ',' << r.unknown << ','
+                << r.distance[truth] << ',' << (r.nearest >= 0 ? r.distance[r.nearest] : 0.0) << ',' << prior[truth]
+                << ',' << name(prior_best) << ',' << name(filter.mostLikely()) << ',' << filter.belief()[truth] << '\n';
+        }
         kidnapped.update(r.likelihood);
         ++recognised_on_route;
         if (kidnapping && recovered_after == 0 && kidnapped.mostLikely() == truth)
@@ -223,6 +260,8 @@ int main(int argc, char** argv)
               << ", \"nearest_right_rejected_or_not\": " << static_cast<double>(nearest_right_any) / recognitions
               << ", \"doors_right_without_priors\": " << nearestShare(nearest_right, locale_topology::LocaleType::kDoor)
               << ", \"rooms_right_without_priors\": " << nearestShare(nearest_right, locale_topology::LocaleType::kRoom)
+              << ", \"candidates\": " << options.candidates << ", \"temperature\": " << options.temperature << ", \"sigma_m\": " << motion.sigma_m
+              << ", \"adjacency_share\": " << motion.adjacency_share << ", \"uniform_floor\": " << motion.uniform_floor
               << ", \"max_rotation_deg\": " << max_rotation_deg << ", \"max_shift_cells\": " << max_shift
               << ", \"door_sensed_overlap\": " << (options.door_match.sensed_overlap_only ? "true" : "false")
               << ", \"room_sensed_overlap\": " << (options.room_match.sensed_overlap_only ? "true" : "false")

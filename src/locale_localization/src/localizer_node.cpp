@@ -54,6 +54,15 @@ LocaleLocalizer::LocaleLocalizer(ros::NodeHandle& nh, ros::NodeHandle& pnh) : tf
   if (max_shift_cells < 2 || max_shift_cells > 40)
     throw std::invalid_argument("parameter ~max_shift_cells must be within 2..40 cells, got " +
                                 std::to_string(max_shift_cells));
+  pnh.param("candidates", options.candidates, options.candidates);
+  pnh.param("coarse_candidates", options.coarse_candidates, options.coarse_candidates);
+  pnh.param("coarse_factor", options.coarse_factor, options.coarse_factor);
+  if (options.candidates < 0 || (options.candidates > 0 && (options.coarse_candidates < options.candidates ||
+                                                             options.coarse_factor < 1)))
+    throw std::invalid_argument("parameters ~candidates (0: every pattern, else > 0), ~coarse_candidates (>= "
+                                "~candidates) and ~coarse_factor (>= 1, dividing the grids' cells) are " +
+                                std::to_string(options.candidates) + ", " + std::to_string(options.coarse_candidates) +
+                                ", " + std::to_string(options.coarse_factor));
   pnh.param("door_sensed_overlap", options.door_match.sensed_overlap_only, options.door_match.sensed_overlap_only);
   pnh.param("room_sensed_overlap", options.room_match.sensed_overlap_only, options.room_match.sensed_overlap_only);
   for (locale_features::MatchOptions* match : { &options.door_match, &options.room_match })

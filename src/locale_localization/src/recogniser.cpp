@@ -8,6 +8,7 @@
 
 #include "locale_classify/evaluation.h"
 #include "locale_core/locale_map_io.h"
+#include "locale_localization/candidate_index.h"
 
 namespace locale_localization
 {
@@ -25,31 +26,79 @@ LocaleRecogniser::LocaleRecogniser(const locale_topology::LocaleDatabase& db, co
       options.door_match.align_sensor != options.room_match.align_sensor)
     throw std::invalid_argument("recogniser: door and room matching must compare the same sensors and align by "
                                 "the same one");
+  if (options.candidates < 0 || (options.candidates > 0 && (options.coarse_candidates < options.candidates ||
+                                                             options.coarse_factor < 1)))
+    throw std::invalid_argument("recogniser: candidates is 0 (every pattern) or a count > 0 with coarse_candidates "
+                                ">= candidates and a coarse_factor >= 1, not " + std::to_string(options.candidates) +
+                                ", " + std::to_string(options.coarse_candidates) + ", " +
+                                std::to_string(options.coarse_factor));
+  // The coarse matching: the same search over the same metres and degrees in fewer, larger cells.
+  auto coarse = [&](locale_features::MatchOptions m) {
+    m.max_shift_cells = (m.max_shift_cells + options.coarse_factor - 1) / options.coarse_factor;
+    m.blur_sigma_cells = std::max(0.5, m.blur_sigma_cells / options.coarse_factor);
+    m.rotation_step_deg *= 2.0;  // a 2 degree turn moves a coarse map's edge by under a cell
+    return m;
+  };
+  coarse_door_match_ = coarse(options.door_match);
+  coarse_room_match_ = coarse(options.room_match);
+  // The lab's rejection rule, on training data only: each pattern's distance to its nearest same-locale
+  // one. Only those distances are needed; the others stay infinite. A locale's patterns are prepared with
+  // their rotations as well while its own pairs are matched, then only without.
+  struct Pair
+  {
+    int i, j;
+    double distance;
+  };
+  std::vector<Pair> same_pairs;
+  std::map<locale_topology::LocaleType, std::vector<Eigen::VectorXd>> descriptors;
   for (size_t c = 0; c < db.locales().size(); ++c)
+  {
+    const int first = static_cast<int>(patterns_.size());
+    const auto type = db.locales()[c].type;
+    std::vector<locale_features::PreparedMaps> turned;
     for (const std::string& p : db.locales()[c].patterns)
     {
       try
       {
         const std::string path = !p.empty() && p[0] == '/' ? p : base_directory + "/" + p;
         const auto maps = locale_core::loadLocaleMapSet(path);
-        patterns_.push_back(locale_features::prepareMaps(maps, matchOf(static_cast<int>(c))));
+        const locale_features::MatchOptions& match = matchOf(static_cast<int>(c));
+        patterns_.push_back(locale_features::prepareMaps(maps, match, false));
+        if (db.locales()[c].patterns.size() > 1)
+          turned.push_back(locale_features::prepareMaps(maps, match, true));
+        if (options.candidates > 0)
+        {
+          descriptors[type].push_back(globalDescriptor(maps, match.sensors));
+          coarse_patterns_.push_back(locale_features::prepareMaps(coarseMaps(maps, options.coarse_factor),
+                                                                  coarseMatchOf(static_cast<int>(c)), false));
+        }
         pattern_geometry_.emplace(static_cast<int>(c), maps.at(options.door_match.align_sensor).geometry());
       }
       catch (const std::exception& e)
       {
         throw std::runtime_error("locale '" + db.locales()[c].id + "', pattern '" + p + "': " + e.what());
       }
+      typed_patterns_[type].push_back(static_cast<int>(pattern_locale_.size()));
       pattern_locale_.push_back(static_cast<int>(c));
     }
-  // The lab's rejection rule, on training data only: each pattern's distance to its nearest same-locale
-  // one. Only those distances are needed; the others stay infinite.
+    for (int i = 0; i < static_cast<int>(turned.size()); ++i)
+      for (int j = i + 1; j < static_cast<int>(turned.size()); ++j)
+        same_pairs.push_back({ first + i, first + j,
+                               locale_features::matchDistance(patterns_[first + i], turned[j],
+                                                              matchOf(static_cast<int>(c))) });
+  }
   const Eigen::Index n = static_cast<Eigen::Index>(patterns_.size());
   Eigen::MatrixXd same = Eigen::MatrixXd::Constant(n, n, std::numeric_limits<double>::infinity());
-  for (Eigen::Index i = 0; i < n; ++i)
-    for (Eigen::Index j = i + 1; j < n; ++j)
-      if (pattern_locale_[i] == pattern_locale_[j])
-        same(i, j) = same(j, i) = locale_features::matchDistance(patterns_[i], patterns_[j], matchOf(pattern_locale_[i]));
+  for (const Pair& pair : same_pairs)
+    same(pair.i, pair.j) = same(pair.j, pair.i) = pair.distance;
   same_locale_distance_ = std::move(same);
+  for (const auto& [type, rows] : descriptors)
+  {
+    Eigen::MatrixXd m(static_cast<Eigen::Index>(rows.size()), rows.front().size());
+    for (size_t r = 0; r < rows.size(); ++r)
+      m.row(static_cast<Eigen::Index>(r)) = rows[r].transpose();
+    candidate_index_[type] = std::make_unique<CandidateIndex>(m);
+  }
   default_threshold_ = thresholdAt(options.rejection_quantile);
 }
 
@@ -85,6 +134,11 @@ const locale_features::MatchOptions& LocaleRecogniser::matchOf(int locale) const
                                                                           : options_.door_match;
 }
 
+const locale_features::MatchOptions& LocaleRecogniser::coarseMatchOf(int locale) const
+{
+  return db_.locales()[locale].type == locale_topology::LocaleType::kRoom ? coarse_room_match_ : coarse_door_match_;
+}
+
 bool LocaleRecogniser::patternOrigin(int c, double* x, double* y) const
 {
   const auto g = pattern_geometry_.find(c);
@@ -109,27 +163,61 @@ Recognition LocaleRecogniser::recognise(const std::map<std::string, locale_core:
     out.unknown = true;
     return out;
   }
-  // The query prepared once for each type that competes, with that type's matching; the patterns are
-  // turned onto it, so it needs no rotated copies.
-  std::map<locale_topology::LocaleType, locale_features::PreparedMaps> query;
-  for (size_t i = 0; i < patterns_.size(); ++i)
+  // The query prepared once, with its rotations, for each type that competes, with that type's
+  // matching, and turned onto each pattern it is aligned with: every one of the type's, or the candidates.
+  std::vector<bool> was_aligned(n, false);
+  for (const auto& [type, rows] : typed_patterns_)
   {
-    const int c = pattern_locale_[i];
-    const auto type = db_.locales()[c].type;
     if (!type_hint.empty() && locale_topology::toString(type) != type_hint)
       continue;  // only the hinted type competes for the nearest pattern
-    auto q = query.find(type);
-    if (q == query.end())
-      q = query.emplace(type, locale_features::prepareMaps(maps, matchOf(c), false)).first;
-    out.distance[c] = std::min(out.distance[c], locale_features::matchDistance(q->second, patterns_[i], matchOf(c)));
+    const locale_features::MatchOptions& match = matchOf(pattern_locale_[rows.front()]);
+    const locale_features::PreparedMaps query = locale_features::prepareMaps(maps, match, true);
+    std::vector<int> aligned = rows;
+    if (options_.candidates > 0)
+    {
+      aligned.clear();
+      for (int r : candidate_index_.at(type)->nearest(globalDescriptor(maps, match.sensors), options_.coarse_candidates))
+        aligned.push_back(rows[r]);
+      if (static_cast<int>(aligned.size()) > options_.candidates)
+      {
+        const locale_features::MatchOptions& coarse_match = coarseMatchOf(pattern_locale_[rows.front()]);
+        const locale_features::PreparedMaps coarse_query =
+            locale_features::prepareMaps(coarseMaps(maps, options_.coarse_factor), coarse_match, true);
+        std::vector<std::pair<double, int>> ranked;
+        for (int i : aligned)
+          ranked.emplace_back(locale_features::matchDistance(coarse_patterns_[i], coarse_query, coarse_match), i);
+        std::partial_sort(ranked.begin(), ranked.begin() + options_.candidates, ranked.end());
+        aligned.clear();
+        for (int k = 0; k < options_.candidates; ++k)
+          aligned.push_back(ranked[k].second);
+      }
+    }
+    double farthest = 0.0;
+    for (int i : aligned)
+    {
+      const int c = pattern_locale_[i];
+      was_aligned[c] = true;
+      out.distance[c] = std::min(out.distance[c], locale_features::matchDistance(patterns_[i], query, match));
+      farthest = std::max(farthest, out.distance[c]);
+    }
+    if (options_.candidates > 0)
+      for (int i : rows)  // the type's locales without a candidate: at least as far as the farthest one
+        if (!std::isfinite(out.distance[pattern_locale_[i]]))
+          out.distance[pattern_locale_[i]] = farthest;
   }
-  const auto nearest = std::min_element(out.distance.begin(), out.distance.end());
-  if (!std::isfinite(*nearest))
+  // The nearest locale is one whose pattern was aligned (a locale passed over only shares the farthest
+  // candidate's distance).
+  int best = -1;
+  for (size_t c = 0; c < n; ++c)
+    if (was_aligned[c] && (best < 0 || out.distance[c] < out.distance[best]))
+      best = static_cast<int>(c);
+  if (best < 0 || !std::isfinite(out.distance[best]))
   {
     out.unknown = true;
     return out;
   }
-  out.nearest = static_cast<int>(nearest - out.distance.begin());
+  const auto nearest = out.distance.begin() + best;
+  out.nearest = best;
   const double learned = db_.locales()[out.nearest].rejection_distance;
   out.threshold = std::max(learned > 0.0 ? learned : default_threshold_, options_.min_rejection_distance);
   out.unknown = out.threshold > 0.0 && *nearest > out.threshold;

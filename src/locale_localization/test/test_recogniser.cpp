@@ -226,3 +226,67 @@ TEST(LocaleRecogniser, NoMapWithinTheRejectionFloorIsRejected)
   bad.min_rejection_distance = -1.0;
   EXPECT_THROW(LocaleRecogniser(f.db, f.dir, bad), std::invalid_argument);
 }
+
+TEST(CandidateIndex, NearestRowsFirstAllWhenFewerAndBadQueriesNamed)
+{
+  Eigen::MatrixXd d(4, 2);
+  d << 0, 0, 10, 0, 0, 10, 10, 10;
+  const CandidateIndex index(d);
+  EXPECT_EQ(index.size(), 4);
+  const std::vector<int> two = index.nearest(Eigen::Vector2d(9, 1), 2);
+  ASSERT_EQ(two.size(), 2u);
+  EXPECT_EQ(two[0], 1) << "(10, 0) is nearest to (9, 1)";
+  EXPECT_EQ(index.nearest(Eigen::Vector2d(1, 1), 10).size(), 4u);
+  EXPECT_THROW(index.nearest(Eigen::Vector3d(1, 1, 1), 1), std::invalid_argument);
+  EXPECT_THROW(index.nearest(Eigen::Vector2d(NAN, 1), 1), std::invalid_argument);
+  EXPECT_THROW(index.nearest(Eigen::Vector2d(1, 1), 0), std::invalid_argument);
+  EXPECT_THROW(CandidateIndex(Eigen::MatrixXd(0, 2)), std::invalid_argument);
+}
+
+TEST(CandidateIndex, TheDescriptorDoesNotChangeWhenTheMapShiftsAndCoarseMapsKeepWalls)
+{
+  const Eigen::VectorXd here = globalDescriptor(box(30, 35, 40, 25, 8), { "sonar", "vision" });
+  const Eigen::VectorXd moved = globalDescriptor(box(12, 50, 40, 25, 8), { "sonar", "vision" });
+  const Eigen::VectorXd other = globalDescriptor(box(30, 35, 22, 30, 15), { "sonar", "vision" });
+  ASSERT_EQ(here.size(), moved.size());
+  EXPECT_LT((here - moved).norm(), 1e-9) << "a shift within the grid changes no magnitude";
+  EXPECT_GT((here - other).norm(), 1.0);
+  EXPECT_EQ(globalDescriptor({}, { "sonar" }).size(), here.size() / 2) << "a missing map: zeros of the same size";
+
+  const auto coarse = coarseMaps(box(30, 35, 40, 25, 8), 4);
+  const locale_core::HimmGrid& sonar = coarse.at("sonar");
+  EXPECT_EQ(sonar.width(), 25);
+  EXPECT_DOUBLE_EQ(sonar.geometry().resolution, 0.8);
+  EXPECT_EQ(sonar.at(30 / 4, 40 / 4), 12) << "the west wall's cells are the greatest of their blocks";
+  EXPECT_EQ(sonar.at(12, 12), 0) << "inside the box nothing was sensed";
+  EXPECT_THROW(coarseMaps(box(30, 35, 40, 25, 8), 3), std::invalid_argument);
+}
+
+TEST(LocaleRecogniser, TheCandidateStageFindsWhatExhaustiveMatchingFinds)
+{
+  const Fixture f;
+  const LocaleRecogniser exhaustive(f.db, f.dir);
+  RecogniserOptions all_candidates;
+  all_candidates.candidates = 9;  // every pattern: the same alignments
+  all_candidates.coarse_candidates = 9;
+  const LocaleRecogniser same(f.db, f.dir, all_candidates);
+  RecogniserOptions few;
+  few.candidates = 1;
+  few.coarse_candidates = 3;
+  const LocaleRecogniser staged(f.db, f.dir, few);
+  for (const auto& query : { box(33, 31, 40, 25, 8), box(31, 36, 22, 30, 15), box(29, 34, 30, 30, 5) })
+  {
+    const Recognition e = exhaustive.recognise(query, ""), s = same.recognise(query, ""), k = staged.recognise(query, "");
+    EXPECT_EQ(s.nearest, e.nearest);
+    for (size_t c = 0; c < e.distance.size(); ++c)
+      EXPECT_NEAR(s.distance[c], e.distance[c], 1e-12);
+    EXPECT_EQ(k.nearest, e.nearest) << "the nearest pattern is among the candidates";
+    EXPECT_NEAR(k.distance[k.nearest], e.distance[e.nearest], 1e-12);
+    for (size_t c = 0; c < e.distance.size(); ++c)  // the others lie as far as the farthest candidate, not inf
+      EXPECT_TRUE(std::isfinite(k.distance[c]));
+  }
+  RecogniserOptions bad;
+  bad.candidates = 5;
+  bad.coarse_candidates = 2;
+  EXPECT_THROW(LocaleRecogniser(f.db, f.dir, bad), std::invalid_argument);
+}

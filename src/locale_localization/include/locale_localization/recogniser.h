@@ -9,11 +9,13 @@
 #include <Eigen/Core>
 
 #include <map>
+#include <memory>
 #include <string>
 #include <vector>
 
 #include "locale_core/himm_grid.h"
 #include "locale_features/map_matching.h"
+#include "locale_localization/candidate_index.h"
 #include "locale_topology/locale_database.h"
 
 namespace locale_localization
@@ -35,6 +37,14 @@ struct RecogniserOptions
   /// building taught with a few visits of each locale learns a tight rejection distance from them: a robot's
   /// own later visit, along another path, lies farther.
   double min_rejection_distance = 0.0;
+  /// The candidate stage, for buildings of thousands of map sets: 0 aligns the query with every pattern
+  /// of the competing type. k > 0: the `coarse_candidates` patterns nearest to it by their global
+  /// descriptors (candidate_index.h, a k-d tree) are aligned at `coarse_factor` times coarser resolution,
+  /// and the k best of those at full resolution; a locale with no pattern among the k is taken to lie as
+  /// far as the farthest of them.
+  int candidates = 0;
+  int coarse_candidates = 200;
+  int coarse_factor = 2;
 };
 
 struct Recognition
@@ -77,13 +87,22 @@ public:
 private:
   locale_topology::LocaleDatabase db_;
   RecogniserOptions options_;
+  /// Prepared without their rotated copies (the query is turned onto each instead): a pattern then
+  /// takes about a twentieth of the memory, what lets a recogniser hold thousands.
   std::vector<locale_features::PreparedMaps> patterns_;
+  /// Per locale type with patterns: its candidate index (rows in the order of its patterns below).
+  std::map<locale_topology::LocaleType, std::unique_ptr<CandidateIndex>> candidate_index_;
+  std::map<locale_topology::LocaleType, std::vector<int>> typed_patterns_;
+  /// With candidates: every pattern at coarse_factor times coarser resolution, and the matching there.
+  std::vector<locale_features::PreparedMaps> coarse_patterns_;
+  locale_features::MatchOptions coarse_door_match_, coarse_room_match_;
   std::vector<int> pattern_locale_;
   std::map<int, locale_core::GridGeometry> pattern_geometry_;  ///< per locale with patterns: its first one's
   double default_threshold_ = 0.0;
   Eigen::MatrixXd same_locale_distance_;  ///< between training patterns of one locale (others +inf)
 
   const locale_features::MatchOptions& matchOf(int locale) const;
+  const locale_features::MatchOptions& coarseMatchOf(int locale) const;
   double thresholdAt(double quantile) const;
 };
 
