@@ -261,8 +261,8 @@ def markdown(rows, overall, args, summaries):
                        "%s (%s)" % (pct(x["best_e632"]), x["best"])] if x else ["-", "-", "-", "-"])
         lines.append("| %s | %s | %s | %s |" % (r["building"], r["variant"], alike, " | ".join(cells)))
     lines += ["", "Recognition along routes (`route_bench`, %d routes a building: a random door to a random room along "
-              "the route the locale graph plans, each locale recognised from a map set of runs 8-10 the recogniser "
-              "did not train on; trained on runs 1-7). `priors`: the belief filter's most likely locale; `alone`: "
+              "the route the locale graph plans, each locale recognised from a map set of runs 7-9 the recogniser "
+              "did not train on; trained on runs 0-6). `priors`: the belief filter's most likely locale; `alone`: "
               "the nearest pattern; `kidnapped`: each route's start a kidnapping from the last route's room, of "
               "those the share whose belief was right again within 2 locales, and the mean locales it took." % ROUTES,
               "", "| building | variant | recognitions | priors | alone | kidnapped: within 2 | mean locales |",
