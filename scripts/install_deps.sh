@@ -20,9 +20,9 @@ PACKAGES=(
   pluginlib-dev libcv-bridge-dev libimage-transport-dev libdiagnostic-updater-dev python3-diagnostic-updater
   libdynamic-reconfigure-config-init-mutex-dev python3-dynamic-reconfigure
   rviz librviz-dev
-  # MRPT 2.5, OpenCV, Eigen
+  # MRPT 2.5 (and nanoflann, its k-d tree, which MRPT's math headers bring and the localizer uses), OpenCV, Eigen
   libmrpt-maps-dev libmrpt-obs-dev libmrpt-slam-dev libmrpt-kinematics-dev
-  libmrpt-ros1bridge-dev libmrpt-random-dev libmrpt-config-dev libmrpt-img-dev
+  libmrpt-ros1bridge-dev libmrpt-random-dev libmrpt-config-dev libmrpt-img-dev libnanoflann-dev
   libopencv-dev libeigen3-dev libyaml-cpp-dev libfftw3-dev
   # tests
   libgtest-dev googletest

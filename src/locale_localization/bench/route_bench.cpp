@@ -215,8 +215,13 @@ int main(int argc, char** argv)
         const auto t0 = std::chrono::steady_clock::now();
         const auto r = recogniser.recognise(maps, locale_topology::toString(trained.locales()[truth].type));
         seconds += std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-        const std::vector<double> prior = filter.belief();
-        const int prior_best = filter.mostLikely();
+        std::vector<double> prior;  // for the trace only
+        int prior_best = -1;
+        if (trace)
+        {
+          prior = filter.belief();
+          prior_best = filter.mostLikely();
+        }
         filter.update(r.likelihood);
         if (trace)
         {

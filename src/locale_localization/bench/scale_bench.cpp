@@ -25,7 +25,7 @@ namespace
 {
 const char* kUsage =
     "usage: scale_bench DATASET [DATASET ...] [--sizes 200,1000,5000] [--queries 100] [--candidates 20]\n"
-    "                   [--coarse-candidates 200] [--coarse-factor 4] [--seed 1]\n"
+    "                   [--coarse-candidates 200] [--coarse-factor 2] [--seed 1]\n"
     "  DATASET: a dataset folder (index.csv), e.g. each building's of make floorplans; their map sets are\n"
     "  pooled. One JSON line per size: ms per recognition with the candidate stage (ours) and exhaustive\n"
     "  (peer), and both shares of queries whose nearest locale is right (up to --queries; fewer where a\n"
@@ -50,18 +50,23 @@ struct Measured
   double ms = 0.0, right = 0.0;
 };
 
+struct Query
+{
+  PoolEntry entry;
+  std::map<std::string, locale_core::HimmGrid> maps;
+};
+
 Measured measure(const locale_localization::LocaleRecogniser& recogniser, const locale_topology::LocaleDatabase& db,
-                 const std::vector<PoolEntry>& queries)
+                 const std::vector<Query>& queries)
 {
   int right = 0;
   double seconds = 0.0;
-  for (const PoolEntry& q : queries)
+  for (const Query& q : queries)
   {
-    const auto maps = locale_core::loadLocaleMapSet(q.path);
     const auto t0 = std::chrono::steady_clock::now();
-    const auto r = recogniser.recognise(maps, q.type);
+    const auto r = recogniser.recognise(q.maps, q.entry.type);
     seconds += std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-    right += r.nearest >= 0 && db.locales()[r.nearest].id == q.locale;
+    right += r.nearest >= 0 && db.locales()[r.nearest].id == q.entry.locale;
   }
   return { 1000.0 * seconds / queries.size(), static_cast<double>(right) / queries.size() };
 }
@@ -181,10 +186,13 @@ int main(int argc, char** argv)
         l.patterns = paths;
         db.addLocale(l);
       }
+      std::vector<Query> loaded;  // read once, recognised by each recogniser
+      for (const PoolEntry& q : asked)
+        loaded.push_back({ q, locale_core::loadLocaleMapSet(q.path) });
       const auto t0 = std::chrono::steady_clock::now();
       const locale_localization::LocaleRecogniser exhaustive(db, "", locale_localization::RecogniserOptions());
       const double load_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-      const Measured peer = measure(exhaustive, db, asked);
+      const Measured peer = measure(exhaustive, db, loaded);
       std::vector<Measured> staged;
       for (int k : candidates)
       {
@@ -192,13 +200,14 @@ int main(int argc, char** argv)
         options.candidates = k;
         options.coarse_candidates = std::max(k, coarse_candidates);
         options.coarse_factor = coarse_factor;
-        staged.push_back(measure(locale_localization::LocaleRecogniser(db, "", options), db, asked));
+        staged.push_back(measure(locale_localization::LocaleRecogniser(db, "", options), db, loaded));
       }
       const Measured& ours = staged.front();
       std::cout << "{\"bench\": \"recognition_time_" << size << "\", \"ours\": " << ours.ms << ", \"peer\": " << peer.ms
                 << ", \"unit\": \"ms per recognition\", \"ratio\": " << (ours.ms > 0 ? peer.ms / ours.ms : 0.0)
                 << ", \"peer_name\": \"exhaustive aligned matching (every map set)\", \"accuracy_ours\": " << ours.right
-                << ", \"accuracy_peer\": " << peer.right << ", \"candidates\": " << candidates.front() << ", \"coarse_candidates\": " << coarse_candidates << ", \"coarse_factor\": " << coarse_factor
+                << ", \"accuracy_peer\": " << peer.right << ", \"candidates\": " << candidates.front()
+                << ", \"coarse_candidates\": " << coarse_candidates << ", \"coarse_factor\": " << coarse_factor
                 << ", \"map_sets\": " << size << ", \"locales\": " << db.locales().size()
                 << ", \"queries\": " << asked.size() << ", \"datasets\": " << datasets.size()
                 << ", \"load_s\": " << load_s;

@@ -6,8 +6,6 @@
 #include <cmath>
 #include <stdexcept>
 
-#include "locale_features/features.h"
-
 namespace locale_localization
 {
 Eigen::VectorXd globalDescriptor(const std::map<std::string, locale_core::HimmGrid>& maps,
@@ -27,7 +25,7 @@ Eigen::VectorXd globalDescriptor(const std::map<std::string, locale_core::HimmGr
     cv::Mat cells(g.height(), g.width(), CV_64F);
     for (int y = 0; y < g.height(); ++y)
       for (int x = 0; x < g.width(); ++x)
-        cells.at<double>(y, x) = g.at(x, y) / 15.0;
+        cells.at<double>(y, x) = static_cast<double>(g.at(x, y)) / locale_core::kMaxCertainty;
     cv::Mat spectrum;
     cv::dft(cells, spectrum, cv::DFT_COMPLEX_OUTPUT);
     // |F(u, v)| is the same for the map shifted anywhere; F(-u, -v) is F(u, v)'s conjugate.

@@ -165,6 +165,15 @@ Recognition LocaleRecogniser::recognise(const std::map<std::string, locale_core:
   }
   // The query prepared once, with its rotations, for each type that competes, with that type's
   // matching, and turned onto each pattern it is aligned with: every one of the type's, or the candidates.
+  // With the candidate stage, the query's descriptor and coarse maps, once (both types compare the same
+  // sensors).
+  Eigen::VectorXd descriptor;
+  std::map<std::string, locale_core::HimmGrid> coarse_maps;
+  if (options_.candidates > 0)
+  {
+    descriptor = globalDescriptor(maps, options_.door_match.sensors);
+    coarse_maps = coarseMaps(maps, options_.coarse_factor);
+  }
   std::vector<bool> was_aligned(n, false);
   for (const auto& [type, rows] : typed_patterns_)
   {
@@ -176,13 +185,12 @@ Recognition LocaleRecogniser::recognise(const std::map<std::string, locale_core:
     if (options_.candidates > 0)
     {
       aligned.clear();
-      for (int r : candidate_index_.at(type)->nearest(globalDescriptor(maps, match.sensors), options_.coarse_candidates))
+      for (int r : candidate_index_.at(type)->nearest(descriptor, options_.coarse_candidates))
         aligned.push_back(rows[r]);
       if (static_cast<int>(aligned.size()) > options_.candidates)
       {
         const locale_features::MatchOptions& coarse_match = coarseMatchOf(pattern_locale_[rows.front()]);
-        const locale_features::PreparedMaps coarse_query =
-            locale_features::prepareMaps(coarseMaps(maps, options_.coarse_factor), coarse_match, true);
+        const locale_features::PreparedMaps coarse_query = locale_features::prepareMaps(coarse_maps, coarse_match, true);
         std::vector<std::pair<double, int>> ranked;
         for (int i : aligned)
           ranked.emplace_back(locale_features::matchDistance(coarse_patterns_[i], coarse_query, coarse_match), i);
@@ -192,18 +200,21 @@ Recognition LocaleRecogniser::recognise(const std::map<std::string, locale_core:
           aligned.push_back(ranked[k].second);
       }
     }
-    double farthest = 0.0;
     for (int i : aligned)
     {
       const int c = pattern_locale_[i];
       was_aligned[c] = true;
       out.distance[c] = std::min(out.distance[c], locale_features::matchDistance(patterns_[i], query, match));
-      farthest = std::max(farthest, out.distance[c]);
     }
     if (options_.candidates > 0)
+    {
+      double farthest = 0.0;  // of the aligned locales' distances (each its nearest aligned pattern's)
+      for (int i : aligned)
+        farthest = std::max(farthest, out.distance[pattern_locale_[i]]);
       for (int i : rows)  // the type's locales without a candidate: at least as far as the farthest one
-        if (!std::isfinite(out.distance[pattern_locale_[i]]))
+        if (!was_aligned[pattern_locale_[i]])
           out.distance[pattern_locale_[i]] = farthest;
+    }
   }
   // The nearest locale is one whose pattern was aligned (a locale passed over only shares the farthest
   // candidate's distance).
@@ -216,11 +227,11 @@ Recognition LocaleRecogniser::recognise(const std::map<std::string, locale_core:
     out.unknown = true;
     return out;
   }
-  const auto nearest = out.distance.begin() + best;
   out.nearest = best;
+  const double nearest = out.distance[best];
   const double learned = db_.locales()[out.nearest].rejection_distance;
   out.threshold = std::max(learned > 0.0 ? learned : default_threshold_, options_.min_rejection_distance);
-  out.unknown = out.threshold > 0.0 && *nearest > out.threshold;
+  out.unknown = out.threshold > 0.0 && nearest > out.threshold;
   if (out.unknown)
   {
     // No locale's map is like it: no information among the hinted type, but the hint still tells the type.
@@ -232,7 +243,7 @@ Recognition LocaleRecogniser::recognise(const std::map<std::string, locale_core:
   for (size_t c = 0; c < n; ++c)
   {
     if (std::isfinite(out.distance[c]))
-      out.likelihood[c] = std::exp(-(out.distance[c] - *nearest) / options_.temperature);
+      out.likelihood[c] = std::exp(-(out.distance[c] - nearest) / options_.temperature);
     else
       out.likelihood[c] = options_.other_type_likelihood;  // the other type, or no patterns to compare
   }

@@ -15,6 +15,7 @@
 
 #include "locale_core/command_line.h"
 #include "locale_core/dataset_index.h"
+#include "locale_core/pose2d.h"
 #include "locale_import/visits.h"
 #include "locale_world/door_graph.h"
 #include "locale_world/world_io.h"
@@ -116,6 +117,13 @@ locale_topology::LocaleDatabase fromLocalesFile(const std::string& path)
   return db;
 }
 
+/// West to east, and south to north where two frames lie above each other: the order a straight
+/// corridor's doors are toured in.
+bool westOf(const locale_core::Pose2D& a, const locale_core::Pose2D& b)
+{
+  return a.x != b.x ? a.x < b.x : a.y < b.y;
+}
+
 locale_topology::LocaleDatabase fromWorld(const std::string& path)
 {
   const locale_world::World world = locale_world::loadWorld(path);
@@ -125,7 +133,7 @@ locale_topology::LocaleDatabase fromWorld(const std::string& path)
   for (const auto& l : world.locales())
     if (l.type == locale_world::LocaleType::kDoor)
       doors.push_back(&l);
-  std::sort(doors.begin(), doors.end(), [](auto* a, auto* b) { return a->frame.x < b->frame.x; });
+  std::sort(doors.begin(), doors.end(), [](auto* a, auto* b) { return westOf(a->frame, b->frame); });
   auto add = [&](const locale_world::Locale& l, const std::string& entered_through) {
     locale_topology::Locale t;
     t.id = l.id;
@@ -138,11 +146,10 @@ locale_topology::LocaleDatabase fromWorld(const std::string& path)
   };
   for (const auto* door : doors)  // west to east: a stable order for the database's readers
     add(*door, "");
-  // Each relation from its western door (the southern of two above each other), listed west to east, so
-  // that a straight corridor's read as a tour along it.
+  // Each relation from its western door, listed west to east, so that a straight corridor's read as a
+  // tour along it.
   auto west_of = [&](const std::string& a, const std::string& b) {
-    const auto &fa = world.locale(a).frame, &fb = world.locale(b).frame;
-    return fa.x != fb.x ? fa.x < fb.x : fa.y < fb.y;
+    return westOf(world.locale(a).frame, world.locale(b).frame);
   };
   std::vector<std::pair<std::string, std::string>> pairs;
   for (auto [a, b] : locale_world::neighbouringDoors(world))
