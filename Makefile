@@ -121,7 +121,9 @@ bench-delivery: locales
 # FLOORPLAN_FRESH=1 builds them all again. FLOORPLAN_ROWS=dir takes finished rows kept there too (the rows
 # of our own full run: src/locale_import/results/floorplans). FLOORPLAN_REAL_LIKE=1: real-like datasets
 # (build_dataset --real-like, the front-laser robot) into out/floorplans_real_like/ (its floorplans.md).
+# FLOORPLAN_TEXTURE_SEED (default 1): the walls' paint and posters for the cameras; 0: plain walls.
 FLOORPLAN_RUNS ?= 10
+FLOORPLAN_TEXTURE_SEED ?= 1
 floorplans: build
 	@if [ -z "$(FLOORPLANS)" ]; then echo "floorplans: give the folder, FLOORPLANS=dir"; exit 2; fi
 	@$(IN_WS) /usr/bin/python3 $(CURDIR)/scripts/run_floorplans.py $(abspath $(FLOORPLANS)) \
@@ -129,7 +131,7 @@ floorplans: build
 	  --runs $(FLOORPLAN_RUNS) --jobs $(JOBS) --seed $(SEED) --bootstrap $(BOOTSTRAP) \
 	  $(if $(FLOORPLAN_REAL_LIKE),,--report $(OUT)/report.md) \
 	  $(if $(FLOORPLAN_ROWS),--rows $(abspath $(FLOORPLAN_ROWS))) $(if $(FLOORPLAN_FRESH),--fresh) \
-	  $(if $(FLOORPLAN_REAL_LIKE),--real-like)
+	  $(if $(FLOORPLAN_REAL_LIKE),--real-like) --texture-seed $(FLOORPLAN_TEXTURE_SEED)
 
 # Every loader fuzzed (libFuzzer, clang-14, AddressSanitizer and UndefinedBehaviorSanitizer): the workspace
 # configured once more in its own build and devel directories (build_fuzz, devel_fuzz, -DLOCALE_SANITIZE=ON

@@ -11,7 +11,10 @@ OUT/floorplans.md: per building and overall, the E632 error of rooms and doors f
 pipelines and the best one, and the share right along routes.
 
 usage: run_floorplans.py FOLDER OUT [--runs 10] [--jobs 2] [--seed 1] [--bootstrap 200] [--plans a,b]
-                         [--report REPORT.md] [--rows DIR] [--fresh]
+                         [--texture-seed 1] [--report REPORT.md] [--rows DIR] [--fresh]
+The walls carry paint, posters and door frames for the cameras (image_to_world --texture-seed; 0: plain
+walls), and the lab runs a second time without the vision maps (locale_lab --without-sensors vision):
+what the cameras add, per building.
 With --report, the table also goes into that report (the lab's out/report.md), as a section of its own
 that a later run replaces.
 
@@ -122,7 +125,7 @@ def inputs_of(folder, name, variant, args):
     modification times, which a copy of the folder changes) and the code (code_fingerprint)."""
     images = [name + (".png" if variant == "empty" else "_furnitures.png"), name + "_gt_segmentation.png"]
     inputs = {"runs": args.runs, "seed": args.seed, "bootstrap": args.bootstrap, "code": args.code,
-              "images": {i: content_hash(os.path.join(folder, i)) for i in images}}
+              "texture_seed": args.texture_seed, "images": {i: content_hash(os.path.join(folder, i)) for i in images}}
     if args.real_like:  # absent otherwise, so the thesis-style rows kept before it stay valid
         inputs["real_like"] = True
     return inputs
@@ -176,7 +179,8 @@ def measure_building(folder, here, name, variant, args):
         return dict(row, error="no " + os.path.basename(plan))
     world = os.path.join(here, "world.yaml")
     if run([tool("locale_world", "image_to_world"), "--occupancy", plan, "--labels",
-            os.path.join(folder, name + "_gt_segmentation.png"), "--out", world], log):
+            os.path.join(folder, name + "_gt_segmentation.png"), "--texture-seed", str(args.texture_seed),
+            "--out", world], log):
         return dict(row, error="image_to_world failed (see %s)" % log)
     dataset = os.path.join(here, "dataset")
     style = ["--robot", REAL_LIKE_ROBOT, "--real-like"] if args.real_like else ["--robot", ROBOT]
@@ -186,6 +190,15 @@ def measure_building(folder, here, name, variant, args):
     if run(["/usr/bin/python3", tool("locale_lab", "locale_lab"), "--dataset", dataset, "--out", here, "--world",
             world, "--bootstrap", str(args.bootstrap), "--seed", str(args.seed)], log):
         return dict(row, error="the lab found too little to classify (see %s)" % log)
+    # What the cameras add: the same dataset without its vision maps (the real-like robot has no cameras).
+    blind = os.path.join(here, "without_vision")
+    without_vision = None
+    if not args.real_like:
+        if run(["/usr/bin/python3", tool("locale_lab", "locale_lab"), "--dataset", dataset, "--out", blind,
+                "--world", world, "--bootstrap", str(args.bootstrap), "--seed", str(args.seed),
+                "--without-sensors", "vision"], log) == 0:
+            with open(os.path.join(blind, "results.json")) as f:
+                without_vision = json.load(f)
     database = os.path.join(here, "locales.yaml")
     if run([tool("locale_manager", "build_locale_database"), "--world", world, "--dataset", dataset,
             "--out", database], log):
@@ -204,6 +217,10 @@ def measure_building(folder, here, name, variant, args):
                   "seen_once": len(results.get("seen_once", {}).get(t, []))}
         for p in PIPELINES:
             row[t][p] = r["pipelines"][p]["e632_error"]
+        blind_r = (without_vision or {}).get(t)
+        if blind_r:
+            row[t]["without_vision"] = {"best": blind_r["best"],
+                                        "best_e632": blind_r["pipelines"][blind_r["best"]]["e632_error"]}
     return row
 
 
@@ -276,17 +293,31 @@ def markdown(rows, overall, args, summaries):
                 x["mean_locales_to_recover"]))
         elif "error" not in r:
             lines.append("| %s | %s | - | - | - | - | - |" % (r["building"], r["variant"]))
+    if any("without_vision" in r.get(t, {}) for r in rows for t in ("room", "door")):
+        lines += ["", "What the cameras add (the walls painted, postered and framed per room, `--texture-seed %d`): "
+                  "the best pipeline's E632 with every map, and the lab once more without the vision maps "
+                  "(`locale_lab --without-sensors vision`)." % args.texture_seed, "",
+                  "| building | variant | rooms | without vision | doors | without vision |",
+                  "| --- | --- | --- | --- | --- | --- |"]
+        for r in rows:
+            cells = []
+            for t in ("room", "door"):
+                x = r.get(t) or {}
+                w = x.get("without_vision")
+                cells += [pct(x.get("best_e632")), "%s (%s)" % (pct(w["best_e632"]), w["best"]) if w else "-"]
+            if "error" not in r:
+                lines.append("| %s | %s | %s |" % (r["building"], r["variant"], " | ".join(cells)))
     for title, key in (("Overall (mean +- sd, min to max, over the buildings with that locale type)", "all"),
                        ("Over the buildings where fewer than half the rooms have a look-alike", "distinct"),
                        ("Over the buildings where half the rooms or more have a look-alike", "look_alike")):
         lines += ["", title + ":", "", "| locale type | pipeline | buildings | mean | sd | min | max |",
                   "| --- | --- | --- | --- | --- | --- | --- |"]
         for t in ("room", "door"):
-            for p in PIPELINES + ("best",):
+            for p in PIPELINES + ("best", "best_without_vision"):
                 s = overall[key][t][p]
                 if s:
-                    lines.append("| %s | %s | %d | %s | %s | %s | %s |" % (t, p, s["n"], pct(s["mean"]), pct(s["sd"]),
-                                                                          pct(s["min"]), pct(s["max"])))
+                    lines.append("| %s | %s | %d | %s | %s | %s | %s |" % (t, p.replace("_", " "), s["n"], pct(s["mean"]),
+                                                                          pct(s["sd"]), pct(s["min"]), pct(s["max"])))
         for p, label in (("with_priors", "right, with the priors"), ("without_priors", "right, nearest pattern alone"),
                          ("recovered_within_2", "kidnapped, right again within 2")):
             s = overall[key]["route"][p]
@@ -305,6 +336,8 @@ def main(argv):
     p.add_argument("--seed", type=int, default=1)
     p.add_argument("--bootstrap", type=int, default=200)
     p.add_argument("--plans", default="", help="comma-separated plan names (default: all)")
+    p.add_argument("--texture-seed", type=int, default=1,
+                   help="the walls' paint and posters for the cameras (image_to_world; 0: plain walls)")
     p.add_argument("--report", default="", help="a report to put the table into (its own section)")
     p.add_argument("--rows", default="", help="a folder of finished rows kept elsewhere, taken like this run's own")
     p.add_argument("--fresh", action="store_true", help="build every building again, none taken from an earlier run")
@@ -339,8 +372,16 @@ def main(argv):
 
     groups = {"all": rows, "distinct": [r for r in rows if not mostly_alike(r)],
               "look_alike": [r for r in rows if mostly_alike(r)]}
-    overall = {key: {t: {pl: spread([r[t][pl if pl != "best" else "best_e632"] for r in group if t in r])
-                         for pl in PIPELINES + ("best",)} for t in ("room", "door")} for key, group in groups.items()}
+    def value(r, t, pl):
+        if pl == "best":
+            return r[t]["best_e632"]
+        if pl == "best_without_vision":
+            return r[t].get("without_vision", {}).get("best_e632")
+        return r[t][pl]
+
+    overall = {key: {t: {pl: spread([v for v in (value(r, t, pl) for r in group if t in r) if v is not None])
+                         for pl in PIPELINES + ("best", "best_without_vision")} for t in ("room", "door")}
+               for key, group in groups.items()}
     for key, group in groups.items():
         routed = [r["route"] for r in group if "route" in r]
         overall[key]["route"] = {
@@ -348,6 +389,7 @@ def main(argv):
             "without_priors": spread([x["accuracy_without_priors"] for x in routed]),
             "recovered_within_2": spread([x["kidnaps_recovered_within_2"] / max(1, x["kidnaps"]) for x in routed])}
     summary = {"runs": args.runs, "seed": args.seed, "bootstrap": args.bootstrap, "real_like": args.real_like,
+               "texture_seed": args.texture_seed,
                "plans": summaries, "buildings": rows,
                "overall": overall, "elapsed_s": round(time.time() - started),
                "building_s": sum(r.get("elapsed_s", 0) for r in rows)}

@@ -72,7 +72,8 @@ class FloorplansCommand(unittest.TestCase):
             for t in ("room", "door"):
                 # A locale the robot could map only once is reported apart, not scored.
                 self.assertEqual(r[t]["classes"] + r[t]["seen_once"], 3 if t == "room" else 2, (r["variant"], t))
-                for e in (r[t]["thesis_mmd"], r[t]["thesis_3nn"], r[t]["best_e632"]):
+                for e in (r[t]["thesis_mmd"], r[t]["thesis_3nn"], r[t]["best_e632"],
+                          r[t]["without_vision"]["best_e632"]):
                     self.assertTrue(0.0 <= e <= 1.0)
             # Recognised along routes on the graph of the plan's doorways and rooms (run 3 held out).
             route = r["route"]
@@ -83,11 +84,18 @@ class FloorplansCommand(unittest.TestCase):
         # Two door lines, each one doorway (one locale) though two rooms list it.
         self.assertEqual(summary["plans"]["three_rooms"], {"doorways": 2, "rooms": 3, "look_alike_rooms": 2})
         self.assertEqual(summary["overall"]["all"]["room"]["best"]["n"], 2)
+        self.assertEqual(summary["overall"]["all"]["door"]["best_without_vision"]["n"], 2)
+        self.assertEqual(summary["texture_seed"], 1)
+        # The plan's walls textured for the cameras, each room its own paint.
+        with open(os.path.join(self.out, "three_rooms_empty", "world.yaml")) as f:
+            world = f.read()
+        self.assertIn("bands:", world)
         with open(os.path.join(self.out, "floorplans.md")) as f:
             table = f.read()
         self.assertIn("| three_rooms | empty | 2 of 3 | 3 |", table)
         self.assertIn("| three_rooms | furnished | 2 of 3 | 3 |", table)
         self.assertIn("Recognition along routes", table)
+        self.assertIn("What the cameras add", table)
         with open(self.report) as f:
             report = f.read()
         self.assertTrue(report.startswith("# The lab's report"), "the report's own text is kept")

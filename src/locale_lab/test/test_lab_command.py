@@ -191,6 +191,23 @@ class LabCommand(unittest.TestCase):
         self.assertEqual(run.returncode, 2)
         self.assertIn("--leave-out: no locale room_eb999", run.stderr)
 
+    def test_a_sensor_left_out_and_the_aligning_or_an_absent_one_refused(self):
+        out = os.path.join(self.tmp, "out_without_vision")
+        run = lab("--dataset", self.dataset, "--out", out, "--bootstrap", "5", "--without-sensors", "vision")
+        self.assertEqual(run.returncode, 0, run.stderr)
+        with open(os.path.join(out, "results.json")) as f:
+            results = json.load(f)
+        self.assertEqual(results["without_sensors"], ["vision"])
+        for t in ("room", "door"):
+            for name in ("thesis_3nn", "thesis_mmd"):
+                chosen = [step["name"] for step in results[t]["pipelines"][name]["selection"]]
+                self.assertTrue(chosen, (t, name))
+                self.assertFalse([c for c in chosen if c.endswith("_V")], (t, name, chosen))
+        for sensor, message in (("sonar", "aligns every match"), ("camera", "no map set has a camera map")):
+            run = lab("--dataset", self.dataset, "--out", out, "--without-sensors", sensor)
+            self.assertEqual(run.returncode, 2, sensor)
+            self.assertIn(message, run.stderr)
+
     def test_a_missing_index_and_a_bad_option_are_refused(self):
         run = lab("--dataset", os.path.join(self.tmp, "nowhere"), "--out", os.path.join(self.tmp, "o"))
         self.assertEqual(run.returncode, 2)

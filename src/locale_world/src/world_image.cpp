@@ -1,5 +1,6 @@
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
 #include <filesystem>
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
@@ -18,20 +19,22 @@ cv::Mat readGrey(const std::string& path, const char* what)
   return image;
 }
 
-/// Wall surfaces along every boundary between a wall pixel and a free one, merged into runs.
-std::vector<Surface> boundaryWalls(const cv::Mat& occupied, const ImageWorldOptions& o)
+/// Wall surfaces along every boundary between a wall pixel and a free one, merged into runs; `free_side`
+/// gets each wall's unit normal towards its free pixels.
+std::vector<Surface> boundaryWalls(const cv::Mat& occupied, const ImageWorldOptions& o, std::vector<Vec2>& free_side)
 {
   const int h = occupied.rows, w = occupied.cols;
   auto wall = [&](int r, int c) { return r >= 0 && c >= 0 && r < h && c < w && occupied.at<uint8_t>(r, c) != 0; };
   auto x_at = [&](int c) { return o.origin_x + c * o.resolution; };
   auto y_at = [&](int r) { return o.origin_y + (h - r) * o.resolution; };  // row 0 at the top
   std::vector<Surface> walls;
-  auto add = [&](const char* tag, Vec2 a, Vec2 b) {
+  auto add = [&](const char* tag, Vec2 a, Vec2 b, Vec2 normal) {
     Surface s;
     s.id = std::string(tag) + std::to_string(walls.size());
     s.points = { a, b };
     s.height = o.wall_height;
     walls.push_back(s);
+    free_side.push_back(normal);
   };
   for (int r = 0; r <= h; ++r)  // the line between rows r - 1 and r
     for (int c = 0; c < w;)
@@ -44,7 +47,8 @@ std::vector<Surface> boundaryWalls(const cv::Mat& occupied, const ImageWorldOpti
       int end = c;
       while (end < w && wall(r - 1, end) != wall(r, end) && wall(r, end) == wall(r, c))
         ++end;
-      add("h", { x_at(c), y_at(r) }, { x_at(end), y_at(r) });
+      // Row r lies below the line: a wall there leaves the free side above.
+      add("h", { x_at(c), y_at(r) }, { x_at(end), y_at(r) }, { 0.0, wall(r, c) ? 1.0 : -1.0 });
       c = end;
     }
   for (int c = 0; c <= w; ++c)  // the line between columns c - 1 and c
@@ -58,10 +62,131 @@ std::vector<Surface> boundaryWalls(const cv::Mat& occupied, const ImageWorldOpti
       int end = r;
       while (end < h && wall(end, c - 1) != wall(end, c) && wall(end, c) == wall(r, c))
         ++end;
-      add("v", { x_at(c), y_at(r) }, { x_at(c), y_at(end) });
+      add("v", { x_at(c), y_at(r) }, { x_at(c), y_at(end) }, { wall(r, c) ? -1.0 : 1.0, 0.0 });
       r = end;
     }
   return walls;
+}
+
+/// splitmix64: a small generator whose draws are the same on every platform (the standard library's
+/// distributions are not), so a plan gives the same world everywhere.
+class TextureRandom
+{
+public:
+  explicit TextureRandom(std::uint64_t state) : state_(state) {}
+  double uniform() { return static_cast<double>(next() >> 11) * 0x1.0p-53; }
+  double uniform(double lo, double hi) { return lo + (hi - lo) * uniform(); }
+
+private:
+  std::uint64_t next()
+  {
+    std::uint64_t z = (state_ += 0x9e3779b97f4a7c15ULL);
+    z = (z ^ (z >> 30)) * 0xbf58476d1ce4e5b9ULL;
+    z = (z ^ (z >> 27)) * 0x94d049bb133111ebULL;
+    return z ^ (z >> 31);
+  }
+  std::uint64_t state_;
+};
+
+std::uint64_t mixHash(std::uint64_t h, std::uint64_t value)
+{
+  for (int k = 0; k < 8; ++k)  // FNV-1a over the value's bytes
+  {
+    h ^= (value >> (8 * k)) & 0xffU;
+    h *= 1099511628211ULL;
+  }
+  return h;
+}
+
+std::uint64_t mixHash(std::uint64_t h, const std::string& text)
+{
+  for (unsigned char c : text)
+  {
+    h ^= c;
+    h *= 1099511628211ULL;
+  }
+  return h;
+}
+
+std::uint64_t centimetres(double metres)
+{
+  return static_cast<std::uint64_t>(static_cast<std::int64_t>(std::llround(metres * 100.0)));
+}
+
+/// Posters on a wall of `length` m: bands 0.4-1.0 m wide, 0.3 m clear of its ends and 0.2 m of each other,
+/// each dark or bright against the paint.
+std::vector<IntensityBand> posters(TextureRandom& rng, double length, double paint, int most)
+{
+  std::vector<IntensityBand> out;
+  const double tones[] = { 0.12, 0.25, 0.85, 0.95 };
+  for (int attempt = 0; attempt < 20 && static_cast<int>(out.size()) < most; ++attempt)
+  {
+    const double width = rng.uniform(0.4, 1.0), from = rng.uniform(0.3, length - 0.3 - width);
+    double tone = tones[static_cast<int>(rng.uniform() * 4.0) % 4];
+    if (std::abs(tone - paint) < 0.25)
+      tone = paint < 0.5 ? 0.95 : 0.12;
+    if (from < 0.3 || from + width > length - 0.3 || std::any_of(out.begin(), out.end(), [&](const IntensityBand& b) {
+          return from < b.to + 0.2 && from + width > b.from - 0.2;
+        }))
+      continue;
+    out.push_back({ from, from + width, tone });
+  }
+  std::sort(out.begin(), out.end(), [](const IntensityBand& a, const IntensityBand& b) { return a.from < b.from; });
+  return out;
+}
+
+/// What the cameras see on a plan's walls (ImageWorldOptions::texture_seed): each room's walls painted
+/// one shade of its own with posters on them, the space outside every room (corridors, halls) one shade
+/// with notice boards, and a dark frame beside each doorway, as in the default world. Every wall's draws
+/// come from the seed, its room's id and its end points, so a change elsewhere in the plan leaves it as it was.
+void textureWalls(std::vector<Surface>& walls, const std::vector<Vec2>& free_side, const std::vector<Room>& rooms,
+                  const std::vector<Doorway>& doorways, std::uint64_t seed)
+{
+  constexpr double kFrameWidth = 0.12, kFrameTone = 0.12, kJambReach = 0.15, kCorridorPaint = 0.55;
+  const std::uint64_t base = mixHash(14695981039346656037ULL, seed);
+  for (size_t k = 0; k < walls.size(); ++k)
+  {
+    Surface& wall = walls[k];
+    const Vec2 a = wall.points.front(), b = wall.points.back();
+    const double length = (b - a).norm();
+    const Vec2 probe = (a + b) * 0.5 + free_side[k] * 0.15;
+    const auto room = std::find_if(rooms.begin(), rooms.end(), [&](const Room& r) { return pointInPolygon(probe, r.polygon); });
+    const std::string region = room == rooms.end() ? std::string() : room->id;
+    std::uint64_t key = mixHash(base, region);
+    TextureRandom shade(key);
+    for (double v : { a.x, a.y, b.x, b.y })
+      key = mixHash(key, centimetres(v));
+    TextureRandom rng(key);
+    std::vector<IntensityBand> bands;
+    if (room != rooms.end())
+    {
+      wall.intensity = shade.uniform(0.35, 0.75);
+      // Most walls of a room carry something; one in four is bare.
+      if (length >= 1.2 && rng.uniform() >= 0.25)
+        bands = posters(rng, length, wall.intensity, 1 + static_cast<int>(rng.uniform() * std::max(1.0, (length - 0.4) / 1.8)));
+    }
+    else
+    {
+      wall.intensity = kCorridorPaint;
+      if (length >= 3.0 && rng.uniform() < 0.5)
+      {
+        const double from = rng.uniform(0.5, length - 1.3);
+        bands.push_back({ from, from + 0.8, 0.8 });  // a notice board
+      }
+    }
+    // Door frames first: intensityAt takes the first band that holds a point.
+    std::vector<IntensityBand> frames;
+    for (const Doorway& d : doorways)
+      for (const Vec2& jamb : { d.a, d.b })
+      {
+        if ((a - jamb).norm() <= kJambReach)
+          frames.push_back({ 0.0, std::min(kFrameWidth, length), kFrameTone });
+        if ((b - jamb).norm() <= kJambReach)
+          frames.push_back({ std::max(0.0, length - kFrameWidth), length, kFrameTone });
+      }
+    frames.insert(frames.end(), bands.begin(), bands.end());
+    wall.bands = frames;
+  }
 }
 }  // namespace
 
@@ -77,7 +202,8 @@ World loadWorldFromImages(const std::string& occupancy_path, const std::string& 
     throw std::invalid_argument("image world: the origin must be finite and the wall height within (0, 100] m");
   const cv::Mat plan = readGrey(occupancy_path, "occupancy");
   const cv::Mat occupied = plan < o.occupied_below;
-  std::vector<Surface> surfaces = boundaryWalls(occupied, o);
+  std::vector<Vec2> free_side;
+  std::vector<Surface> surfaces = boundaryWalls(occupied, o, free_side);
   std::vector<Room> rooms;
   std::vector<Doorway> doorways;
   std::vector<std::string> notes;
@@ -207,6 +333,8 @@ World loadWorldFromImages(const std::string& occupancy_path, const std::string& 
         with_doors.push_back(r);
     rooms = with_doors;
   }
+  if (o.texture_seed != 0)
+    textureWalls(surfaces, free_side, rooms, doorways, o.texture_seed);
   try
   {
     World world(std::filesystem::path(occupancy_path).stem().string(), surfaces, rooms, doorways);

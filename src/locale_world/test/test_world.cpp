@@ -211,6 +211,116 @@ TEST(ImageWorld, GreyDoorLinesOpenRoomsNoDarkLineOpens)
   std::filesystem::remove(label2);
 }
 
+namespace
+{
+/// The walls of `world` (made from `plan`, 0.05 m a pixel) whose free side, 0.15 m off their middle, lies
+/// in `room`.
+std::vector<const Surface*> wallsFacing(const World& world, const cv::Mat& plan, const Room& room)
+{
+  auto free_at = [&](const Vec2& p) {
+    const int c = static_cast<int>(std::floor(p.x / 0.05)), r = static_cast<int>(std::floor(plan.rows - p.y / 0.05));
+    return r >= 0 && c >= 0 && r < plan.rows && c < plan.cols && plan.at<uint8_t>(r, c) > 128;
+  };
+  std::vector<const Surface*> out;
+  for (const Surface& s : world.surfaces())
+  {
+    const Vec2 a = s.points.front(), b = s.points.back(), mid = (a + b) * 0.5;
+    const Vec2 along = (b - a) * (1.0 / (b - a).norm()), normal{ -along.y, along.x };
+    for (double side : { 1.0, -1.0 })
+      if (free_at(mid + normal * (0.02 * side)) && pointInPolygon(mid + normal * (0.15 * side), room.polygon))
+        out.push_back(&s);
+  }
+  return out;
+}
+
+bool hasPoster(const Surface& s)
+{
+  return std::any_of(s.bands.begin(), s.bands.end(), [](const IntensityBand& b) { return b.to - b.from >= 0.39; });
+}
+}  // namespace
+
+TEST(ImageWorld, WallsTexturedPerRoomWithDoorFrames)
+{
+  const auto [plan_path, label_path] = twoRoomImages(0, "locale_world_texture");
+  const World world = loadWorldFromImages(plan_path, label_path, ImageWorldOptions());
+  cv::Mat plan = cv::imread(plan_path, cv::IMREAD_GRAYSCALE);
+  ASSERT_EQ(world.rooms().size(), 2u);
+  std::vector<double> paints;
+  for (const Room& room : world.rooms())
+  {
+    const std::vector<const Surface*> walls = wallsFacing(world, plan, room);
+    ASSERT_GE(walls.size(), 4u) << room.id;
+    // One paint a room, and something on its walls for the cameras.
+    for (const Surface* s : walls)
+      EXPECT_DOUBLE_EQ(s->intensity, walls.front()->intensity) << s->id;
+    EXPECT_TRUE(std::any_of(walls.begin(), walls.end(), [](const Surface* s) { return hasPoster(*s); })) << room.id;
+    paints.push_back(walls.front()->intensity);
+    for (const Surface* s : walls)
+      for (const IntensityBand& b : s->bands)
+      {
+        EXPECT_GE(b.from, 0.0);
+        EXPECT_LE(b.to, (s->points.back() - s->points.front()).norm() + 1e-9);
+        EXPECT_GE(std::abs(b.intensity - s->intensity), 0.2) << s->id << ": a band the cameras cannot see";
+      }
+  }
+  EXPECT_GT(std::abs(paints[0] - paints[1]), 1e-3) << "each room its own paint";
+  // A dark frame at each jamb: the wall ending there is dark over its last 0.12 m.
+  const Doorway& d = world.doorways().front();
+  for (const Vec2& jamb : { d.a, d.b })
+  {
+    int frames = 0;
+    for (const Surface& s : world.surfaces())
+      for (const Vec2& end : { s.points.front(), s.points.back() })
+        if ((end - jamb).norm() <= 0.15)
+        {
+          const double along = (end - s.points.front()).norm() < 1e-9 ? 0.01 : (s.points.back() - s.points.front()).norm() - 0.01;
+          EXPECT_DOUBLE_EQ(s.intensityAt(along), 0.12) << s.id;
+          ++frames;
+        }
+    EXPECT_GE(frames, 2);
+  }
+  // The same seed, the same world; another seed, other walls; seed 0 the plain walls of before.
+  const World again = loadWorldFromImages(plan_path, label_path, ImageWorldOptions());
+  ImageWorldOptions other, plain;
+  other.texture_seed = 2;
+  plain.texture_seed = 0;
+  const World reseeded = loadWorldFromImages(plan_path, label_path, other);
+  const World untextured = loadWorldFromImages(plan_path, label_path, plain);
+  ASSERT_EQ(again.surfaces().size(), world.surfaces().size());
+  ASSERT_EQ(untextured.surfaces().size(), world.surfaces().size());
+  int differ = 0;
+  for (size_t k = 0; k < world.surfaces().size(); ++k)
+  {
+    EXPECT_EQ(again.surfaces()[k].intensity, world.surfaces()[k].intensity);
+    EXPECT_EQ(again.surfaces()[k].bands.size(), world.surfaces()[k].bands.size());
+    differ += reseeded.surfaces()[k].intensity != world.surfaces()[k].intensity;
+    EXPECT_EQ(untextured.surfaces()[k].intensity, 0.55);
+    EXPECT_TRUE(untextured.surfaces()[k].bands.empty());
+  }
+  EXPECT_GT(differ, 0);
+
+  // A pillar put into the eastern room leaves the western room's walls as they were.
+  const cv::Mat before_pillar = plan.clone();
+  cv::rectangle(plan, { 130, 45 }, { 135, 50 }, cv::Scalar(0), cv::FILLED);
+  cv::imwrite(plan_path, plan);
+  const World pillar = loadWorldFromImages(plan_path, label_path, ImageWorldOptions());
+  const Room& west = world.rooms()[0].polygon.front().x < 4.0 ? world.rooms()[0] : world.rooms()[1];
+  const std::vector<const Surface*> before = wallsFacing(world, before_pillar, west);
+  for (const Surface* s : before)
+  {
+    const auto same = std::find_if(pillar.surfaces().begin(), pillar.surfaces().end(), [&](const Surface& t) {
+      return (t.points.front() - s->points.front()).norm() < 1e-9 && (t.points.back() - s->points.back()).norm() < 1e-9;
+    });
+    ASSERT_NE(same, pillar.surfaces().end()) << s->id;
+    EXPECT_EQ(same->intensity, s->intensity);
+    ASSERT_EQ(same->bands.size(), s->bands.size()) << s->id;
+    for (size_t i = 0; i < s->bands.size(); ++i)
+      EXPECT_EQ(same->bands[i].from, s->bands[i].from);
+  }
+  std::filesystem::remove(plan_path);
+  std::filesystem::remove(label_path);
+}
+
 TEST(ImageWorld, WallsRoomsAndDoorwaysFromOccupancyAndLabelImages)
 {
   // Two rooms split by a wall at x = 4 m, the 1 m doorway closed by a dark line of the ground truth.

@@ -9,7 +9,9 @@
 namespace
 {
 const char* kUsage = "usage: image_to_world --occupancy PLAN.png [--labels ROOMS.png] [--resolution 0.05] "
-                     "[--wall-height 2.5] --out WORLD.yaml\n";
+                     "[--wall-height 2.5] [--texture-seed 1] --out WORLD.yaml\n"
+                     "  --texture-seed  the walls' paint, posters and door frames for the cameras, drawn per room\n"
+                     "                  from this seed (0: plain walls of one shade)\n";
 }  // namespace
 
 int main(int argc, char** argv)
@@ -31,6 +33,18 @@ int main(int argc, char** argv)
       options.resolution = std::atof(value.c_str());
     else if (key == "--wall-height")
       options.wall_height = std::atof(value.c_str());
+    else if (key == "--texture-seed")
+    {
+      char* end = nullptr;
+      const unsigned long seed = std::strtoul(value.c_str(), &end, 10);
+      if (value.empty() || *end != '\0' || value[0] == '-' || seed > 0xffffffffUL)
+      {
+        std::fprintf(stderr, "image_to_world: --texture-seed wants a whole number 0..4294967295, got '%s'\n",
+                     value.c_str());
+        return 2;
+      }
+      options.texture_seed = static_cast<unsigned>(seed);
+    }
     else
     {
       std::fprintf(stderr, "image_to_world: unknown option %s\n", key.c_str());

@@ -103,6 +103,22 @@ def leave_out(sets, locale_ids):
     return [s for s in sets if s.locale_id not in set(locale_ids)]
 
 
+def without_sensors(sets, sensors):
+    """The map sets with the maps of `sensors` dropped. The sonar map (or the laser map standing in for it)
+    aligns every match and cannot go; a sensor no map set has raises DatasetError naming it."""
+    if "sonar" in sensors or "laser" in sensors:
+        raise DatasetError("--without-sensors: the sonar map (or a laser map in its place) aligns every match "
+                           "and cannot be left out")
+    present = set().union(*(s.maps for s in sets)) if sets else set()
+    unknown = [x for x in sensors if x not in present]
+    if unknown:
+        raise DatasetError("--without-sensors: no map set has a %s map (they have %s)" %
+                           (", ".join(unknown), ", ".join(sorted(present))))
+    for s in sets:
+        s.maps = {sensor: grid for sensor, grid in s.maps.items() if sensor not in sensors}
+    return sets
+
+
 def read_feature_table(path, locale_type):
     """A dataset_features CSV's rows of one locale type: (X, y, feature names, class ids); labels 0..n-1
     in sorted locale-id order."""

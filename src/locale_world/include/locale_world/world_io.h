@@ -51,13 +51,18 @@ struct ImageWorldOptions
   int occupied_below = 128;        ///< grey values below this are walls
   double wall_height = 2.5;
   int min_room_pixels = 101;       ///< smaller label regions are noise (Bormann's evaluation)
+  /// What the cameras see on the walls: 0 plain walls of one shade (0.55); otherwise each room's walls
+  /// painted a shade of its own (0.35..0.75) with posters (bands 0.4-1.0 m wide, dark or bright), the
+  /// space outside every room one shade with notice boards, a dark frame beside every doorway. The
+  /// draws depend on this seed, the room and the wall's end points only.
+  unsigned texture_seed = 1;
 };
 
 /**
  * @brief A world from a map_server-style occupancy image: every boundary between a wall pixel and a
- * free one becomes a wall surface with default attributes. With a ground-truth label image (rooms
- * white, doorways closed by thin dark lines), rooms and their doorways are added; rooms over 20 m
- * across or without a doorway are left out and noted in World::warnings().
+ * free one becomes a wall surface, textured as ImageWorldOptions::texture_seed says. With a
+ * ground-truth label image (rooms white, doorways closed by thin dark lines), rooms and their doorways
+ * are added; rooms over 20 m across or without a doorway are left out and noted in World::warnings().
  * @throws std::runtime_error naming an unreadable image or mismatched sizes.
  */
 World loadWorldFromImages(const std::string& occupancy_path, const std::string& label_path,
