@@ -25,7 +25,7 @@ include_directories(include ${catkin_INCLUDE_DIRS})
 # The configuration, message conversion, the plugin base and the mapper class: the node, the plugins and
 # bag_to_maps share it.
 add_library(locale_mapping src/mapper_config.cpp src/msg_conversion.cpp src/sensor_plugin.cpp src/camera_stream.cpp
-                           src/sensor_health.cpp src/himm_mapper.cpp)
+                           src/sensor_health.cpp src/stamp_order.cpp src/himm_mapper.cpp)
 target_link_libraries(locale_mapping ${catkin_LIBRARIES} yaml-cpp)
 add_dependencies(locale_mapping ${catkin_EXPORTED_TARGETS} ${PROJECT_NAME}_gencfg)
 
@@ -60,12 +60,12 @@ install(DIRECTORY launch config DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION})
 
 if(CATKIN_ENABLE_TESTING)
   catkin_add_gtest(locale_mapping_tests test/test_msg_conversion.cpp test/test_mapper_config.cpp
-                   test/test_sensor_health.cpp)
+                   test/test_sensor_health.cpp test/test_stamp_order.cpp)
   target_link_libraries(locale_mapping_tests locale_mapping ${GTEST_MAIN_LIBRARIES})
   target_compile_definitions(locale_mapping_tests PRIVATE LOCALE_MAPPING_CONFIG="${CMAKE_CURRENT_SOURCE_DIR}/config")
   # The node with a real master: messages and tf in, grids, status and saved maps out.
   find_package(rostest REQUIRED)
-  foreach(t grid_values bad_readings services bad_config vision_images laser_scans)
+  foreach(t grid_values bad_readings services bad_config vision_images laser_scans clock_jump)
     add_rostest(test/mapper_${t}.test)
     # Timed against a master and tf: alone when ctest runs other tests two at a time (make test).
     set_tests_properties(_ctest_locale_mapping_rostest_test_mapper_${t}.test PROPERTIES RUN_SERIAL TRUE)

@@ -115,7 +115,13 @@ LocaleLocalizer::LocaleLocalizer(ros::NodeHandle& nh, ros::NodeHandle& pnh) : tf
   reconfigure_->setCallback([this](LocalizerConfig& config, uint32_t level) { onReconfigure(config, level); });
   diagnostics_.setHardwareID(ros::this_node::getName());
   diagnostics_.add("belief", this, &LocaleLocalizer::diagnose);
-  diagnostics_timer_ = nh.createTimer(ros::Duration(1.0), [this](const ros::TimerEvent&) { diagnostics_.update(); });
+  diagnostics_timer_ = nh.createTimer(ros::Duration(1.0), [this](const ros::TimerEvent& e) {
+    // After ROS time went back (a bag looping) the updater would wait for the time it set ahead, maybe never.
+    if (e.current_real < e.last_real)
+      diagnostics_.force_update();
+    else
+      diagnostics_.update();
+  });
   publish("reset", false);
 }
 

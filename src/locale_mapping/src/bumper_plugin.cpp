@@ -20,6 +20,8 @@ protected:
 private:
   void onBumper(const locale_msgs::BumperState::ConstPtr& msg)
   {
+    if (!admit(msg->header, 1))
+      return;
     PendingReading r;
     r.header = msg->header;
     r.reading = locale_core::contactReading(msg->contact);

@@ -104,6 +104,12 @@ std::string CameraStream::setInfo(const sensor_msgs::CameraInfo& info)
   const locale_vision::CameraModel camera{ static_cast<int>(info.width), info.K[0] };
   if (model() && model()->width == camera.width && model()->focal == camera.focal)
     return "";
+  start(camera);
+  return "";
+}
+
+void CameraStream::start(const locale_vision::CameraModel& camera)
+{
   recent_stamps_.clear();
   if (forward_)
   {
@@ -113,7 +119,14 @@ std::string CameraStream::setInfo(const sensor_msgs::CameraInfo& info)
   }
   else
     lmv_ = std::make_unique<locale_vision::LateralMotionEpi>(camera, options_);
-  return "";
+}
+
+void CameraStream::restart()
+{
+  if (!model())
+    return;
+  const locale_vision::CameraModel camera = *model();  // a copy: start() replaces its owner
+  start(camera);
 }
 
 std::string CameraStream::check(const sensor_msgs::Image& image) const
@@ -148,6 +161,9 @@ std::vector<PendingReading> CameraStream::addImage(const sensor_msgs::Image& ima
 {
   std::vector<PendingReading> out;
   *problem = axis_yaw_ ? check(image) : "the optical axis is not known yet";
+  if (problem->empty() && !recent_stamps_.empty() && image.header.stamp <= recent_stamps_.back())
+    *problem = "frame stamped " + std::to_string(image.header.stamp.toSec()) + " is not after the last (" +
+               std::to_string(recent_stamps_.back().toSec()) + "): the image rows must come in time order";
   std::vector<uint8_t> grey;
   if (problem->empty() && !toGrey(image, &grey))
     *problem = "image data shorter than its step and height say";

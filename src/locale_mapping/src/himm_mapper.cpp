@@ -143,10 +143,19 @@ void HimmMapper::onUpdateTimer(const ros::TimerEvent&)
     plugin->update();
 }
 
-void HimmMapper::onPublishTimer(const ros::TimerEvent&)
+void HimmMapper::onPublishTimer(const ros::TimerEvent& e)
 {
   publish(false);
-  diagnostics_.update();  // at its own ~diagnostic_period
+  if (!(e.current_real < e.last_real))
+  {
+    diagnostics_.update();  // at its own ~diagnostic_period
+    return;
+  }
+  // ROS time went back: the updater would wait for the time it set ahead, maybe never (a bag looping
+  // faster than that). Rates are measured from now on.
+  for (auto& [then, status] : last_diagnosed_)
+    then = e.current_real;
+  diagnostics_.force_update();
 }
 
 void HimmMapper::onTiming(MapperTimingConfig& config, uint32_t)

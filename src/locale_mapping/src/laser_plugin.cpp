@@ -4,6 +4,8 @@
 #include <pluginlib/class_list_macros.hpp>
 #include <sensor_msgs/LaserScan.h>
 
+#include <algorithm>
+
 #include "locale_mapping/sensor_plugin.h"
 
 namespace locale_mapping
@@ -22,6 +24,9 @@ protected:
 private:
   void enqueueScan(const sensor_msgs::LaserScan::ConstPtr& msg)
   {
+    const size_t step = static_cast<size_t>(std::max(1, config().beam_step));
+    if (!admit(msg->header, (msg->ranges.size() + step - 1) / step))
+      return;
     std::string problem;
     const std::vector<PendingReading> beams = scanReadings(*msg, config().beam_step, &problem);
     if (!problem.empty())

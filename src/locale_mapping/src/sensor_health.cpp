@@ -12,7 +12,7 @@ using Count = unsigned long long;
 /// The counters' increase; all of now's after a reset (any counter lower than before).
 struct Deltas
 {
-  Count used, nan, negative, out_of_limits, unknown_frame, stale, no_transform, bad_input, ignored;
+  Count used, nan, negative, out_of_limits, unknown_frame, stale, no_transform, bad_input, ignored, duplicate;
 };
 
 Deltas deltas(const locale_msgs::SensorStatus& b, const locale_msgs::SensorStatus& n)
@@ -21,7 +21,7 @@ Deltas deltas(const locale_msgs::SensorStatus& b, const locale_msgs::SensorStatu
                      n.rejected_negative < b.rejected_negative || n.rejected_out_of_limits < b.rejected_out_of_limits ||
                      n.rejected_unknown_frame < b.rejected_unknown_frame || n.rejected_stale < b.rejected_stale ||
                      n.rejected_no_transform < b.rejected_no_transform || n.rejected_bad_input < b.rejected_bad_input ||
-                     n.ignored_not_scanning < b.ignored_not_scanning;
+                     n.ignored_not_scanning < b.ignored_not_scanning || n.rejected_duplicate < b.rejected_duplicate;
   const locale_msgs::SensorStatus zero;
   const locale_msgs::SensorStatus& from = reset ? zero : b;
   return { n.readings_used - from.readings_used,
@@ -32,7 +32,8 @@ Deltas deltas(const locale_msgs::SensorStatus& b, const locale_msgs::SensorStatu
            n.rejected_stale - from.rejected_stale,
            n.rejected_no_transform - from.rejected_no_transform,
            n.rejected_bad_input - from.rejected_bad_input,
-           n.ignored_not_scanning - from.ignored_not_scanning };
+           n.ignored_not_scanning - from.ignored_not_scanning,
+           n.rejected_duplicate - from.rejected_duplicate };
 }
 
 std::string rate(double per_second)
@@ -46,7 +47,8 @@ std::string rate(double per_second)
 unsigned long long arrivals(const locale_msgs::SensorStatus& s)
 {
   return s.readings_used + s.rejected_nan + s.rejected_negative + s.rejected_out_of_limits + s.rejected_unknown_frame +
-         s.rejected_stale + s.rejected_no_transform + s.rejected_bad_input + s.ignored_not_scanning;
+         s.rejected_stale + s.rejected_no_transform + s.rejected_bad_input + s.ignored_not_scanning +
+         s.rejected_duplicate;
 }
 
 SensorHealth assessSensor(const locale_msgs::SensorStatus& before, const locale_msgs::SensorStatus& now,
@@ -56,7 +58,7 @@ SensorHealth assessSensor(const locale_msgs::SensorStatus& before, const locale_
   const std::vector<std::pair<std::string, Count>> reasons = {
     { "NaN ranges", d.nan },           { "negative ranges", d.negative },       { "ranges out of limits", d.out_of_limits },
     { "unknown frames", d.unknown_frame }, { "stale stamps", d.stale },         { "no transform", d.no_transform },
-    { "unusable messages", d.bad_input },
+    { "unusable messages", d.bad_input },  { "duplicated stamps", d.duplicate },
   };
   Count rejected = 0;
   for (const auto& r : reasons)
@@ -93,6 +95,10 @@ SensorHealth assessSensor(const locale_msgs::SensorStatus& before, const locale_
                { "readings used since reset", std::to_string(now.readings_used) },
                { "rejected since reset", std::to_string(arrivals(now) - now.readings_used - now.ignored_not_scanning) },
                { "cells sensed", std::to_string(now.cells_sensed) } };
+  if (now.out_of_order > 0)
+    h.values.emplace_back("out of order since reset", std::to_string(now.out_of_order));
+  if (now.clock_jumps > 0)
+    h.values.emplace_back("ROS time went back, since reset", std::to_string(now.clock_jumps));
   for (const auto& r : reasons)
     if (r.second > 0)
       h.values.emplace_back("rejected: " + r.first, std::to_string(r.second));

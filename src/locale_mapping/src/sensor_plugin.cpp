@@ -138,7 +138,50 @@ locale_core::Pose2D sensorPose(const tf2::BufferCore& tf, const std::string& loc
 
 void SensorPlugin::enqueueRange(const sensor_msgs::Range::ConstPtr& msg)
 {
-  enqueue(rangeReading(*msg));
+  if (admit(msg->header, 1))
+    enqueue(rangeReading(*msg));
+}
+
+bool SensorPlugin::admit(const std_msgs::Header& header, std::size_t readings)
+{
+  noteClock(ros::Time::now());
+  if (header.stamp.isZero())
+    return true;  // the staleness rule refuses it by name
+  StampOrder::Verdict verdict;
+  {
+    std::lock_guard<std::mutex> lock(mutex_);
+    if (!scanning_)
+      return true;  // counted as ignored
+    verdict = stamps_.admit(header.frame_id, static_cast<std::int64_t>(header.stamp.toNSec()));
+    if (verdict == StampOrder::Verdict::kDuplicate)
+      counters_.rejected_duplicate += readings;
+    else if (verdict == StampOrder::Verdict::kOutOfOrder)
+      counters_.out_of_order += readings;
+  }
+  if (verdict == StampOrder::Verdict::kDuplicate)
+    ROS_WARN_THROTTLE(5.0, "[%s] dropped a message from frame '%s': stamp %.6f came already (a duplicate)",
+                      name().c_str(), header.frame_id.c_str(), header.stamp.toSec());
+  else if (verdict == StampOrder::Verdict::kOutOfOrder)
+    ROS_WARN_THROTTLE(5.0, "[%s] a message from frame '%s' came out of order: stamp %.6f is older than the frame's "
+                      "latest", name().c_str(), header.frame_id.c_str(), header.stamp.toSec());
+  return verdict != StampOrder::Verdict::kDuplicate;
+}
+
+void SensorPlugin::noteClock(const ros::Time& now)
+{
+  size_t dropped = 0;
+  {
+    std::lock_guard<std::mutex> lock(mutex_);
+    if (!stamps_.clockJumpedBack(static_cast<std::int64_t>(now.toNSec())))
+      return;
+    dropped = pending_.size();
+    pending_.clear();
+    ++counters_.clock_jumps;
+  }
+  ROS_WARN("[%s] ROS time went back to %.3f (a bag played again, a simulator restarted): %zu readings waiting "
+           "for a transform dropped, stamps and image rows begun afresh; the grid is kept",
+           name().c_str(), now.toSec(), dropped);
+  onClockJump();
 }
 
 SensorPlugin::Outcome SensorPlugin::place(const PendingReading& reading, const ros::Time& now,
@@ -184,6 +227,8 @@ SensorPlugin::Outcome SensorPlugin::place(const PendingReading& reading, const r
 
 void SensorPlugin::update()
 {
+  const ros::Time now = ros::Time::now();
+  noteClock(now);
   std::deque<PendingReading> work;
   {
     std::lock_guard<std::mutex> lock(mutex_);
@@ -191,7 +236,6 @@ void SensorPlugin::update()
   }
   if (work.empty())
     return;
-  const ros::Time now = ros::Time::now();
   std::vector<std::pair<const PendingReading*, locale_core::Pose2D>> placed;
   std::deque<PendingReading> retry;
   for (const PendingReading& reading : work)
@@ -234,6 +278,7 @@ void SensorPlugin::reset()
   std::lock_guard<std::mutex> lock(mutex_);
   grid_.clear();
   pending_.clear();
+  stamps_.clear();
   const std::string name = counters_.name, type = counters_.type;
   counters_ = locale_msgs::SensorStatus();
   counters_.name = name;

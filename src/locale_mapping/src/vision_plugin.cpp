@@ -101,6 +101,13 @@ private:
         });
   }
 
+  void onClockJump() override
+  {
+    for (const auto& camera : cameras_)
+      camera->stream.restart();
+    odometry_.reset();  // the speed of before the jump
+  }
+
   void onOdometry(const nav_msgs::Odometry::ConstPtr& msg)
   {
     odometry_ = motionOf(*msg);
@@ -122,6 +129,8 @@ private:
       return rejectBadInput(camera.topic + ": " + bad);
     if (!odometry_)
       return rejectBadInput("no odometry yet: LMV needs the robot's speed");
+    if (!admit(image->header, 1))
+      return;
     std::string problem = camera.stream.lookUpAxis(*context_.tf, base_frame_, image->header.frame_id);
     if (!problem.empty())
     {

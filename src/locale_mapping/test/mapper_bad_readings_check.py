@@ -1,5 +1,6 @@
 #!/usr/bin/python3
-"""rostest: NaN, negative, out-of-limits, unknown-frame and stale readings are dropped and counted; each
+"""rostest: NaN, negative, out-of-limits, unknown-frame, stale and duplicated readings are dropped and
+counted, a late one (out of order) counted and used; each
 plugin's health is on /diagnostics (a silent sensor warns, one whose readings are all NaN is an error); the
 staleness rule and the sonar's range limit tuned live (dynamic_reconfigure) act on the next readings."""
 
@@ -135,6 +136,28 @@ class MapperBadReadings(unittest.TestCase):
         self.assertTrue(rospy.ServiceProxy(MAPPER + "/reset", Trigger)().success)
         self.assertTrue(wait_until(lambda: r.sensor_status("sonar").rejected_nan == 0 and
                                      sensed_cells(r.grids.get("sonar")) == {}))
+
+
+    def test_duplicates_dropped_and_late_messages_used(self):
+        r = self.robot
+        rospy.ServiceProxy(MAPPER + "/reset", Trigger)()
+        self.assertTrue(wait_until(lambda: r.sensor_status("sonar").readings_used == 0))
+        stamp = rospy.Time.now()
+        r.sonar(0, 0.6, stamp=stamp)
+        r.sonar(0, 0.6, stamp=stamp)  # the same message again: +3 once, not twice
+        r.sonar(0, 0.6, stamp=stamp - rospy.Duration(0.2))  # late but fresh: placed where the robot was then
+        r.sonar(1, 0.6, stamp=stamp)  # another frame may share the stamp
+
+        def counted():
+            s = r.sensor_status("sonar")
+            return s.readings_used == 3 and s.rejected_duplicate == 1
+        self.assertTrue(wait_until(counted), "status: %s" % r.sensor_status("sonar"))
+        s = r.sensor_status("sonar")
+        self.assertEqual(s.out_of_order, 1)
+        self.assertEqual(s.clock_jumps, 0)
+        self.assertTrue(wait_until(lambda: sensed_cells(r.grids.get("sonar")).get((55, 50)) == occupancy(6)),
+                        "two readings on the hit cell: %s" % sensed_cells(r.grids.get("sonar")).get((55, 50)))
+        rospy.ServiceProxy(MAPPER + "/reset", Trigger)()
 
 
 if __name__ == "__main__":

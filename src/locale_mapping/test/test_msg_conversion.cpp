@@ -2,6 +2,7 @@
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
 #include <tf2/LinearMath/Quaternion.h>
+#include <tf2/buffer_core.h>
 
 #include <algorithm>
 #include <cmath>
@@ -134,4 +135,47 @@ TEST(MsgConversion, CompressedImagesDecodeToTheImageTheyWere)
 
   EXPECT_EQ(transportTopic("camera/left/image_raw", "raw"), "camera/left/image_raw");
   EXPECT_EQ(transportTopic("camera/left/image_raw", "compressed"), "camera/left/image_raw/compressed");
+}
+
+TEST(CameraStream, RowsInTimeOrderAndARestartAfterTimeWentBack)
+{
+  locale_mapping::CameraStream stream(false, locale_vision::LmvOptions());
+  sensor_msgs::CameraInfo info;
+  info.width = 64;
+  info.height = 8;
+  info.K[0] = 40.0;
+  ASSERT_EQ(stream.setInfo(info), "");
+  tf2::BufferCore tf;
+  geometry_msgs::TransformStamped mount;
+  mount.header.frame_id = "base_link";
+  mount.child_frame_id = "camera_left_optical";
+  mount.transform.rotation.w = 1.0;
+  tf.setTransform(mount, "test", true);
+  ASSERT_EQ(stream.lookUpAxis(tf, "base_link", "camera_left_optical"), "");
+  sensor_msgs::Image image;
+  image.header.frame_id = "camera_left_optical";
+  image.width = 64;
+  image.height = 8;
+  image.step = 64;
+  image.encoding = "mono8";
+  image.data.assign(64 * 8, 100);
+  const locale_mapping::OdometryMotion motion{ 0.3, 0.0 };
+  std::string problem;
+  image.header.stamp = ros::Time(10.0);
+  stream.addImage(image, motion, &problem);
+  EXPECT_EQ(problem, "");
+  image.header.stamp = ros::Time(10.1);
+  stream.addImage(image, motion, &problem);
+  EXPECT_EQ(problem, "");
+  stream.addImage(image, motion, &problem);  // the same frame twice
+  EXPECT_NE(problem.find("is not after the last"), std::string::npos) << problem;
+  image.header.stamp = ros::Time(10.05);  // out of order
+  stream.addImage(image, motion, &problem);
+  EXPECT_NE(problem.find("time order"), std::string::npos) << problem;
+  // Time went back (a bag looping): begun afresh, the earlier stamps are new again.
+  stream.restart();
+  EXPECT_TRUE(stream.rows().empty());
+  image.header.stamp = ros::Time(5.0);
+  stream.addImage(image, motion, &problem);
+  EXPECT_EQ(problem, "");
 }

@@ -45,6 +45,17 @@ TEST(SensorHealth, RatesAndLevelsFromTheCountersIncrease)
   h = assessSensor(now, later, 1.0);
   EXPECT_EQ(h.level, SensorHealth::Level::kError);
   EXPECT_EQ(h.summary, "every reading rejected (mostly stale stamps)");
+  // Messages delivered twice are rejected readings too; late ones and time going back are told apart.
+  later = now;
+  later.readings_used += 10;
+  later.rejected_duplicate += 30;
+  later.out_of_order += 2;
+  later.clock_jumps = 1;
+  h = assessSensor(now, later, 1.0);
+  EXPECT_EQ(h.summary, "75 % of readings rejected (mostly duplicated stamps)");
+  EXPECT_EQ(value(h, "rejected: duplicated stamps"), "30");
+  EXPECT_EQ(value(h, "out of order since reset"), "2");
+  EXPECT_EQ(value(h, "ROS time went back, since reset"), "1");
 
   // Readings while not scanning are fine; a reset (counters back to small values) counts from 0.
   later = now;

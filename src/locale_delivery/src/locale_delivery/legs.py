@@ -33,6 +33,11 @@ class Aborted(Exception):
     """The goal cannot go on (preempted, shut down, blocked, lost): the message says why."""
 
 
+class TimeWentBack(Aborted):
+    """ROS time went back (a bag played again, the simulator restarted): odometry, the anchor of the building
+    and every reading's age are stale."""
+
+
 class CarefulLeg:
     """The early-stop rules of one leg, with what they remember along it: since when each IR has seen
     nothing, where the front IR first saw something, where an edge aside began.

@@ -22,7 +22,7 @@ from visualization_msgs.msg import Marker, MarkerArray
 from locale_delivery.corridor import CorridorTracker, fresh_detectors, follow_corridor, turn_round_in
 from locale_delivery.doorway import fix_beyond_doorway, pass_doorway, recentre_on_doorway
 from locale_delivery.geometry import compose, point_in, wrap
-from locale_delivery.legs import Aborted
+from locale_delivery.legs import Aborted, TimeWentBack
 from locale_delivery.motion import Robot
 from locale_delivery.odometry_drift import HeadingDrift
 from locale_delivery.room_loop import explore_room
@@ -61,9 +61,16 @@ class DeliveryMission:
         self.diagnostics = diagnostic_updater.Updater()
         self.diagnostics.setHardwareID(rospy.get_name())
         self.diagnostics.add("delivery", self.diagnose)
-        self.diagnostics_timer = rospy.Timer(rospy.Duration(1.0), lambda _: self.diagnostics.update())
+        # reset: a timer whose time went back (a bag looping) goes on instead of ending its thread.
+        self.diagnostics_timer = rospy.Timer(rospy.Duration(1.0), self._diagnostics_tick, reset=True)
         self.server.start()
         self.robot.info("ready: ~deliver (manager %s, localizer %s, mapper %s)", p.manager, p.localizer, p.mapper)
+
+    def _diagnostics_tick(self, event):
+        if event.last_real is not None and event.current_real < event.last_real:
+            self.diagnostics.force_update()  # the updater would wait for the time it set ahead, maybe never
+        else:
+            self.diagnostics.update()
 
     # ---- inputs ---------------------------------------------------------------------------------------------
     def _on_graph(self, msg):
@@ -290,6 +297,9 @@ class DeliveryMission:
         except Aborted as e:
             self.robot.command(0.0, 0.0)
             result.delivered, result.message = False, str(e)
+            if isinstance(e, TimeWentBack):  # odometry may have restarted: where the building lies is unknown
+                self.anchor = self.current = self.inside = None
+                self.sensors.forget_arrivals()
         result.recognised = [r[0] for r in self.recognitions]
         result.nearest = [r[1] for r in self.recognitions]
         result.observed_at = [r[2] for r in self.recognitions]

@@ -9,7 +9,7 @@ import rospy
 from geometry_msgs.msg import Twist
 
 from locale_delivery.geometry import local_point, point_in, wrap
-from locale_delivery.legs import Aborted, CarefulLeg
+from locale_delivery.legs import Aborted, CarefulLeg, TimeWentBack
 
 LOG_PREFIX = "[delivery_planner] "
 RATE_HZ = 20  # the control loop
@@ -50,7 +50,12 @@ class Robot:
         self.cmd_pub.publish(t)
 
     def step(self):
-        self.rate.sleep()
+        try:
+            self.rate.sleep()
+        except rospy.exceptions.ROSTimeMovedBackwardsException:
+            self.command(0.0, 0.0)
+            raise TimeWentBack("ROS time went back (a bag played again or the simulator restarted): stopped; "
+                               "send the goal again to localize afresh")
         if rospy.is_shutdown():
             raise Aborted("shut down")
         if self.preempt_requested():

@@ -61,6 +61,13 @@ class Sensors:
         with self.lock:
             self.contact[name] = msg.contact
 
+    def forget_arrivals(self):
+        """After ROS time went back: every arrival time lies ahead of the clock, so none says how fresh."""
+        with self.lock:
+            self.odom_arrival = None
+            self.sonar_arrival.clear()
+            self.ir_queue.clear()
+
     def health(self, max_age=1.0):
         """(odometry's age in s or None if never, sonars heard within max_age s): what the planner drives on."""
         now = self.clock()

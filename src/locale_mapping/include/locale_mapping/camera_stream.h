@@ -57,6 +57,9 @@ public:
   /// A camera_info: "" when taken, else why not. A new width or focal length restarts the EPI.
   std::string setInfo(const sensor_msgs::CameraInfo& info);
 
+  /// The EPI begun afresh with the same camera (after ROS time went back: its rows' times are stale).
+  void restart();
+
   /// "" when addImage can take the image, else why not: no camera_info yet, another width, another
   /// encoding than mono8, rgb8 or bgr8.
   std::string check(const sensor_msgs::Image& image) const;
@@ -70,7 +73,8 @@ public:
   /**
    * @brief An image into the EPI: the points it located, as readings in the image's (optical) frame,
    * each stamped with the row it refers to (up to a window earlier: `delay`). The robot's speed and
-   * heading from odometry. Empty, with `problem` set, for an image `check` refuses or before the axis
+   * heading from odometry. Empty, with `problem` set, for an image `check` refuses, one stamped no later
+   * than the last (a duplicate, or out of order: the rows must come in time order), or before the axis
    * is known (lookUpAxis).
    */
   std::vector<PendingReading> addImage(const sensor_msgs::Image& image, const OdometryMotion& motion,
@@ -83,6 +87,8 @@ public:
   const std::vector<locale_vision::Trace>& traces() const;
 
 private:
+  void start(const locale_vision::CameraModel& camera);
+
   bool forward_;
   locale_vision::LmvOptions options_;
   std::unique_ptr<locale_vision::LateralMotionEpi> lmv_;  // side-looking

@@ -26,6 +26,7 @@
 #include "locale_core/grid_builder.h"
 #include "locale_core/himm_grid.h"
 #include "locale_mapping/mapper_config.h"
+#include "locale_mapping/stamp_order.h"
 
 namespace locale_mapping
 {
@@ -115,6 +116,15 @@ protected:
   /// Counts a message that cannot be used and warns (throttled) with the reason.
   void rejectBadInput(const std::string& reason);
 
+  /// Before a message is converted: false for a duplicate (its `readings` counted, a warning); a message
+  /// out of order is counted and warned about but admitted. Also watches the clock (noteClock).
+  bool admit(const std_msgs::Header& header, std::size_t readings);
+  /// Time going back (a bag looping, a simulator restarted) makes every waiting reading and every
+  /// remembered stamp stale: they are dropped, counted in clock_jumps, warned about, and onClockJump() runs.
+  void noteClock(const ros::Time& now);
+  /// What a plugin keeps in time order beyond the base's buffers (the cameras' image rows).
+  virtual void onClockJump() {}
+
   const PluginConfig& config() const { return config_; }
 
   ros::NodeHandle private_nh_;  ///< ~/<plugin name>
@@ -137,6 +147,7 @@ private:
   std::deque<PendingReading> pending_;
   locale_core::HimmGrid grid_;
   locale_msgs::SensorStatus counters_;
+  StampOrder stamps_;
   bool scanning_ = true;
   bool changed_ = true;
 };

@@ -51,7 +51,7 @@ class LocaleTeacher:
         rospy.Subscriber("~place_frame", PoseStamped, self.on_placed, queue_size=1)
         rospy.Service("~start", StartTeaching, self.on_start)
         rospy.Service("~teach", TeachLocale, self.on_teach)
-        rospy.Timer(rospy.Duration(0.2), self.record_route)
+        rospy.Timer(rospy.Duration(0.2), self.record_route, reset=True)  # goes on after time went back
         rospy.loginfo("[locale_teacher] ready: ~start, ~teach (mapper %s, manager %s, building frame %s)",
                       self.mapper, self.manager, self.building_frame)
 
