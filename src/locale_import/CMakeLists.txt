@@ -6,7 +6,7 @@ find_package(catkin REQUIRED COMPONENTS locale_core locale_world)
 find_package(mrpt-obs REQUIRED)  # rawlogs: MRPT's own reader and observation classes
 find_package(yaml-cpp REQUIRED)  # the locales of a drive
 find_package(locale_features REQUIRED)  # the revisit benchmark's matchers (not the library's)
-find_package(OpenCV REQUIRED COMPONENTS core imgproc imgcodecs)  # its precision-recall plot
+find_package(OpenCV REQUIRED COMPONENTS core imgproc imgcodecs features2d calib3d)  # keypoints; the bench's plot
 
 catkin_package(INCLUDE_DIRS include LIBRARIES locale_import CATKIN_DEPENDS locale_core locale_world)
 
@@ -18,9 +18,9 @@ endif()
 add_compile_options(-Wall -Wextra)
 
 add_library(locale_import src/carmen_log.cpp src/scan_replay.cpp src/rawlog_replay.cpp src/trajectory_file.cpp
-            src/visits.cpp src/revisits.cpp)
-target_include_directories(locale_import PUBLIC include ${catkin_INCLUDE_DIRS})
-target_link_libraries(locale_import PUBLIC ${catkin_LIBRARIES} mrpt::obs yaml-cpp)
+            src/visits.cpp src/revisits.cpp src/scan_keypoints.cpp)
+target_include_directories(locale_import PUBLIC include ${catkin_INCLUDE_DIRS} ${OpenCV_INCLUDE_DIRS})
+target_link_libraries(locale_import PUBLIC ${catkin_LIBRARIES} mrpt::obs yaml-cpp ${OpenCV_LIBS})
 
 add_executable(log_to_maps src/log_to_maps.cpp)
 target_link_libraries(log_to_maps locale_import)
@@ -37,7 +37,7 @@ install(DIRECTORY include/${PROJECT_NAME}/ DESTINATION ${CATKIN_PACKAGE_INCLUDE_
 
 if(CATKIN_ENABLE_TESTING)
   catkin_add_gtest(locale_import_tests test/test_carmen_log.cpp test/test_scan_replay.cpp
-    test/test_rawlog_replay.cpp test/test_visits.cpp test/test_revisits.cpp)
+    test/test_rawlog_replay.cpp test/test_visits.cpp test/test_revisits.cpp test/test_scan_keypoints.cpp)
   target_link_libraries(locale_import_tests locale_import ${GTEST_MAIN_LIBRARIES})
   target_compile_definitions(locale_import_tests PRIVATE
     LOCALE_IMPORT_TEST_WORLD="${CMAKE_CURRENT_SOURCE_DIR}/../locale_bringup/maps/eb_floor3.world.yaml"

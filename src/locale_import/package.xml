@@ -13,6 +13,7 @@
   <depend>locale_core</depend>
   <depend>locale_world</depend>
   <depend>locale_features</depend>  <!-- revisit_bench's matchers -->
+  <depend>libopencv-dev</depend>  <!-- keypoints of the laser's echoes (scan_keypoints.h) -->
   <depend>mrpt</depend>
   <depend>yaml-cpp</depend>
   <test_depend>gtest</test_depend>

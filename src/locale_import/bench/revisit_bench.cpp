@@ -39,6 +39,7 @@
 #include "locale_features/map_matching.h"
 #include "locale_import/carmen_log.h"
 #include "locale_import/revisits.h"
+#include "locale_import/scan_keypoints.h"
 #include "locale_import/scan_replay.h"
 
 namespace
@@ -47,11 +48,19 @@ using locale_core::optionNumber;
 
 const char* kUsage =
     "usage: revisit_bench LOG [--plot PR.png] [--maps DIR] [--answers CSV] [--window M] [--step M] [--gap M]\n"
-    "                     [--radius M] [--sequence N] [--agreeing N] [--tolerance-m M] [--tolerance-deg D]\n"
-    "                     [--max-shift CELLS] [--claim-place 0|1] [--standardise 0|1]\n"
-    "                     [--overlap-only 0|1] [--min-overlap F]\n"
+    "                     [--radius M] [--matcher keypoints|grid] [--sequence N] [--agreeing N]\n"
+    "                     [--tolerance-m M] [--tolerance-deg D] [--claim-place 0|1] [--pairs-alone 0|1]\n"
+    "                     [--features N] [--blur PX] [--ransac-px PX] [--min-inliers N]\n"
+    "                     [--max-shift CELLS] [--standardise 0|1] [--overlap-only 0|1] [--min-overlap F]\n"
     "                     [--overlap-weight W] [--range-limit M] [--no-return-clear M]\n"
     "  LOG          a CARMEN log with corrected scan poses and EDGE2 loop edges (absent: one line, exit 0)\n"
+    "  --matcher    ours: keypoints (default: ORB keypoints of each window's echoes, a RANSAC fit, its inliers)\n"
+    "               or grid (the laser HIMM maps aligned over the full circle and 8 m each way)\n"
+    "  --pairs-alone  keypoints: a candidate without an agreeing run still answers, below every one with\n"
+    "               (by its own inliers; default 1)\n"
+    "  --features, --blur, --ransac-px, --min-inliers  keypoints: ORB keypoints a window keeps (500), the\n"
+    "               end-point image's blur (2 px of 0.05 m), the fit's inlier distance (3 px), inliers a\n"
+    "               match needs (8)\n"
     "  --plot       the precision-recall curves of both matchers as a PNG\n"
     "  --maps DIR   also save each window's map (map set window_<k>) for a look at them\n"
     "  --answers CSV  each query's best match by our matcher: windows, score, right, distance of centres\n"
@@ -59,12 +68,12 @@ const char* kUsage =
     "  --gap        m of path a candidate lies before the query at least (default 10)\n"
     "  --radius     m from a window's centre within which another's path shows its place (default 1.5)\n"
     "  --claim-place  ours: a revisit only where its fit places the windows so (default 1)\n"
-    "  --standardise  ours: each query's similarities standardised among its candidates (default 1)\n"
+    "  --standardise  grid: each query's similarities standardised among its candidates (default 1)\n"
     "  --sequence   ours: pairs of windows in a row a match is judged over (default 10; 1: the pair alone)\n"
     "  --agreeing   ours: of those, the pairs whose fits must agree, the pair itself included (default 2)\n"
     "  --tolerance-m, --tolerance-deg  ours: how far the run's fits may disagree (default 0.5 m, 5 degrees)\n"
-    "  --max-shift  ours: the alignment's shift searched each way, 0.2 m cells (default 40: 8 m)\n"
-    "  --overlap-only, --min-overlap, --overlap-weight  ours: the similarity over what both maps sensed\n"
+    "  --max-shift  grid: the alignment's shift searched each way, 0.2 m cells (default 40: 8 m)\n"
+    "  --overlap-only, --min-overlap, --overlap-weight  grid: the similarity over what both maps sensed\n"
     "               (MatchOptions' sensed_overlap_only, default 0, min_overlap 0.3, overlap_weight 0.5)\n"
     "  --range-limit, --no-return-clear  the laser map's limits (log_to_maps' options; default 10 and 0)\n";
 
@@ -127,15 +136,54 @@ Similarities matchAll(const Matcher& matcher, const std::vector<locale_core::Him
   return out;
 }
 
+/// The same by keypoints: every window's end points described once (both threads), then each query's
+/// keypoints matched to its candidates'. The time per query: its own description and its matching.
+Similarities matchAllKeypoints(const locale_import::KeypointOptions& options, const locale_import::CarmenLog& log,
+                               const std::vector<locale_import::DriveWindow>& windows, double gap)
+{
+  std::vector<locale_import::WindowKeypoints> described(windows.size());
+  std::vector<double> seconds(windows.size(), 0.0);
+  locale_core::parallelFor(static_cast<int>(windows.size()), [&](int k, bool) {
+    const std::size_t i = static_cast<std::size_t>(k);
+    const auto t0 = std::chrono::steady_clock::now();
+    described[i] = locale_import::describeEndpoints(
+        locale_import::endpointImage(locale_import::windowEndpoints(log, windows[i], options), options), options);
+    seconds[i] = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  });
+  Similarities out;
+  out.matches.assign(windows.size(), std::vector<locale_import::WindowMatch>(windows.size()));
+  std::atomic<int> queries{ 0 };
+  locale_core::parallelFor(static_cast<int>(windows.size()), [&](int k, bool) {
+    const std::size_t q = static_cast<std::size_t>(k);
+    const std::vector<std::size_t> candidates = locale_import::candidatesOf(windows, q, gap);
+    if (candidates.empty())
+      return;
+    const auto t0 = std::chrono::steady_clock::now();
+    for (std::size_t c : candidates)
+      out.matches[q][c] = locale_import::matchKeypoints(described[q], described[c], options);
+    seconds[q] += std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    ++queries;
+  });
+  double total = 0.0;
+  for (std::size_t q = 0; q < windows.size(); ++q)
+    if (!locale_import::candidatesOf(windows, q, gap).empty())
+      total += seconds[q];
+  out.ms_per_query = queries == 0 ? 0.0 : 1e3 * total / queries;
+  return out;
+}
+
 /// Each query's best candidate by locale_import::consistentRunScore (a run of 1: the pair alone). With
 /// `paths` (localPaths), a candidate whose fit does not claim the same place (fitClaimsSamePlace within
-/// `radius`) is passed over. A query no candidate scores for answers with the lowest score, never right.
+/// `radius`) is passed over. With `pairs_alone_below` > 0 a candidate whose run does not agree still
+/// answers, scored by its own similarity, and every agreeing run's score is multiplied by it first: so that
+/// it ranks above all of those (it must exceed any pair's similarity). A query no candidate scores for
+/// answers with the lowest score, never right.
 std::vector<locale_import::RevisitAnswer> answerAll(const std::vector<std::vector<locale_import::WindowMatch>>& matches,
                                                     const std::vector<locale_import::DriveWindow>& windows,
                                                     const locale_import::RevisitTruth& truth, double gap,
                                                     const locale_import::RunOptions& run,
                                                     const std::vector<std::vector<locale_import::Vec2>>* paths,
-                                                    double radius)
+                                                    double radius, double pairs_alone_below = 0.0)
 {
   std::vector<locale_import::RevisitAnswer> out;
   for (std::size_t q = 0; q < windows.size(); ++q)
@@ -150,7 +198,9 @@ std::vector<locale_import::RevisitAnswer> answerAll(const std::vector<std::vecto
     for (std::size_t c : candidates)
     {
       a.has_revisit = a.has_revisit || truth.samePlace(q, c);
-      const std::optional<double> score = locale_import::consistentRunScore(matches, windows, q, c, run);
+      std::optional<double> score = locale_import::consistentRunScore(matches, windows, q, c, run);
+      if (pairs_alone_below > 0.0 && matches[q][c].matched)
+        score = score ? pairs_alone_below * *score + matches[q][c].similarity : matches[q][c].similarity;
       if (!score || (paths && !locale_import::fitClaimsSamePlace(matches[q][c].fit, (*paths)[q], (*paths)[c], radius)))
         continue;
       if (!answered || *score > a.score)
@@ -238,7 +288,8 @@ int main(int argc, char** argv)
   run.length = 10;
   run.min_agreeing = 2;
   bool agreeing_given = false;
-  bool claim_place = true, standardise = true;
+  bool claim_place = true, standardise = true, pairs_alone = true, keypoints = true;
+  locale_import::KeypointOptions keypoint_options;
   locale_features::MatchOptions ours_options;
   ours_options.max_shift_cells = 40;
   ours_options.sensed_overlap_only = false;
@@ -281,6 +332,22 @@ int main(int argc, char** argv)
         ours_options.min_overlap = optionNumber(option, value);
       else if (option == "--overlap-weight")
         ours_options.overlap_weight = optionNumber(option, value);
+      else if (option == "--matcher")
+      {
+        if (value != "keypoints" && value != "grid")
+          throw std::invalid_argument("--matcher is keypoints or grid, got '" + value + "'");
+        keypoints = value == "keypoints";
+      }
+      else if (option == "--pairs-alone")
+        pairs_alone = optionNumber(option, value) != 0.0;
+      else if (option == "--features")
+        keypoint_options.features = static_cast<int>(optionNumber(option, value));
+      else if (option == "--blur")
+        keypoint_options.blur_px = optionNumber(option, value);
+      else if (option == "--ransac-px")
+        keypoint_options.ransac_px = optionNumber(option, value);
+      else if (option == "--min-inliers")
+        keypoint_options.min_inliers = static_cast<int>(optionNumber(option, value));
       else if (option == "--standardise")
         standardise = optionNumber(option, value) != 0.0;
       else if (option == "--claim-place")
@@ -295,6 +362,8 @@ int main(int argc, char** argv)
         throw std::invalid_argument("unknown option " + option);
     }
     replay.limits.validate();
+    keypoint_options.range_limit = replay.limits.range_limit > 0.0 ? replay.limits.range_limit : 1e9;
+    keypoint_options.validate();
     if (!agreeing_given)
       run.min_agreeing = std::min(run.min_agreeing, run.length);  // --sequence 1: the pair alone
     run.validate();
@@ -344,8 +413,9 @@ int main(int argc, char** argv)
       locale_core::saveLocaleMaps(maps_dir, "window_" + std::to_string(k), { { "laser", maps[k] } });
   const locale_import::RevisitTruth truth(windows, poses, loop_edges, radius);
 
-  Matcher ours{ "full circle, " + std::to_string(run.min_agreeing) + " of " + std::to_string(run.length) +
-                    " pairs agreeing" + (standardise ? ", standardised" : ""),
+  Matcher ours{ std::string(keypoints ? "keypoints" : "grid, full circle") + ", " + std::to_string(run.min_agreeing) +
+                    " of " + std::to_string(run.length) + " pairs agreeing" +
+                    (keypoints ? (pairs_alone ? ", pairs alone below" : "") : (standardise ? ", standardised" : "")),
                 ours_options },
       peer{ "aligned_1nn (+-20 deg)", {} };
   for (Matcher* m : { &ours, &peer })
@@ -359,7 +429,7 @@ int main(int argc, char** argv)
   Similarities by_ours, by_peer;
   try  // the matcher checks its options (--max-shift, --min-overlap, ...) when it prepares the maps
   {
-    by_ours = matchAll(ours, maps, windows, gap);
+    by_ours = keypoints ? matchAllKeypoints(keypoint_options, log, windows, gap) : matchAll(ours, maps, windows, gap);
     by_peer = matchAll(peer, maps, windows, gap);
   }
   catch (const std::invalid_argument& e)
@@ -372,9 +442,12 @@ int main(int argc, char** argv)
   alone_run.min_agreeing = 1;
   const auto paths = locale_import::localPaths(windows, poses);
   auto ours_matches = by_ours.matches;
-  if (standardise)
+  if (standardise && !keypoints)
     locale_import::standardisePerQuery(ours_matches);
-  const auto answers_a = answerAll(ours_matches, windows, truth, gap, run, claim_place ? &paths : nullptr, radius);
+  // An agreeing run's score (inliers summed over the run) times this ranks above every pair alone.
+  const double below = keypoints && pairs_alone ? keypoint_options.features + 1.0 : 0.0;
+  const auto answers_a =
+      answerAll(ours_matches, windows, truth, gap, run, claim_place ? &paths : nullptr, radius, below);
   const auto answers_b = answerAll(by_peer.matches, windows, truth, gap, alone_run, nullptr, radius);
   const auto curve_a = locale_import::precisionRecall(answers_a), curve_b = locale_import::precisionRecall(answers_b);
   std::size_t revisiting = 0;
@@ -384,8 +457,9 @@ int main(int argc, char** argv)
                "revisit_bench: %zu scans, %zu loop edges, %zu windows of %.1f m, %zu queries (%zu revisit a place)\n",
                log.scans.size(), loop_edges.size(), windows.size(), window, answers_a.size(), revisiting);
   const auto alone = answerAll(by_ours.matches, windows, truth, gap, alone_run, nullptr, radius);
+  const std::string alone_name = std::string(keypoints ? "keypoints" : "grid, full circle") + ", one window";
   for (const auto& [name, answers] : { std::make_pair(ours.name.c_str(), &answers_a),
-                                       std::make_pair("full circle, one window", &alone),
+                                       std::make_pair(alone_name.c_str(), &alone),
                                        std::make_pair(peer.name.c_str(), &answers_b) })
   {
     std::size_t right = 0, centres_close = 0;
