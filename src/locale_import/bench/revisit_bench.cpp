@@ -16,7 +16,6 @@
 #include <opencv2/imgproc.hpp>
 
 #include <algorithm>
-#include <atomic>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
@@ -27,6 +26,7 @@
 #include <limits>
 #include <optional>
 #include <map>
+#include <memory>
 #include <sstream>
 #include <string>
 #include <vector>
@@ -102,6 +102,41 @@ struct Similarities
   double ms_per_query = 0.0;
 };
 
+/// Every query matched with each of its candidates (both threads of the machine): `forQuery(q)` readies
+/// the query and gives the matcher of its candidates, `(c) -> WindowMatch`. The time per query: that and
+/// `seconds[q]`, what the query's own preparation took before.
+template <typename ForQuery>
+Similarities matchQueries(const std::vector<locale_import::DriveWindow>& windows, double gap,
+                          std::vector<double> seconds, const ForQuery& forQuery)
+{
+  Similarities out;
+  out.matches.assign(windows.size(), std::vector<locale_import::WindowMatch>(windows.size()));
+  std::vector<bool> asked(windows.size(), false);
+  locale_core::parallelFor(static_cast<int>(windows.size()), [&](int k, bool) {
+    const std::size_t q = static_cast<std::size_t>(k);
+    const std::vector<std::size_t> candidates = locale_import::candidatesOf(windows, q, gap);
+    if (candidates.empty())
+      return;
+    const auto t0 = std::chrono::steady_clock::now();
+    const auto match = forQuery(q);
+    for (std::size_t c : candidates)
+      out.matches[q][c] = match(c);
+    seconds[q] += std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    asked[q] = true;
+  });
+  double total = 0.0;
+  int queries = 0;
+  for (std::size_t q = 0; q < windows.size(); ++q)
+    if (asked[q])
+    {
+      total += seconds[q];
+      ++queries;
+    }
+  out.ms_per_query = queries == 0 ? 0.0 : 1e3 * total / queries;
+  return out;
+}
+
+/// Every query's similarity to each of its candidates by the grid `matcher` and the fit it is at.
 Similarities matchAll(const Matcher& matcher, const std::vector<locale_core::HimmGrid>& maps,
                       const std::vector<locale_import::DriveWindow>& windows, double gap)
 {
@@ -110,34 +145,18 @@ Similarities matchAll(const Matcher& matcher, const std::vector<locale_core::Him
     const std::size_t i = static_cast<std::size_t>(k);
     references[i] = locale_features::prepareMaps({ { "laser", maps[i] } }, matcher.options, false);
   });
-  Similarities out;
-  out.matches.assign(windows.size(), std::vector<locale_import::WindowMatch>(windows.size()));
-  std::vector<double> seconds(windows.size(), 0.0);
-  std::atomic<int> queries{ 0 };
-  locale_core::parallelFor(static_cast<int>(windows.size()), [&](int k, bool) {
-    const std::size_t q = static_cast<std::size_t>(k);
-    const std::vector<std::size_t> candidates = locale_import::candidatesOf(windows, q, gap);
-    if (candidates.empty())
-      return;
-    const auto t0 = std::chrono::steady_clock::now();
-    const locale_features::PreparedMaps query = locale_features::prepareMaps({ { "laser", maps[q] } }, matcher.options);
-    for (std::size_t c : candidates)
-    {
-      const locale_features::MatchResult fit = locale_features::matchMaps(references[c], query, matcher.options);
-      out.matches[q][c] = { true, fit.similarity[0], fitPose(fit, maps[q].geometry()) };
-    }
-    seconds[q] = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-    ++queries;
+  return matchQueries(windows, gap, std::vector<double>(windows.size(), 0.0), [&](std::size_t q) {
+    auto query = std::make_shared<locale_features::PreparedMaps>(
+        locale_features::prepareMaps({ { "laser", maps[q] } }, matcher.options));
+    return [&, q, query](std::size_t c) {
+      const locale_features::MatchResult fit = locale_features::matchMaps(references[c], *query, matcher.options);
+      return locale_import::WindowMatch{ true, fit.similarity[0], fitPose(fit, maps[q].geometry()) };
+    };
   });
-  double total = 0.0;
-  for (double s : seconds)
-    total += s;
-  out.ms_per_query = queries == 0 ? 0.0 : 1e3 * total / queries;
-  return out;
 }
 
-/// The same by keypoints: every window's end points described once (both threads), then each query's
-/// keypoints matched to its candidates'. The time per query: its own description and its matching.
+/// The same by keypoints: every window's end points described once, then each query's keypoints matched
+/// to its candidates'. The time per query: its own description and its matching.
 Similarities matchAllKeypoints(const locale_import::KeypointOptions& options, const locale_import::CarmenLog& log,
                                const std::vector<locale_import::DriveWindow>& windows, double gap)
 {
@@ -150,26 +169,9 @@ Similarities matchAllKeypoints(const locale_import::KeypointOptions& options, co
         locale_import::endpointImage(locale_import::windowEndpoints(log, windows[i], options), options), options);
     seconds[i] = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   });
-  Similarities out;
-  out.matches.assign(windows.size(), std::vector<locale_import::WindowMatch>(windows.size()));
-  std::atomic<int> queries{ 0 };
-  locale_core::parallelFor(static_cast<int>(windows.size()), [&](int k, bool) {
-    const std::size_t q = static_cast<std::size_t>(k);
-    const std::vector<std::size_t> candidates = locale_import::candidatesOf(windows, q, gap);
-    if (candidates.empty())
-      return;
-    const auto t0 = std::chrono::steady_clock::now();
-    for (std::size_t c : candidates)
-      out.matches[q][c] = locale_import::matchKeypoints(described[q], described[c], options);
-    seconds[q] += std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-    ++queries;
+  return matchQueries(windows, gap, seconds, [&](std::size_t q) {
+    return [&, q](std::size_t c) { return locale_import::matchKeypoints(described[q], described[c], options); };
   });
-  double total = 0.0;
-  for (std::size_t q = 0; q < windows.size(); ++q)
-    if (!locale_import::candidatesOf(windows, q, gap).empty())
-      total += seconds[q];
-  out.ms_per_query = queries == 0 ? 0.0 : 1e3 * total / queries;
-  return out;
 }
 
 /// Each query's best candidate by locale_import::consistentRunScore (a run of 1: the pair alone). With
