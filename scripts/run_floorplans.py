@@ -22,6 +22,10 @@ The whole collection takes hours, so a run can be stopped and started again: a b
 written (OUT/<plan>_<variant>/row.json) with the same runs, seed and bootstrap, from plan images with the
 same contents and by the same code (the sources of the packages it runs), is taken as it is; one that
 failed or was cut off is built again. --fresh builds all.
+--routes-only: no building is built; every row OUT already has (its dataset and locale database beside
+it) gets its route recognition made again by today's route_bench, marked with the commit (route.code),
+and the table is made from them: for a change to the recogniser or the belief filter alone, which
+leaves the worlds, datasets and the lab's figures as they were.
 --rows DIR takes finished rows kept elsewhere as well (DIR/<plan>_<variant>.json, the same format; the
 repository keeps the rows of its own full run in src/locale_import/results/floorplans), under the same rule.
 """
@@ -151,6 +155,8 @@ def finished_row(path, inputs):
 def building(folder, out, name, variant, args):
     """One building: world, dataset, lab. Returns its row (errors as text) and keeps it in row.json."""
     here = os.path.join(out, "%s_%s" % (name, variant))
+    if args.routes_only:
+        return routes_again(here, name, variant, args)
     os.makedirs(here, exist_ok=True)
     inputs = inputs_of(folder, name, variant, args)
     if not args.fresh:
@@ -167,6 +173,26 @@ def building(folder, out, name, variant, args):
     row["elapsed_s"] = round(time.time() - started)
     write_atomically(os.path.join(here, "row.json"), json.dumps({"inputs": inputs, "row": row}, indent=1))
     return row
+
+
+def routes_again(here, name, variant, args):
+    """--routes-only: the row kept in `here`, its route recognition made again on its own database."""
+    try:
+        with open(os.path.join(here, "row.json")) as f:
+            saved = json.load(f)
+    except (OSError, ValueError):
+        return {"building": name, "variant": variant, "error": "no row in %s to recompute routes for" % here,
+                "resumed": "nothing to recompute"}
+    row = saved.get("row", {})
+    if "error" in row or not os.path.isfile(os.path.join(here, "locales.yaml")):
+        return dict(row, building=name, variant=variant, error=row.get("error", "no locales.yaml in " + here),
+                    resumed="nothing to recompute")
+    route = route_recognition(os.path.join(here, "locales.yaml"), here, os.path.join(here, "log.txt"), args)
+    if route:
+        row["route"] = dict(route, code=args.commit)
+    saved["row"] = row
+    write_atomically(os.path.join(here, "row.json"), json.dumps(saved, indent=1))
+    return dict(row, resumed="routes recomputed")
 
 
 def measure_building(folder, here, name, variant, args):
@@ -341,6 +367,8 @@ def main(argv):
     p.add_argument("--report", default="", help="a report to put the table into (its own section)")
     p.add_argument("--rows", default="", help="a folder of finished rows kept elsewhere, taken like this run's own")
     p.add_argument("--fresh", action="store_true", help="build every building again, none taken from an earlier run")
+    p.add_argument("--routes-only", action="store_true",
+                   help="build nothing: make every kept row's route recognition again with today's route_bench")
     p.add_argument("--real-like", action="store_true",
                    help="real-like datasets: the front-laser robot and build_dataset's --real-like preset")
     args = p.parse_args(argv)
@@ -353,6 +381,8 @@ def main(argv):
         return 2
     os.makedirs(args.out, exist_ok=True)
     args.code = code_fingerprint()
+    args.commit = subprocess.run(["git", "-C", ROOT, "rev-parse", "--short", "HEAD"], stdout=subprocess.PIPE,
+                                 stderr=subprocess.DEVNULL, universal_newlines=True).stdout.strip() or "unknown"
     rows, started = [], time.time()
     with tempfile.TemporaryDirectory() as scratch:
         summaries = {n: plan_summary(args.folder, n, scratch) for n in plans}

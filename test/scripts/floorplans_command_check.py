@@ -106,6 +106,22 @@ class FloorplansCommand(unittest.TestCase):
         self.assertEqual(again.returncode, 0, again.stderr)
         self.assertEqual(again.stderr.count("from the earlier run"), 2, again.stderr)
 
+    def test_routes_made_again_alone(self):
+        before = {}
+        for variant in ("empty", "furnished"):
+            with open(os.path.join(self.out, "three_rooms_" + variant, "row.json")) as f:
+                before[variant] = json.load(f)
+        again = run(self.plans, self.out, "--routes-only")
+        self.assertEqual(again.returncode, 0, again.stderr)
+        self.assertEqual(again.stderr.count("routes recomputed"), 2, again.stderr)
+        for variant in ("empty", "furnished"):
+            with open(os.path.join(self.out, "three_rooms_" + variant, "row.json")) as f:
+                after = json.load(f)
+            self.assertEqual(after["inputs"], before[variant]["inputs"], "the row is still the one it was")
+            self.assertEqual(after["row"]["room"], before[variant]["row"]["room"], "the lab's figures untouched")
+            self.assertTrue(after["row"]["route"]["code"], "the route marked with the commit that made it")
+            self.assertEqual(after["row"]["route"]["recognitions"], before[variant]["row"]["route"]["recognitions"])
+
     def test_kept_rows_are_taken_unless_their_image_changed(self):
         kept = os.path.join(self.scratch, "kept")
         os.makedirs(kept)

@@ -30,13 +30,15 @@ const char* kUsage =
     "usage: route_bench --database DB.yaml [--routes 50] [--train-runs 7] [--seed 1]\n"
     "                   [--max-rotation-deg 20] [--max-shift 20] [--door-overlap 0] [--room-overlap 0]\n"
     "                   [--temperature 0.05] [--sigma-m 2] [--adjacency-share 0.15] [--uniform-floor 0.02]\n"
-    "                   [--candidates 0] [--trace TRACE.csv]\n"
+    "                   [--candidates 0] [--unknown-evidence 0] [--trace TRACE.csv]\n"
     "  DB.yaml: a trained database of any world (make locales; build_locale_database --world W\n"
     "           --dataset D); map sets of runs >= train-runs are held out and recognised along routes\n"
     "  the matching as the localizer's parameters of the same names: rotation and shift searched\n"
     "  each way, doors and rooms compared over what both maps sensed (1) or over the whole grid (0); the\n"
     "  likelihood's temperature and the belief filter's motion model, as the localizer's parameters;\n"
     "  --candidates K: align the query with the K patterns nearest by global descriptor (0: all)\n"
+    "  --unknown-evidence W: a map beyond the rejection distance still counts, its likelihood to the power W\n"
+    "  (0: not at all, the localizer's default)\n"
     "  --trace: one row per recognition (route, locale, nearest pattern, belief before and after)\n";
 
 int usage()
@@ -93,6 +95,8 @@ int main(int argc, char** argv)
       options.room_match.sensed_overlap_only = std::atoi(argv[i + 1]) != 0;
     else if (a == "--temperature")
       options.temperature = std::atof(argv[i + 1]);
+    else if (a == "--unknown-evidence")
+      options.unknown_evidence = std::atof(argv[i + 1]);
     else if (a == "--sigma-m")
       motion.sigma_m = std::atof(argv[i + 1]);
     else if (a == "--adjacency-share")
@@ -265,7 +269,8 @@ int main(int argc, char** argv)
               << ", \"nearest_right_rejected_or_not\": " << static_cast<double>(nearest_right_any) / recognitions
               << ", \"doors_right_without_priors\": " << nearestShare(nearest_right, locale_topology::LocaleType::kDoor)
               << ", \"rooms_right_without_priors\": " << nearestShare(nearest_right, locale_topology::LocaleType::kRoom)
-              << ", \"candidates\": " << options.candidates << ", \"temperature\": " << options.temperature << ", \"sigma_m\": " << motion.sigma_m
+              << ", \"candidates\": " << options.candidates << ", \"temperature\": " << options.temperature
+              << ", \"unknown_evidence\": " << options.unknown_evidence << ", \"sigma_m\": " << motion.sigma_m
               << ", \"adjacency_share\": " << motion.adjacency_share << ", \"uniform_floor\": " << motion.uniform_floor
               << ", \"max_rotation_deg\": " << max_rotation_deg << ", \"max_shift_cells\": " << max_shift
               << ", \"door_sensed_overlap\": " << (options.door_match.sensed_overlap_only ? "true" : "false")

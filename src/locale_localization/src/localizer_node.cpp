@@ -34,6 +34,10 @@ LocaleLocalizer::LocaleLocalizer(ros::NodeHandle& nh, ros::NodeHandle& pnh) : tf
   pnh.param("temperature", options.temperature, options.temperature);
   pnh.param("rejection_quantile", options.rejection_quantile, options.rejection_quantile);
   pnh.param("min_rejection_distance", options.min_rejection_distance, options.min_rejection_distance);
+  pnh.param("unknown_evidence", options.unknown_evidence, options.unknown_evidence);
+  if (!(options.unknown_evidence >= 0.0 && options.unknown_evidence <= 1.0))
+    throw std::invalid_argument("parameter ~unknown_evidence must be within 0..1, got " +
+                                std::to_string(options.unknown_evidence));
   locale_topology::MotionModel motion;
   pnh.param("sigma_m", motion.sigma_m, motion.sigma_m);
   pnh.param("adjacency_share", motion.adjacency_share, motion.adjacency_share);

@@ -232,7 +232,7 @@ Recognition LocaleRecogniser::recognise(const std::map<std::string, locale_core:
   const double learned = db_.locales()[out.nearest].rejection_distance;
   out.threshold = std::max(learned > 0.0 ? learned : default_threshold_, options_.min_rejection_distance);
   out.unknown = out.threshold > 0.0 && nearest > out.threshold;
-  if (out.unknown)
+  if (out.unknown && options_.unknown_evidence <= 0.0)
   {
     // No locale's map is like it: no information among the hinted type, but the hint still tells the type.
     for (size_t c = 0; c < n; ++c)
@@ -240,10 +240,11 @@ Recognition LocaleRecogniser::recognise(const std::map<std::string, locale_core:
         out.likelihood[c] = options_.other_type_likelihood;
     return out;
   }
+  const double weight = out.unknown ? options_.unknown_evidence : 1.0;
   for (size_t c = 0; c < n; ++c)
   {
     if (std::isfinite(out.distance[c]))
-      out.likelihood[c] = std::exp(-(out.distance[c] - nearest) / options_.temperature);
+      out.likelihood[c] = std::exp(-weight * (out.distance[c] - nearest) / options_.temperature);
     else
       out.likelihood[c] = options_.other_type_likelihood;  // the other type, or no patterns to compare
   }
