@@ -30,7 +30,7 @@ const char* kUsage =
     "usage: route_bench --database DB.yaml [--routes 50] [--train-runs 7] [--seed 1]\n"
     "                   [--max-rotation-deg 20] [--max-shift 20] [--door-overlap 0] [--room-overlap 0]\n"
     "                   [--temperature 0.05] [--sigma-m 2] [--adjacency-share 0.15] [--uniform-floor 0.02]\n"
-    "                   [--candidates 0] [--unknown-evidence 0] [--trace TRACE.csv]\n"
+    "                   [--candidates 0] [--unknown-evidence 0.5] [--trace TRACE.csv]\n"
     "  DB.yaml: a trained database of any world (make locales; build_locale_database --world W\n"
     "           --dataset D); map sets of runs >= train-runs are held out and recognised along routes\n"
     "  the matching as the localizer's parameters of the same names: rotation and shift searched\n"
@@ -38,7 +38,7 @@ const char* kUsage =
     "  likelihood's temperature and the belief filter's motion model, as the localizer's parameters;\n"
     "  --candidates K: align the query with the K patterns nearest by global descriptor (0: all)\n"
     "  --unknown-evidence W: a map beyond the rejection distance still counts, its likelihood to the power W\n"
-    "  (0: not at all, the localizer's default)\n"
+    "  (default 0.5, the localizer's; 0: not at all)\n"
     "  --trace: one row per recognition (route, locale, nearest pattern, belief before and after)\n";
 
 int usage()

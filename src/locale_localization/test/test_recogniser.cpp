@@ -1,5 +1,6 @@
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
 #include <unistd.h>
@@ -95,10 +96,18 @@ TEST(LocaleRecogniser, RecognisesAKnownLocaleAndRejectsAnUnknownOne)
   EXPECT_DOUBLE_EQ(as_room.likelihood[f.db.indexOf("room_a")], 1.0);
   EXPECT_LT(as_room.likelihood[f.db.indexOf("door_a")], 0.01);
 
-  // A shape never seen: unknown, and no information in the likelihood.
+  // A shape never seen: unknown, its likelihood tempered (unknown_evidence 0.5): half the evidence a map
+  // within the rejection distance would give, the nearest still first.
   const Recognition unknown = recogniser.recognise(box(20, 45, 60, 12, 50), "");
   EXPECT_TRUE(unknown.unknown);
-  for (double l : unknown.likelihood)
+  const double nearest = unknown.distance[unknown.nearest];
+  for (size_t c = 0; c < unknown.likelihood.size(); ++c)
+    EXPECT_NEAR(unknown.likelihood[c], std::exp(-0.5 * (unknown.distance[c] - nearest) / 0.05), 1e-12) << c;
+  EXPECT_LT(*std::min_element(unknown.likelihood.begin(), unknown.likelihood.end()), 1.0);
+  // unknown_evidence 0: no information at all.
+  RecogniserOptions told_nothing;
+  told_nothing.unknown_evidence = 0.0;
+  for (double l : LocaleRecogniser(f.db, f.dir, told_nothing).recognise(box(20, 45, 60, 12, 50), "").likelihood)
     EXPECT_DOUBLE_EQ(l, 1.0);
 
   EXPECT_THROW(recogniser.recognise(box(33, 31, 40, 25, 8), "hall"), std::invalid_argument);

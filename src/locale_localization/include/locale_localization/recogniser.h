@@ -39,10 +39,11 @@ struct RecogniserOptions
   double min_rejection_distance = 0.0;
   /// What a rejected map (beyond the rejection distance) still says: its likelihood tempered by this
   /// power, exp(-unknown_evidence (d - d_nearest) / temperature). 0: nothing (uniform over the hinted
-  /// type, the belief stays at its prior); 1: as much as a map within it. A locale's own map lies beyond
+  /// type, the belief stays at its prior); 1: as much as a map within it; 0.5: half (route_bench: the
+  /// default world's routes 98.7 % right with the priors at 0, 100 % at 0.5). A locale's own map lies beyond
   /// the rejection distance now and then (the 95 % quantile rejects 1 in 20 by design), and its nearest
   /// pattern is still mostly right; a place the database does not have is then drawn towards its nearest.
-  double unknown_evidence = 0.0;
+  double unknown_evidence = 0.5;
   /// The candidate stage, for buildings of thousands of map sets: 0 aligns the query with every pattern
   /// of the competing type. k > 0: the `coarse_candidates` patterns nearest to it by their global
   /// descriptors (candidate_index.h, a k-d tree) are aligned at `coarse_factor` times coarser resolution,
