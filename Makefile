@@ -122,6 +122,8 @@ bench-delivery: locales
 # of our own full run: src/locale_import/results/floorplans). FLOORPLAN_REAL_LIKE=1: real-like datasets
 # (build_dataset --real-like, the front-laser robot) into out/floorplans_real_like/ (its floorplans.md).
 # FLOORPLAN_TEXTURE_SEED (default 1): the walls' paint and posters for the cameras; 0: plain walls.
+# FLOORPLAN_ROUTES_ONLY=1: nothing built; the rows already in out/floorplans get their route recognition
+# made again by today's route_bench (a change to the recogniser or the belief filter alone).
 FLOORPLAN_RUNS ?= 10
 FLOORPLAN_TEXTURE_SEED ?= 1
 floorplans: build
@@ -131,7 +133,8 @@ floorplans: build
 	  --runs $(FLOORPLAN_RUNS) --jobs $(JOBS) --seed $(SEED) --bootstrap $(BOOTSTRAP) \
 	  $(if $(FLOORPLAN_REAL_LIKE),,--report $(OUT)/report.md) \
 	  $(if $(FLOORPLAN_ROWS),--rows $(abspath $(FLOORPLAN_ROWS))) $(if $(FLOORPLAN_FRESH),--fresh) \
-	  $(if $(FLOORPLAN_REAL_LIKE),--real-like) --texture-seed $(FLOORPLAN_TEXTURE_SEED)
+	  $(if $(FLOORPLAN_REAL_LIKE),--real-like) --texture-seed $(FLOORPLAN_TEXTURE_SEED) \
+	  $(if $(FLOORPLAN_ROUTES_ONLY),--routes-only)
 
 # Every loader fuzzed (libFuzzer, clang-14, AddressSanitizer and UndefinedBehaviorSanitizer): the workspace
 # configured once more in its own build and devel directories (build_fuzz, devel_fuzz, -DLOCALE_SANITIZE=ON

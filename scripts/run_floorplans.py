@@ -23,8 +23,8 @@ written (OUT/<plan>_<variant>/row.json) with the same runs, seed and bootstrap, 
 same contents and by the same code (the sources of the packages it runs), is taken as it is; one that
 failed or was cut off is built again. --fresh builds all.
 --routes-only: no building is built; every row OUT already has (its dataset and locale database beside
-it) gets its route recognition made again by today's route_bench, marked with the commit (route.code),
-and the table is made from them: for a change to the recogniser or the belief filter alone, which
+it) gets its route recognition made again by today's route_bench, marked with the commit (route.code;
+a row whose routes that commit already made is taken as it is), and the table is made from them: for a change to the recogniser or the belief filter alone, which
 leaves the worlds, datasets and the lab's figures as they were.
 --rows DIR takes finished rows kept elsewhere as well (DIR/<plan>_<variant>.json, the same format; the
 repository keeps the rows of its own full run in src/locale_import/results/floorplans), under the same rule.
@@ -184,6 +184,8 @@ def routes_again(here, name, variant, args):
         return {"building": name, "variant": variant, "error": "no row in %s to recompute routes for" % here,
                 "resumed": "nothing to recompute"}
     row = saved.get("row", {})
+    if row.get("route", {}).get("code") == args.commit:  # a run stopped part way goes on where it stopped
+        return dict(row, resumed="routes of this commit already")
     if "error" in row or not os.path.isfile(os.path.join(here, "locales.yaml")):
         return dict(row, building=name, variant=variant, error=row.get("error", "no locales.yaml in " + here),
                     resumed="nothing to recompute")

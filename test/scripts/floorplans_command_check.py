@@ -121,6 +121,9 @@ class FloorplansCommand(unittest.TestCase):
             self.assertEqual(after["row"]["room"], before[variant]["row"]["room"], "the lab's figures untouched")
             self.assertTrue(after["row"]["route"]["code"], "the route marked with the commit that made it")
             self.assertEqual(after["row"]["route"]["recognitions"], before[variant]["row"]["route"]["recognitions"])
+        once_more = run(self.plans, self.out, "--routes-only")
+        self.assertEqual(once_more.returncode, 0, once_more.stderr)
+        self.assertEqual(once_more.stderr.count("routes of this commit already"), 2, once_more.stderr)
 
     def test_kept_rows_are_taken_unless_their_image_changed(self):
         kept = os.path.join(self.scratch, "kept")
