@@ -18,10 +18,11 @@ LocaleRecogniser::LocaleRecogniser(const locale_topology::LocaleDatabase& db, co
 {
   if (!(options.temperature > 0.0) || !(options.other_type_likelihood > 0.0 && options.other_type_likelihood <= 1.0) ||
       !(options.rejection_quantile >= 0.0 && options.rejection_quantile <= 1.0) ||
-      !(options.min_rejection_distance >= 0.0 && std::isfinite(options.min_rejection_distance)))
+      !(options.min_rejection_distance >= 0.0 && std::isfinite(options.min_rejection_distance)) ||
+      !(options.unknown_evidence >= 0.0 && options.unknown_evidence <= 1.0))
     throw std::invalid_argument("recogniser: temperature > 0, other_type_likelihood within (0, 1], "
-                                "rejection_quantile within [0, 1] and a finite min_rejection_distance >= 0 are "
-                                "required");
+                                "rejection_quantile within [0, 1], a finite min_rejection_distance >= 0 and "
+                                "unknown_evidence within [0, 1] are required");
   if (options.door_match.sensors != options.room_match.sensors ||
       options.door_match.align_sensor != options.room_match.align_sensor)
     throw std::invalid_argument("recogniser: door and room matching must compare the same sensors and align by "

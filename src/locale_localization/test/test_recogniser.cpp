@@ -109,6 +109,12 @@ TEST(LocaleRecogniser, RecognisesAKnownLocaleAndRejectsAnUnknownOne)
   told_nothing.unknown_evidence = 0.0;
   for (double l : LocaleRecogniser(f.db, f.dir, told_nothing).recognise(box(20, 45, 60, 12, 50), "").likelihood)
     EXPECT_DOUBLE_EQ(l, 1.0);
+  for (double bad : { -0.1, 1.5, std::nan("") })
+  {
+    RecogniserOptions out_of_range;
+    out_of_range.unknown_evidence = bad;
+    EXPECT_THROW(LocaleRecogniser(f.db, f.dir, out_of_range), std::invalid_argument) << bad;
+  }
 
   EXPECT_THROW(recogniser.recognise(box(33, 31, 40, 25, 8), "hall"), std::invalid_argument);
 }
